@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.20)
+project(texmap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(TEXMAP_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+
+# ---- Dependencies: all from Debian's packages (see ../shared/DEPENDENCIES.md) ----
+# OpenMesh first and in CONFIG mode: CGAL ships a FindOpenMesh.cmake that fails against Debian's config.
+find_package(OpenMesh CONFIG REQUIRED)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(OpenImageIO 2.4 CONFIG REQUIRED)
+find_package(draco REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# OpenImageIO's exported target lists /usr/include/opencv4, which is not installed: drop missing paths.
+foreach(tgt OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${tgt})
+    get_target_property(_inc ${tgt} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_inc)
+      set(_kept "")
+      foreach(d ${_inc})
+        if(EXISTS "${d}" OR d MATCHES "^\\$<")
+          list(APPEND _kept "${d}")
+        endif()
+      endforeach()
+      set_target_properties(${tgt} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_kept}")
+    endif()
+  endif()
+endforeach()
+
+# OpenSubdiv 3.5's CMake config names libosdCPU.a, which Debian does not ship: wrap header and library ourselves.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
+set_target_properties(OpenSubdiv::osdCPU PROPERTIES
+  IMPORTED_LOCATION "${OPENSUBDIV_CPU_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE_DIR}")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+endif()
+
+add_subdirectory(mesh)
+add_subdirectory(mapping)
+add_subdirectory(cli)
+
+if(TEXMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

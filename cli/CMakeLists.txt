@@ -1,0 +1,8 @@
+add_executable(texmap
+  main.cpp
+  cli_common.cpp
+  cmd_convert.cpp
+  cmd_info.cpp
+  write_options.cpp
+)
+target_link_libraries(texmap PRIVATE texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)

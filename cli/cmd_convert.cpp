@@ -1,0 +1,45 @@
+// texmap convert IN OUT [options]
+#include "cli_common.h"
+
+#include "mesh/mesh_io.h"
+#include "write_options.h"
+
+#include <CLI/CLI.hpp>
+
+namespace texmap::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string input, output, report;
+  bool in_place = false;
+  WriteOptions write;
+};
+
+}  // namespace
+
+Runner add_convert_command(CLI::App& app) {
+  auto opt = std::make_shared<ConvertOptions>();
+  CLI::App* sub = app.add_subcommand("convert", "Convert a mesh between formats, keeping every attribute both can hold");
+  sub->add_option("input", opt->input, "Mesh to read (.obj .ply .off .stl .drc)")->required();
+  sub->add_option("output", opt->output, "Mesh to write; format from the extension")->required();
+  add_write_options(*sub, opt->write, opt->in_place);
+  sub->add_option("--report", opt->report, "Write a JSON report (counts, splits, Draco errors) to FILE ('-' for stdout)");
+  return [opt]() {
+    check_output_path(opt->input, opt->output, opt->in_place);
+    format_of(opt->output);  // usage error before reading a large input
+    Warnings w;
+    Mesh mesh = read_mesh(opt->input, w);
+    print_warnings(w);
+    const WriteReport r = write_mesh(mesh, opt->output, opt->write);
+    print_write_report(r, opt->output);
+    if (!opt->report.empty()) {
+      nlohmann::json j = write_report_json(r);
+      j["input"] = opt->input;
+      j["output"] = opt->output;
+      write_json(j, opt->report);
+    }
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli

@@ -1,0 +1,60 @@
+// texmap: mesh texturing and UV parameterization from the command line.
+#include "cli_common.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <map>
+
+int main(int argc, char** argv) {
+  using namespace texmap::cli;
+  CLI::App app{"texmap: mesh texturing and UV parameterization.\n"
+               "Meshes: .obj .ply .off .stl .drc (chosen by extension).\n"
+               "Exit codes: 0 success, 1 bad input or a failure while working, 2 wrong usage.\n"
+               "Messages go to stderr; stdout carries only what you ask for (e.g. --json -).",
+               "texmap"};
+  app.set_version_flag("--version", "texmap 0.1.0");
+  app.add_flag("-q,--quiet", globals().quiet, "No warnings or progress on stderr (errors are still printed)");
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::map<CLI::App*, Runner> runners;
+  auto reg = [&](Runner (*add)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    Runner r = add(app);
+    runners[app.get_subcommands({})[before]] = r;
+  };
+  reg(add_info_command);
+  reg(add_convert_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(e.what());
+    std::fprintf(stderr, "Run 'texmap --help' or 'texmap <command> --help' for usage.\n");
+    return kUsage;
+  }
+  try {
+    for (CLI::App* sub : app.get_subcommands())
+      if (runners.count(sub)) return runners[sub]();
+    print_error("no command given");
+    return kUsage;
+  } catch (const texmap::UsageError& e) {
+    print_error(e.what());
+    return kUsage;
+  } catch (const texmap::MeshError& e) {
+    print_error(e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    print_error("out of memory");
+    return kBadInput;
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kBadInput;
+  }
+}

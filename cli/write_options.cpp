@@ -1,0 +1,59 @@
+#include "write_options.h"
+
+#include "cli_common.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+namespace texmap::cli {
+
+void add_write_options(CLI::App& sub, WriteOptions& w, bool& in_place) {
+  sub.add_flag("--in-place", in_place, "Allow the output to be the input file (it is replaced only when complete)");
+  sub.add_flag("--drop-attributes", w.drop_attributes,
+               "Allow OFF/STL output to drop UVs, normals and colours (refused otherwise)");
+  sub.add_flag("--ply-ascii", w.ply_ascii, "Write ASCII PLY (default: binary little-endian)");
+  sub.add_option("--draco-position-bits", w.draco_position_bits, "Draco position quantization, bits (0 = float32)")
+      ->capture_default_str()->check(CLI::Range(0, 30));
+  sub.add_option("--draco-texcoord-bits", w.draco_texcoord_bits, "Draco UV quantization, bits (0 = float32)")
+      ->capture_default_str()->check(CLI::Range(0, 30));
+  sub.add_option("--draco-normal-bits", w.draco_normal_bits, "Draco normal quantization, bits (0 = float32)")
+      ->capture_default_str()->check(CLI::Range(0, 30));
+  sub.add_option("--draco-speed", w.draco_speed, "Draco encoder speed, 0 = smallest file .. 10 = fastest")
+      ->capture_default_str()->check(CLI::Range(0, 10));
+}
+
+void check_output_path(const std::string& input, const std::string& output, bool in_place) {
+  if (!in_place && same_file(input, output))
+    throw UsageError("output '" + output + "' is the input file; pass --in-place to replace it");
+}
+
+void print_write_report(const WriteReport& r, const std::string& path) {
+  std::string msg = "wrote " + path + ": " + std::to_string(r.vertices_written) + " vertices, " +
+                    std::to_string(r.faces_written) + " faces";
+  if (r.vertices_split) msg += ", " + std::to_string(r.vertices_split) + " vertices split at UV/normal seams";
+  if (r.faces_triangulated) msg += ", " + std::to_string(r.faces_triangulated) + " extra triangles from polygons";
+  print_info(msg);
+  if (r.format == "drc") {
+    char b[200];
+    std::snprintf(b, sizeof b, "Draco quantization error: position %.3g, UV %.3g, normal %.3g degrees",
+                  r.max_position_error, r.max_uv_error, r.max_normal_error_deg);
+    print_info(b);
+  }
+  for (const auto& n : r.notes) print_info("note: " + n);
+}
+
+nlohmann::json write_report_json(const WriteReport& r) {
+  nlohmann::json j = {{"format", r.format},
+                      {"vertices_written", r.vertices_written},
+                      {"faces_written", r.faces_written},
+                      {"vertices_split", r.vertices_split},
+                      {"faces_triangulated", r.faces_triangulated},
+                      {"notes", r.notes}};
+  if (r.format == "drc")
+    j["draco_error"] = {{"position", r.max_position_error}, {"uv", r.max_uv_error}, {"normal_degrees", r.max_normal_error_deg}};
+  return j;
+}
+
+}  // namespace texmap::cli

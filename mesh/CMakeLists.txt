@@ -1,0 +1,18 @@
+# texmap_mesh: the mesh type, reading and writing (OpenMesh, Draco), validation and statistics.
+add_library(texmap_mesh STATIC
+  atomic_file.cpp
+  diagnostics.cpp
+  draco_format.cpp
+  file_bytes.cpp
+  mesh.cpp
+  mesh_io.cpp
+  mesh_soup.cpp
+  mesh_stats.cpp
+  obj_format.cpp
+  off_stl_format.cpp
+  ply_format.cpp
+  silence_openmesh.cpp
+)
+target_include_directories(texmap_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
+target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco)

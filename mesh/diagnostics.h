@@ -1,0 +1,49 @@
+// Errors and warnings that name the file and the element. The library never prints: it returns these.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace texmap {
+
+struct Diagnostic {
+  enum class Level { Warning, Error };
+  Level level = Level::Error;
+  std::string file;     // path as the user gave it ("" if none)
+  long line = -1;       // 1-based line for text formats, -1 if not applicable
+  std::string message;  // includes the element, e.g. "face 12: repeated vertex 7"
+
+  // "file:line: message", "file: message" or "message".
+  std::string str() const;
+};
+
+// Thrown by readers and writers for a problem that stops the work (bad input, I/O failure).
+class MeshError : public std::runtime_error {
+ public:
+  explicit MeshError(Diagnostic d) : std::runtime_error(d.str()), diag_(std::move(d)) {}
+  MeshError(const std::string& file, long line, const std::string& message)
+      : MeshError(Diagnostic{Diagnostic::Level::Error, file, line, message}) {}
+  MeshError(const std::string& file, const std::string& message) : MeshError(file, -1, message) {}
+  const Diagnostic& diagnostic() const { return diag_; }
+
+ private:
+  Diagnostic diag_;
+};
+
+// Thrown for wrong use of an option (exit code 2 in the CLI).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Warnings collected while working; the CLI prints them.
+struct Warnings {
+  std::vector<Diagnostic> items;
+  void add(const std::string& file, long line, const std::string& message) {
+    items.push_back({Diagnostic::Level::Warning, file, line, message});
+  }
+  void add(const std::string& file, const std::string& message) { add(file, -1, message); }
+};
+
+}  // namespace texmap

@@ -1,0 +1,47 @@
+// Per-format readers and writers. Use mesh_io.h (read_mesh / write_mesh) unless you need one format.
+#pragma once
+
+#include "diagnostics.h"
+#include "mesh.h"
+#include "mesh_soup.h"
+
+#include <string>
+#include <vector>
+
+namespace texmap {
+
+struct WriteOptions {
+  bool drop_attributes = false;  // allow OFF/STL to drop UVs, normals, colours
+  bool ply_ascii = false;        // PLY: ASCII instead of binary little-endian
+  int draco_position_bits = 16;  // Draco quantization bits (0 = no quantization: float32)
+  int draco_texcoord_bits = 14;
+  int draco_normal_bits = 12;
+  int draco_color_bits = 8;
+  int draco_speed = 5;           // 0 (smallest file) .. 10 (fastest)
+};
+
+struct WriteReport {
+  std::string format;
+  size_t vertices_written = 0;
+  size_t faces_written = 0;
+  size_t vertices_split = 0;        // PLY: extra vertices made so per-vertex UVs/normals keep seams exact
+  size_t faces_triangulated = 0;    // STL, Draco: polygons split into triangles
+  double max_position_error = 0;    // Draco: largest |p' - p| over corners (object units)
+  double max_uv_error = 0;          // Draco: largest |uv' - uv|_inf over corners
+  double max_normal_error_deg = 0;  // Draco: largest angle between n' and n
+  std::vector<std::string> notes;   // what the format could not hold
+};
+
+MeshSoup read_obj_soup(const std::string& path, Warnings& warnings);
+MeshSoup read_ply_soup(const std::string& path, Warnings& warnings);
+MeshSoup read_off_soup(const std::string& path, Warnings& warnings);
+MeshSoup read_stl_soup(const std::string& path, Warnings& warnings);
+MeshSoup read_drc_soup(const std::string& path, Warnings& warnings);
+
+void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+// OFF and STL go through OpenMesh's writers (geometry only).
+void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+
+}  // namespace texmap

@@ -1,0 +1,43 @@
+// The project's mesh type: an OpenMesh polygon mesh in double precision with texture coordinates on corners.
+//
+// A corner is a (face, vertex) pair; OpenMesh stores it on the halfedge of the face that points *to* the vertex,
+// so two faces that share a vertex but not a UV (a seam) keep both values exactly.
+#pragma once
+
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+#include <string>
+
+namespace texmap {
+
+struct MeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  using TexCoord2D = OpenMesh::Vec2d;
+  using Color = OpenMesh::Vec4uc;  // RGBA, 8 bits each; alpha = 255 when the input had none
+};
+
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
+using Vec2d = OpenMesh::Vec2d;
+using Vec3d = OpenMesh::Vec3d;
+using Vec4uc = OpenMesh::Vec4uc;
+
+// Which attributes the input carried (and so which ones a writer must keep or refuse to drop).
+struct AttributeSet {
+  bool corner_uvs = false;      // halfedge texcoords 2D
+  bool vertex_normals = false;  // one normal per vertex
+  bool corner_normals = false;  // halfedge normals (normals that differ per corner)
+  bool vertex_colors = false;   // per-vertex RGB(A)
+  bool color_alpha = false;     // the colours had an alpha channel
+};
+
+struct Mesh {
+  PolyMesh om;           // the geometry and attributes (properties requested as `attrs` says)
+  AttributeSet attrs;    // what is present
+  std::string source;    // file it was read from, for messages ("" if built in memory)
+};
+
+// Requests the OpenMesh properties that `attrs` names (idempotent).
+void request_attributes(Mesh& mesh);
+
+}  // namespace texmap

@@ -1,0 +1,240 @@
+#include "mesh_soup.h"
+
+#include "silence_openmesh.h"
+
+#include <cmath>
+#include <string>
+
+namespace texmap {
+namespace {
+
+bool finite3(const Vec3d& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
+
+std::string where_vertex(const MeshSoup& s, size_t i, long* line) {
+  *line = s.position_line.empty() ? -1 : s.position_line[i];
+  return *line > 0 ? std::string() : "vertex " + std::to_string(i) + ": ";
+}
+
+void check_values(const MeshSoup& s) {
+  for (size_t i = 0; i < s.positions.size(); ++i) {
+    if (!finite3(s.positions[i])) {
+      long line;
+      std::string w = where_vertex(s, i, &line);
+      throw MeshError(s.file, line, w + "vertex position is not finite (NaN or Inf)");
+    }
+  }
+  for (size_t i = 0; i < s.vertex_normals.size(); ++i)
+    if (!finite3(s.vertex_normals[i])) {
+      long line;
+      std::string w = where_vertex(s, i, &line);
+      throw MeshError(s.file, line, w + "vertex normal is not finite");
+    }
+  for (size_t i = 0; i < s.vertex_uvs.size(); ++i)
+    if (!std::isfinite(s.vertex_uvs[i][0]) || !std::isfinite(s.vertex_uvs[i][1])) {
+      long line;
+      std::string w = where_vertex(s, i, &line);
+      throw MeshError(s.file, line, w + "texture coordinate is not finite");
+    }
+  for (size_t i = 0; i < s.uv_pool.size(); ++i)
+    if (!std::isfinite(s.uv_pool[i][0]) || !std::isfinite(s.uv_pool[i][1]))
+      throw MeshError(s.file, "texture coordinate " + std::to_string(i + 1) + " is not finite");
+  for (size_t i = 0; i < s.normal_pool.size(); ++i)
+    if (!finite3(s.normal_pool[i])) throw MeshError(s.file, "normal " + std::to_string(i + 1) + " is not finite");
+}
+
+std::string face_prefix(const MeshSoup& s, size_t f) {
+  return s.face_line.empty() ? "face " + std::to_string(f) + ": " : std::string();
+}
+
+void check_index(const MeshSoup& s, size_t f, int64_t idx, size_t count, const char* what, int base) {
+  if (idx < 0 || static_cast<size_t>(idx) >= count)
+    throw MeshError(s.file, s.line_of_face(f),
+                    face_prefix(s, f) + what + " index " + std::to_string(idx + base) + " is out of range (file has " +
+                        std::to_string(count) + " " + what + (count == 1 ? "" : "s") + ")");
+}
+
+}  // namespace
+
+Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
+  silence_openmesh();
+  check_values(s);
+  const size_t nv = s.positions.size();
+  const size_t nf = s.num_faces();
+  const bool has_corner_uv = !s.corner_uv.empty();
+  const bool has_corner_n = !s.corner_normal.empty();
+  const int base = s.face_line.empty() ? 0 : 1;  // text formats number from 1 (OBJ) - OFF numbers from 0 too
+  const int vbase = s.index_base;
+
+  // ---- Per-face checks: sizes, indices, repeated vertices ----
+  size_t removed_repeats = 0, dropped_faces = 0, first_repeat_face = 0;
+  std::vector<uint32_t> offsets{0};
+  std::vector<int64_t> cv, cuv, cn;
+  std::vector<size_t> src_face;  // original face index of each kept face
+  offsets.reserve(nf + 1);
+  cv.reserve(s.corner_vertex.size());
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = s.face_offsets[f], e = s.face_offsets[f + 1];
+    const uint32_t n = e - b;
+    if (n < 3)
+      throw MeshError(s.file, s.line_of_face(f),
+                      face_prefix(s, f) + "face has " + std::to_string(n) + " vertex" + (n == 1 ? "" : "es") +
+                          " (a face needs at least 3)");
+    for (uint32_t k = b; k < e; ++k) {
+      check_index(s, f, s.corner_vertex[k], nv, "vertex", vbase);
+      if (has_corner_uv && s.corner_uv[k] >= 0) check_index(s, f, s.corner_uv[k], s.uv_pool.size(), "texture coordinate", vbase);
+      if (has_corner_n && s.corner_normal[k] >= 0) check_index(s, f, s.corner_normal[k], s.normal_pool.size(), "normal", vbase);
+    }
+    // Drop a corner that repeats the previous one (cyclically): the polygon's shape is unchanged.
+    std::vector<uint32_t> keep;
+    keep.reserve(n);
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t prev = (k == b) ? e - 1 : k - 1;
+      if (s.corner_vertex[k] == s.corner_vertex[prev] && !(k == b && n == 1)) continue;
+      keep.push_back(k);
+    }
+    if (keep.size() != n) {
+      if (removed_repeats == 0 && dropped_faces == 0) first_repeat_face = f;
+      removed_repeats += n - keep.size();
+    }
+    if (keep.size() < 3) {
+      ++dropped_faces;
+      continue;
+    }
+    for (size_t i = 0; i < keep.size(); ++i)
+      for (size_t j = i + 1; j < keep.size(); ++j)
+        if (s.corner_vertex[keep[i]] == s.corner_vertex[keep[j]])
+          throw MeshError(s.file, s.line_of_face(f),
+                          face_prefix(s, f) + "vertex " + std::to_string(s.corner_vertex[keep[i]] + vbase) +
+                              " appears twice in the face");
+    for (uint32_t k : keep) {
+      cv.push_back(s.corner_vertex[k]);
+      if (has_corner_uv) cuv.push_back(s.corner_uv[k]);
+      if (has_corner_n) cn.push_back(s.corner_normal[k]);
+    }
+    offsets.push_back(static_cast<uint32_t>(cv.size()));
+    src_face.push_back(f);
+  }
+  (void)base;
+  if (removed_repeats > 0)
+    warnings.add(s.file, s.line_of_face(first_repeat_face),
+                 std::to_string(removed_repeats) + " repeated consecutive corner(s) removed, " +
+                     std::to_string(dropped_faces) + " face(s) with fewer than 3 distinct vertices dropped (first: face " +
+                     std::to_string(first_repeat_face) + ")");
+
+  // ---- Decide how normals are stored: per vertex when every corner of a vertex agrees ----
+  Mesh mesh;
+  mesh.source = s.file;
+  AttributeSet& a = mesh.attrs;
+  a.vertex_colors = !s.colors.empty();
+  a.color_alpha = s.color_alpha;
+  a.corner_uvs = has_corner_uv || !s.vertex_uvs.empty();
+  a.vertex_normals = !s.vertex_normals.empty();
+  std::vector<Vec3d> vnormal_from_corners;
+  size_t corners_missing_uv = 0, corners_missing_n = 0;
+  if (has_corner_n) {
+    std::vector<int64_t> first(nv, -2);  // -2 unseen
+    bool per_vertex = true;
+    for (size_t k = 0; k < cv.size(); ++k) {
+      int64_t& fi = first[cv[k]];
+      const int64_t ni = cn[k];
+      if (ni < 0) ++corners_missing_n;
+      if (fi == -2) fi = ni;
+      else if (fi != ni && (fi < 0 || ni < 0 || s.normal_pool[fi] != s.normal_pool[ni])) per_vertex = false;
+    }
+    if (per_vertex && corners_missing_n == 0) {
+      a.vertex_normals = true;
+      vnormal_from_corners.assign(nv, Vec3d(0, 0, 0));
+      for (size_t v = 0; v < nv; ++v)
+        if (first[v] >= 0) vnormal_from_corners[v] = s.normal_pool[first[v]];
+    } else {
+      a.corner_normals = true;
+    }
+  }
+  if (has_corner_uv)
+    for (int64_t t : cuv) corners_missing_uv += t < 0;
+  if (corners_missing_uv > 0)
+    warnings.add(s.file, std::to_string(corners_missing_uv) +
+                             " corner(s) have no texture coordinate while others do; they were given (0, 0)");
+  if (corners_missing_n > 0)
+    warnings.add(s.file, std::to_string(corners_missing_n) +
+                             " corner(s) have no normal while others do; they were given (0, 0, 0)");
+
+  // ---- Build the OpenMesh mesh ----
+  PolyMesh& om = mesh.om;
+  request_attributes(mesh);
+  om.reserve(nv, cv.size(), offsets.size() - 1);
+  std::vector<int64_t> source_vertex;  // for duplicated vertices: the soup vertex they copy
+  source_vertex.reserve(nv);
+  auto add_vertex = [&](int64_t i) {
+    auto vh = om.add_vertex(s.positions[i]);
+    if (a.vertex_colors) om.set_color(vh, s.colors[i]);
+    if (!s.vertex_normals.empty()) om.set_normal(vh, s.vertex_normals[i]);
+    else if (!vnormal_from_corners.empty()) om.set_normal(vh, vnormal_from_corners[i]);
+    source_vertex.push_back(i);
+    return vh;
+  };
+  for (size_t i = 0; i < nv; ++i) add_vertex(static_cast<int64_t>(i));
+
+  size_t nonmanifold = 0, first_nonmanifold = 0;
+  size_t zero_area = 0, first_zero_area = 0;
+  std::vector<OpenMesh::VertexHandle> vh;
+  for (size_t f = 0; f + 1 < offsets.size(); ++f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    vh.clear();
+    for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(cv[k]));
+    // Newell's normal: zero for a face with no area.
+    Vec3d nrm(0, 0, 0);
+    double scale = 0;
+    for (uint32_t k = b; k < e; ++k) {
+      const Vec3d& p = s.positions[cv[k]];
+      const Vec3d& q = s.positions[cv[k + 1 < e ? k + 1 : b]];
+      nrm += Vec3d((p[1] - q[1]) * (p[2] + q[2]), (p[2] - q[2]) * (p[0] + q[0]), (p[0] - q[0]) * (p[1] + q[1]));
+      scale = std::max(scale, (p - q).sqrnorm());
+    }
+    if (!(nrm.norm() > 1e-300) || nrm.norm() <= 1e-15 * scale) {
+      if (zero_area++ == 0) first_zero_area = src_face[f];
+    }
+    auto fh = om.add_face(vh);
+    if (!fh.is_valid()) {
+      // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own
+      // copies of its vertices (same positions and attributes), as OpenMesh's own OBJ reader does.
+      if (nonmanifold++ == 0) first_nonmanifold = src_face[f];
+      for (auto& h : vh) h = add_vertex(source_vertex[h.idx()]);
+      fh = om.add_face(vh);
+      if (!fh.is_valid())
+        throw MeshError(s.file, s.line_of_face(src_face[f]), face_prefix(s, src_face[f]) + "face could not be added");
+    }
+    if (!a.corner_uvs && !a.corner_normals) continue;
+    // Walk the face's halfedges in order; each points to the corner's vertex.
+    auto h0 = om.halfedge_handle(fh);
+    uint32_t k0 = b;
+    while (om.to_vertex_handle(h0) != vh[k0 - b]) ++k0;
+    auto h = h0;
+    for (uint32_t i = 0; i < e - b; ++i, h = om.next_halfedge_handle(h)) {
+      const uint32_t k = b + (k0 - b + i) % (e - b);
+      if (a.corner_uvs) {
+        Vec2d uv(0, 0);
+        if (has_corner_uv) {
+          if (cuv[k] >= 0) uv = s.uv_pool[cuv[k]];
+        } else {
+          uv = s.vertex_uvs[cv[k]];
+        }
+        om.set_texcoord2D(h, uv);
+      }
+      if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
+    }
+  }
+  if (nonmanifold > 0)
+    warnings.add(s.file, s.line_of_face(first_nonmanifold),
+                 std::to_string(nonmanifold) + " face(s) on non-manifold edges or vertices were given their own copies "
+                 "of their vertices (first: face " + std::to_string(first_nonmanifold) + ")");
+  if (zero_area > 0)
+    warnings.add(s.file, s.line_of_face(first_zero_area),
+                 std::to_string(zero_area) + " face(s) have zero area (first: face " + std::to_string(first_zero_area) + ")");
+  size_t isolated = 0;
+  for (auto v : om.vertices()) isolated += om.is_isolated(v);
+  if (isolated > 0) warnings.add(s.file, std::to_string(isolated) + " isolated vertex(es) (used by no face) kept");
+  return mesh;
+}
+
+}  // namespace texmap

@@ -1,0 +1,42 @@
+// What a reader produces before validation: flat arrays in the file's own indexing.
+// build_mesh() validates them (indices, finiteness, degenerate and non-manifold faces) and builds a Mesh.
+#pragma once
+
+#include "diagnostics.h"
+#include "mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace texmap {
+
+struct MeshSoup {
+  std::string file;  // for messages
+
+  std::vector<Vec3d> positions;
+  std::vector<long> position_line;    // source line per position (text formats), else empty
+  std::vector<Vec4uc> colors;         // per position, or empty
+  bool color_alpha = false;
+  std::vector<Vec3d> vertex_normals;  // per position, or empty
+  std::vector<Vec2d> vertex_uvs;      // per position, or empty
+
+  // Per-corner attribute pools (OBJ `vt`/`vn`, Draco): corners index into them.
+  std::vector<Vec2d> uv_pool;
+  std::vector<Vec3d> normal_pool;
+
+  std::vector<uint32_t> face_offsets{0};  // face f has corners [face_offsets[f], face_offsets[f+1])
+  std::vector<int64_t> corner_vertex;     // index into positions (already resolved from negative indices)
+  std::vector<int64_t> corner_uv;         // index into uv_pool, -1 for none; empty if no face has any
+  std::vector<int64_t> corner_normal;     // index into normal_pool, -1 for none; empty if no face has any
+  std::vector<long> face_line;            // source line per face (text formats), else empty
+  int index_base = 0;                     // how the file numbers vertices in messages (OBJ: 1)
+
+  size_t num_faces() const { return face_offsets.size() - 1; }
+  long line_of_face(size_t f) const { return face_line.empty() ? -1 : face_line[f]; }
+};
+
+// Validates the soup and builds the mesh. Errors throw MeshError naming the file and line or element;
+// problems that can be repaired without losing data are warnings.
+Mesh build_mesh(MeshSoup&& soup, Warnings& warnings);
+
+}  // namespace texmap

@@ -1,0 +1,295 @@
+// Wavefront OBJ reading and writing.
+//
+// Written here rather than through OpenMesh's OBJ reader because (1) errors must name the file and line,
+// (2) OpenMesh's reader keeps one `vt` per vertex unless told otherwise and silently skips bad indices, and
+// (3) a from_chars/to_chars parser and writer is several times faster on large files (see the README's I/O table).
+#include "formats.h"
+
+#include "atomic_file.h"
+#include "file_bytes.h"
+#include "mesh_soup.h"
+#include "text_number.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace texmap {
+namespace {
+
+struct LineCursor {
+  const char* p;
+  const char* end;
+};
+
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// Reads an OBJ index token "v", "v/vt", "v//vn" or "v/vt/vn" at p.
+bool parse_corner(const char*& p, const char* end, long long idx[3], bool has[3]) {
+  has[0] = has[1] = has[2] = false;
+  if (!parse_integer(p, end, idx[0])) return false;
+  has[0] = true;
+  if (p < end && *p == '/') {
+    ++p;
+    if (p < end && *p != '/') {
+      if (!parse_integer(p, end, idx[1])) return false;
+      has[1] = true;
+    }
+    if (p < end && *p == '/') {
+      ++p;
+      if (!parse_integer(p, end, idx[2])) return false;
+      has[2] = true;
+    }
+  }
+  return p >= end || is_space(*p);
+}
+
+}  // namespace
+
+MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
+  const std::string data = read_file_bytes(path);
+  MeshSoup s;
+  s.file = path;
+  s.index_base = 1;
+  const char* p = data.data();
+  const char* const end = p + data.size();
+  long line = 0;
+  bool any_color = false, warned_w = false, warned_unknown = false;
+  size_t ignored_statements = 0;
+  std::vector<int64_t> uv_of_corner, n_of_corner;
+  bool any_uv = false, any_n = false;
+  if (memchr(data.data(), '\0', data.size()) != nullptr)
+    throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
+
+  while (p < end) {
+    ++line;
+    const char* eol = static_cast<const char*>(memchr(p, '\n', end - p));
+    if (!eol) eol = end;
+    const char* q = p;
+    while (q < eol && is_space(*q)) ++q;
+    const char* le = eol;
+    while (le > q && is_space(le[-1])) --le;
+    p = eol + 1;
+    if (q >= le || *q == '#') continue;
+    const char* kw = q;
+    while (q < le && !is_space(*q)) ++q;
+    const size_t kwlen = q - kw;
+    auto fail = [&](const std::string& msg) { throw MeshError(path, line, msg); };
+
+    if (kwlen == 1 && kw[0] == 'v') {
+      double x[7];
+      int n = 0;
+      while (n < 7 && parse_number(q, le, x[n])) ++n;
+      while (q < le && is_space(*q)) ++q;
+      if (n < 3 || q != le) fail("cannot read vertex: expected 'v x y z' (optionally 'w' or 'r g b')");
+      s.positions.emplace_back(x[0], x[1], x[2]);
+      s.position_line.push_back(line);
+      if (n == 6) {
+        if (!any_color) {
+          s.colors.assign(s.positions.size() - 1, Vec4uc(255, 255, 255, 255));
+          any_color = true;
+        }
+        Vec4uc c(255, 255, 255, 255);
+        for (int i = 0; i < 3; ++i) {
+          if (!std::isfinite(x[3 + i])) fail("vertex colour is not finite");
+          c[i] = static_cast<unsigned char>(std::lround(std::clamp(x[3 + i], 0.0, 1.0) * 255.0));
+        }
+        s.colors.push_back(c);
+      } else {
+        if (n == 4 && x[3] != 1.0 && !warned_w) {
+          warnings.add(path, line, "vertex weight 'w' is not kept");
+          warned_w = true;
+        }
+        if (n != 3 && n != 4) fail("cannot read vertex: expected 3, 4 or 6 numbers, found " + std::to_string(n));
+        if (any_color) s.colors.emplace_back(255, 255, 255, 255);
+      }
+    } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 't') {
+      double x[3] = {0, 0, 0};
+      int n = 0;
+      while (n < 3 && parse_number(q, le, x[n])) ++n;
+      while (q < le && is_space(*q)) ++q;
+      if (n < 1 || q != le) fail("cannot read texture coordinate: expected 'vt u v'");
+      s.uv_pool.emplace_back(x[0], x[1]);
+    } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'n') {
+      double x[3];
+      int n = 0;
+      while (n < 3 && parse_number(q, le, x[n])) ++n;
+      while (q < le && is_space(*q)) ++q;
+      if (n != 3 || q != le) fail("cannot read normal: expected 'vn x y z'");
+      s.normal_pool.emplace_back(x[0], x[1], x[2]);
+    } else if (kwlen == 1 && kw[0] == 'f') {
+      size_t count = 0;
+      while (true) {
+        while (q < le && is_space(*q)) ++q;
+        if (q >= le) break;
+        long long idx[3] = {0, 0, 0};
+        bool has[3];
+        if (!parse_corner(q, le, idx, has)) fail("cannot read face: corners must be 'v', 'v/vt', 'v//vn' or 'v/vt/vn'");
+        const size_t pools[3] = {s.positions.size(), s.uv_pool.size(), s.normal_pool.size()};
+        const char* names[3] = {"vertex", "texture coordinate", "normal"};
+        int64_t resolved[3] = {-1, -1, -1};
+        for (int i = 0; i < 3; ++i) {
+          if (!has[i]) continue;
+          if (idx[i] == 0) fail(std::string(names[i]) + " index 0 is invalid (OBJ numbers from 1)");
+          if (idx[i] < 0) {
+            if (static_cast<size_t>(-idx[i]) > pools[i])
+              fail(std::string(names[i]) + " index " + std::to_string(idx[i]) + " is out of range (only " +
+                   std::to_string(pools[i]) + " defined so far)");
+            resolved[i] = static_cast<int64_t>(pools[i]) + idx[i];
+          } else {
+            resolved[i] = idx[i] - 1;  // range checked in build_mesh (OBJ allows forward references there)
+          }
+        }
+        s.corner_vertex.push_back(resolved[0]);
+        uv_of_corner.push_back(resolved[1]);
+        n_of_corner.push_back(resolved[2]);
+        any_uv |= has[1];
+        any_n |= has[2];
+        ++count;
+      }
+      s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
+      s.face_line.push_back(line);
+    } else if ((kwlen == 1 && (kw[0] == 'o' || kw[0] == 'g' || kw[0] == 's' || kw[0] == 'l' || kw[0] == 'p')) ||
+               (kwlen == 6 && (!memcmp(kw, "usemtl", 6) || !memcmp(kw, "mtllib", 6)))) {
+      ++ignored_statements;
+    } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'p') {
+      ++ignored_statements;
+    } else if (!warned_unknown) {
+      warnings.add(path, line, "unknown statement '" + std::string(kw, kwlen) + "' ignored");
+      warned_unknown = true;
+    }
+  }
+  if (any_uv) s.corner_uv = std::move(uv_of_corner);
+  if (any_n) s.corner_normal = std::move(n_of_corner);
+  if (ignored_statements > 0)
+    warnings.add(path, std::to_string(ignored_statements) +
+                           " group, object, smoothing, line or material statement(s) are not kept");
+  return s;
+}
+
+void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
+  const PolyMesh& om = mesh.om;
+  const AttributeSet& a = mesh.attrs;
+  AtomicFile af(path);
+  OutFile out(af.temp_path(), path);
+  std::string buf;
+  buf.reserve(1 << 20);
+  auto flush = [&](bool force) {
+    if (force || buf.size() > (1 << 20) - 256) {
+      out.write(buf);
+      buf.clear();
+    }
+  };
+  buf += "# written by texmap\n";
+  for (auto v : om.vertices()) {
+    const Vec3d& p = om.point(v);
+    buf += "v ";
+    append_number(buf, p[0]);
+    buf += ' ';
+    append_number(buf, p[1]);
+    buf += ' ';
+    append_number(buf, p[2]);
+    if (a.vertex_colors) {
+      const Vec4uc c = om.color(v);
+      for (int i = 0; i < 3; ++i) {
+        buf += ' ';
+        append_number(buf, c[i] / 255.0);
+      }
+    }
+    buf += '\n';
+    flush(false);
+  }
+  if (a.vertex_colors && a.color_alpha) report.notes.push_back("OBJ has no alpha channel: vertex alpha not written");
+
+  // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex.
+  const size_t nh = om.n_halfedges();
+  std::vector<int64_t> vt_of(a.corner_uvs ? nh : 0, -1), vn_of(a.corner_normals ? nh : 0, -1);
+  int64_t nvt = 0, nvn = 0;
+  std::vector<OpenMesh::HalfedgeHandle> seen;
+  if (a.corner_uvs || a.corner_normals) {
+    for (auto v : om.vertices()) {
+      // Corners of v: incoming halfedges that have a face.
+      seen.clear();
+      for (auto h : om.vih_range(v))
+        if (!om.is_boundary(h)) seen.push_back(h);
+      for (size_t i = 0; i < seen.size(); ++i) {
+        const auto h = seen[i];
+        if (a.corner_uvs) {
+          for (size_t j = 0; j < i; ++j)
+            if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) {
+              vt_of[h.idx()] = vt_of[seen[j].idx()];
+              break;
+            }
+          if (vt_of[h.idx()] < 0) {
+            vt_of[h.idx()] = ++nvt;
+            const Vec2d t = om.texcoord2D(h);
+            buf += "vt ";
+            append_number(buf, t[0]);
+            buf += ' ';
+            append_number(buf, t[1]);
+            buf += '\n';
+          }
+        }
+        if (a.corner_normals) {
+          for (size_t j = 0; j < i; ++j)
+            if (om.normal(seen[j]) == om.normal(h)) {
+              vn_of[h.idx()] = vn_of[seen[j].idx()];
+              break;
+            }
+          if (vn_of[h.idx()] < 0) {
+            vn_of[h.idx()] = ++nvn;
+            const Vec3d n = om.normal(h);
+            buf += "vn ";
+            append_number(buf, n[0]);
+            buf += ' ';
+            append_number(buf, n[1]);
+            buf += ' ';
+            append_number(buf, n[2]);
+            buf += '\n';
+          }
+        }
+      }
+      flush(false);
+    }
+  }
+  if (a.vertex_normals && !a.corner_normals) {
+    for (auto v : om.vertices()) {
+      const Vec3d n = om.normal(v);
+      buf += "vn ";
+      append_number(buf, n[0]);
+      buf += ' ';
+      append_number(buf, n[1]);
+      buf += ' ';
+      append_number(buf, n[2]);
+      buf += '\n';
+      flush(false);
+    }
+  }
+  const bool vertex_vn = a.vertex_normals && !a.corner_normals;
+  for (auto f : om.faces()) {
+    buf += 'f';
+    for (auto h : om.fh_range(f)) {
+      buf += ' ';
+      const long long vi = om.to_vertex_handle(h).idx() + 1;
+      append_number(buf, vi);
+      if (a.corner_uvs || a.corner_normals || vertex_vn) {
+        buf += '/';
+        if (a.corner_uvs) append_number(buf, static_cast<long long>(vt_of[h.idx()]));
+        if (a.corner_normals) {
+          buf += '/';
+          append_number(buf, static_cast<long long>(vn_of[h.idx()]));
+        } else if (vertex_vn) {
+          buf += '/';
+          append_number(buf, vi);
+        }
+      }
+    }
+    buf += '\n';
+    flush(false);
+  }
+  flush(true);
+  out.close();
+  af.commit();
+}
+
+}  // namespace texmap
