@@ -40,7 +40,7 @@ MeshSoup read_drc_soup(const std::string& path, Warnings& warnings);
 
 void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
-// OFF and STL go through OpenMesh's writers (geometry only).
+// OFF and STL: geometry only (STL through OpenMesh).
 void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 

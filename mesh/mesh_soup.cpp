@@ -46,11 +46,16 @@ std::string face_prefix(const MeshSoup& s, size_t f) {
   return s.face_line.empty() ? "face " + std::to_string(f) + ": " : std::string();
 }
 
+std::string plural(const std::string& what, size_t n) {
+  if (n == 1) return what;
+  return what == "vertex" ? "vertices" : what + "s";
+}
+
 void check_index(const MeshSoup& s, size_t f, int64_t idx, size_t count, const char* what, int base) {
   if (idx < 0 || static_cast<size_t>(idx) >= count)
     throw MeshError(s.file, s.line_of_face(f),
                     face_prefix(s, f) + what + " index " + std::to_string(idx + base) + " is out of range (file has " +
-                        std::to_string(count) + " " + what + (count == 1 ? "" : "s") + ")");
+                        std::to_string(count) + " " + plural(what, count) + ")");
 }
 
 }  // namespace
@@ -77,7 +82,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
     const uint32_t n = e - b;
     if (n < 3)
       throw MeshError(s.file, s.line_of_face(f),
-                      face_prefix(s, f) + "face has " + std::to_string(n) + " vertex" + (n == 1 ? "" : "es") +
+                      face_prefix(s, f) + "face has " + std::to_string(n) + " " + plural("vertex", n) +
                           " (a face needs at least 3)");
     for (uint32_t k = b; k < e; ++k) {
       check_index(s, f, s.corner_vertex[k], nv, "vertex", vbase);

@@ -1,6 +1,6 @@
 // OFF and STL. Reading is done here (not with OpenMesh's readers) so that bad indices, counts larger than the
 // file and truncated binary STL are errors that name the line or triangle instead of undefined behaviour;
-// writing goes through OpenMesh's writers, which are fine for geometry-only output.
+// STL is written through OpenMesh's writer (float32 like the format); OFF by hand to keep double positions.
 #include "formats.h"
 #include "mesh_io.h"
 
@@ -218,8 +218,41 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
                                 " (pass --drop-attributes to allow, or write .obj, .ply or .drc)");
     report.notes.push_back("dropped " + what);
   }
+  if (!is_stl) {
+    // OFF by hand: OpenMesh's OFF writer goes through float and would lose the double positions.
+    AtomicFile af(path);
+    OutFile out(af.temp_path(), path);
+    const PolyMesh& om = mesh.om;
+    std::string buf = "OFF\n" + std::to_string(om.n_vertices()) + " " + std::to_string(om.n_faces()) + " " +
+                      std::to_string(om.n_edges()) + "\n";
+    for (auto v : om.vertices()) {
+      const Vec3d& p = om.point(v);
+      append_number(buf, p[0]);
+      buf += ' ';
+      append_number(buf, p[1]);
+      buf += ' ';
+      append_number(buf, p[2]);
+      buf += '\n';
+      if (buf.size() > (1 << 20)) out.write(buf), buf.clear();
+    }
+    for (auto f : om.faces()) {
+      append_number(buf, static_cast<long long>(om.valence(f)));
+      for (auto v : om.fv_range(f)) {
+        buf += ' ';
+        append_number(buf, static_cast<long long>(v.idx()));
+      }
+      buf += '\n';
+      if (buf.size() > (1 << 20)) out.write(buf), buf.clear();
+    }
+    out.write(buf);
+    out.close();
+    af.commit();
+    report.vertices_written = om.n_vertices();
+    report.faces_written = om.n_faces();
+    return;
+  }
+  // STL (float32 by definition) through OpenMesh's writer, on a plain triangulated copy.
   silence_openmesh();
-  // OpenMesh's writers need a mesh without our extra properties; STL needs triangles.
   PolyMesh copy;
   copy.reserve(mesh.om.n_vertices(), mesh.om.n_edges(), mesh.om.n_faces());
   for (auto v : mesh.om.vertices()) copy.add_vertex(mesh.om.point(v));
@@ -229,17 +262,14 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
     for (auto v : mesh.om.fv_range(f)) vh.push_back(v);
     copy.add_face(vh);
   }
-  if (is_stl) {
-    const size_t before = copy.n_faces();
-    copy.triangulate();
-    report.faces_triangulated = copy.n_faces() - before;
-  }
+  const size_t before = copy.n_faces();
+  copy.triangulate();
+  report.faces_triangulated = copy.n_faces() - before;
   report.faces_written = copy.n_faces();
   report.vertices_written = copy.n_vertices();
   AtomicFile af(path);
-  OpenMesh::IO::Options o;
-  if (is_stl) o += OpenMesh::IO::Options::Binary;
-  if (!OpenMesh::IO::write_mesh(copy, af.temp_path(), o, 17)) throw MeshError(path, "OpenMesh could not write the file");
+  OpenMesh::IO::Options o = OpenMesh::IO::Options::Binary;
+  if (!OpenMesh::IO::write_mesh(copy, af.temp_path(), o)) throw MeshError(path, "OpenMesh could not write the file");
   af.commit();
 }
 

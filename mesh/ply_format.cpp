@@ -83,6 +83,12 @@ class Body {
     return 0;
   }
   long line() const { return enc_ == Encoding::Ascii ? line_ : -1; }
+  // The line the next record starts on (ASCII), -1 for binary.
+  long record_line() {
+    if (enc_ != Encoding::Ascii) return -1;
+    skip_space();
+    return line_;
+  }
   bool at_end() {
     if (enc_ == Encoding::Ascii) skip_space();
     return p_ >= end_;
@@ -242,7 +248,7 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
     }
     for (size_t r = 0; r < e.count; ++r) {
       const std::string what = e.name + " " + std::to_string(r) + " of " + std::to_string(e.count);
-      const long rec_line = body.line();
+      const long rec_line = body.record_line();
       double val[NONE] = {0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255};
       bool face_done = false;
       for (size_t i = 0; i < e.props.size(); ++i) {

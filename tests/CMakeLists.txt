@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
 
+add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp)
+target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(texmap_testsupport PUBLIC texmap_mesh)
+
+add_executable(texmap_make_samples tools/make_samples.cpp)
+target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport)
+
+file(GLOB TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
+target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_mapping texmap_mesh GTest::gtest GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(texmap_tests PRIVATE
+  TEXMAP_BINARY="$<TARGET_FILE:texmap>"
+  TEXMAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  TEXMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(texmap_tests texmap)
+gtest_discover_tests(texmap_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Benchmarks: built with the tests, run by hand (README); a tiny run of each is a ctest smoke test.
+add_executable(texmap_bench_io bench/bench_io.cpp)
+target_link_libraries(texmap_bench_io PRIVATE texmap_testsupport texmap_mesh)
+add_test(NAME bench_io_smoke COMMAND texmap_bench_io --triangles 20000 --dir ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,76 @@
+// Every broken file of tests/data/malformed gives a MeshError naming the file (and line or element), never a crash;
+// through the CLI, exit code 1 and the message on stderr.
+#include "mesh/mesh_io.h"
+#include "tests/support/test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace texmap {
+namespace {
+
+struct Case {
+  const char* file;
+  const char* expect;  // substring of the message
+  long line;           // expected line, or -1 when not a text-line error
+};
+
+const Case kCases[] = {
+    {"bad_index.obj", "vertex index 9001 is out of range (file has 3 vertices)", 4},
+    {"bad_negative_index.obj", "vertex index -4 is out of range", 4},
+    {"nan_vertex.obj", "not finite", 2},
+    {"two_vertex_face.obj", "face has 2 vertices", 3},
+    {"repeated_vertex.obj", "vertex 1 appears twice", 5},
+    {"bad_number.obj", "cannot read vertex", 2},
+    {"bad_uv_index.obj", "texture coordinate index 5 is out of range", 5},
+    {"empty.obj", "holds no vertices", -1},
+    {"empty.ply", "not a PLY file", 1},
+    {"garbage.obj", "", -1},
+    {"garbage.ply", "", -1},
+    {"truncated.ply", "body can hold", -1},
+    {"truncated_ascii.ply", "file ends inside vertex 2 of 3", 12},
+    {"huge_count.ply", "more than the", -1},
+    {"truncated.stl", "header says 10 triangles, file holds 1", -1},
+    {"truncated_ascii.stl", "file ends inside a facet", -1},
+    {"wrong_counts.off", "more than the file holds", 2},
+    {"bad_index.off", "vertex index 7 is out of range (file has 3 vertices)", 6},
+    {"bad_index.ply", "vertex index 3 is out of range", 13},
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+
+class Malformed : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Malformed, ReaderThrowsNamedError) {
+  const Case& c = GetParam();
+  const std::string path = std::string(TEXMAP_TEST_DATA_DIR) + "/malformed/" + c.file;
+  ASSERT_TRUE(test::file_exists(path)) << path;
+  Warnings w;
+  try {
+    read_mesh(path, w);
+    FAIL() << c.file << " was accepted";
+  } catch (const MeshError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
+    if (c.line > 0) EXPECT_EQ(e.diagnostic().line, c.line) << msg;
+  }
+}
+
+TEST_P(Malformed, CliExitsOneWithMessage) {
+  const Case& c = GetParam();
+  const std::string path = std::string(TEXMAP_TEST_DATA_DIR) + "/malformed/" + c.file;
+  test::RunResult r = test::run(TEXMAP_BINARY, "info '" + path + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("texmap: error: " + path, 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Malformed, ::testing::ValuesIn(kCases), [](const auto& info) {
+  std::string n = info.param.file;
+  for (char& ch : n)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+});
+
+}  // namespace
+}  // namespace texmap

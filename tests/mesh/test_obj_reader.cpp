@@ -1,0 +1,114 @@
+// OBJ parsing: every index form, negative indices, polygons, seams, colours, and exact number round trips.
+#include "mesh/mesh_io.h"
+#include "tests/support/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace texmap {
+namespace {
+
+Mesh read_text_obj(const std::string& text, Warnings* w = nullptr) {
+  test::TempDir d;
+  const std::string p = d.file("m.obj");
+  test::write_text(p, text);
+  Warnings local;
+  return read_mesh(p, w ? *w : local);
+}
+
+// The UV on the corner of face f at vertex v.
+Vec2d corner_uv(const PolyMesh& om, int f, int v) {
+  for (auto h : om.fh_range(OpenMesh::FaceHandle(f)))
+    if (om.to_vertex_handle(h).idx() == v) return om.texcoord2D(h);
+  ADD_FAILURE() << "no corner " << f << "," << v;
+  return Vec2d(-1, -1);
+}
+
+TEST(ObjReader, AllIndexFormsAndNegativeIndices) {
+  Mesh m = read_text_obj(
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n"
+      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+      "vn 0 0 1\n"
+      "f 1/1/1 2/2/1 3/3/1 4/4/1\n"  // v/vt/vn, a quad
+      "f 2//1 5//1 3//1\n");         // v//vn
+  EXPECT_EQ(m.om.n_vertices(), 5u);
+  EXPECT_EQ(m.om.n_faces(), 2u);
+  EXPECT_EQ(m.om.valence(OpenMesh::FaceHandle(0)), 4u);
+  EXPECT_TRUE(m.attrs.corner_uvs);
+  EXPECT_TRUE(m.attrs.vertex_normals);  // every corner of each vertex has the same normal
+  EXPECT_EQ(corner_uv(m.om, 0, 2), Vec2d(1, 1));
+
+  Mesh n = read_text_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 0.25\nvt 0.75 1\nf -3/-2 -2/-1 -1/-1\n");
+  EXPECT_EQ(n.om.n_faces(), 1u);
+  EXPECT_EQ(corner_uv(n.om, 0, 0), Vec2d(0.5, 0.25));
+  EXPECT_EQ(corner_uv(n.om, 0, 2), Vec2d(0.75, 1));
+
+  Mesh plain = read_text_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_FALSE(plain.attrs.corner_uvs);
+  EXPECT_FALSE(plain.attrs.vertex_normals);
+}
+
+TEST(ObjReader, SeamCornersKeepTheirOwnUVs) {
+  // Two triangles share the edge 2-3 but carry different UVs there: a seam.
+  Mesh m = read_text_obj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+      "vt 0 0\nvt 0.5 0\nvt 0 0.5\nvt 0.6 0\nvt 0.6 0.5\nvt 1 0.5\n"
+      "f 1/1 2/2 3/3\nf 2/4 4/6 3/5\n");
+  EXPECT_EQ(m.om.n_vertices(), 4u);
+  EXPECT_EQ(corner_uv(m.om, 0, 1), Vec2d(0.5, 0));
+  EXPECT_EQ(corner_uv(m.om, 1, 1), Vec2d(0.6, 0));
+  EXPECT_EQ(corner_uv(m.om, 0, 2), Vec2d(0, 0.5));
+  EXPECT_EQ(corner_uv(m.om, 1, 2), Vec2d(0.6, 0.5));
+}
+
+TEST(ObjReader, PerCornerNormalsWhenCornersDisagree) {
+  Mesh m = read_text_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 1 0\nf 1//1 2//1 3//1\nf 2//2 4//2 3//2\n");
+  EXPECT_TRUE(m.attrs.corner_normals);
+  EXPECT_FALSE(m.attrs.vertex_normals);
+}
+
+TEST(ObjReader, VertexColoursAndWhitespaceVariants) {
+  Mesh m = read_text_obj("# c\r\nv 0 0 0 1 0 0\r\nv\t1 0 0 0 1 0\r\nv 0 1 0 0 0 1\r\n\r\nf 1 2 3\r\n");
+  ASSERT_TRUE(m.attrs.vertex_colors);
+  EXPECT_EQ(m.om.color(OpenMesh::VertexHandle(0)), Vec4uc(255, 0, 0, 255));
+  EXPECT_EQ(m.om.color(OpenMesh::VertexHandle(2)), Vec4uc(0, 0, 255, 255));
+}
+
+TEST(ObjReader, RandomDoublesRoundTripExactly) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::string text;
+  std::vector<double> xs;
+  for (int i = 0; i < 300; ++i) {
+    // Mixed scales: tiny, huge, ordinary.
+    const double scale = std::pow(10.0, std::uniform_int_distribution<int>(-300, 300)(rng));
+    const double x = u(rng) * scale, y = u(rng), z = u(rng) * 1e7 + 1e7;
+    xs.insert(xs.end(), {x, y, z});
+    char b[128];
+    std::snprintf(b, sizeof b, "v %.17g %.17g %.17g\n", x, y, z);
+    text += b;
+  }
+  text += "f 1 2 3\n";
+  Mesh m = read_text_obj(text);
+  test::TempDir d;
+  write_mesh(m, d.file("o.obj"));
+  Warnings w;
+  Mesh back = read_mesh(d.file("o.obj"), w);
+  ASSERT_EQ(back.om.n_vertices(), 300u);
+  for (int i = 0; i < 300; ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(back.om.point(OpenMesh::VertexHandle(i))[k], xs[3 * i + k]) << i;
+}
+
+TEST(ObjReader, NonManifoldEdgeKeptWithWarning) {
+  Warnings w;
+  // Three triangles on one edge (1-2).
+  Mesh m = read_text_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", &w);
+  EXPECT_EQ(m.om.n_faces(), 3u);
+  EXPECT_EQ(m.om.n_vertices(), 8u);  // the third face got its own 3 vertices
+  ASSERT_FALSE(w.items.empty());
+  EXPECT_NE(w.items[0].str().find("non-manifold"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace texmap

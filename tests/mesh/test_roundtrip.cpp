@@ -1,0 +1,198 @@
+// Round trips through every format: what both formats hold survives (exactly for text and float formats,
+// within the quantization bound for Draco); geometry-only formats refuse to drop attributes unless told.
+#include "mesh/mesh_io.h"
+#include "tests/support/shapes.h"
+#include "tests/support/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace texmap {
+namespace {
+
+struct CornerValue {
+  Vec3d p;
+  Vec2d uv{0, 0};
+  Vec3d n{0, 0, 0};
+  Vec4uc c{0, 0, 0, 0};
+};
+
+// Corners of face f in order, rotated to start at the corner with the smallest position (lexicographic), so two
+// meshes whose faces start at different corners compare equal.
+std::vector<CornerValue> corners(const Mesh& m, int f) {
+  const PolyMesh& om = m.om;
+  std::vector<CornerValue> cs;
+  for (auto h : om.fh_range(OpenMesh::FaceHandle(f))) {
+    CornerValue c;
+    const auto v = om.to_vertex_handle(h);
+    c.p = om.point(v);
+    if (m.attrs.corner_uvs) c.uv = om.texcoord2D(h);
+    if (m.attrs.corner_normals) c.n = om.normal(h);
+    else if (m.attrs.vertex_normals) c.n = om.normal(v);
+    if (m.attrs.vertex_colors) c.c = om.color(v);
+    cs.push_back(c);
+  }
+  size_t best = 0;
+  for (size_t i = 1; i < cs.size(); ++i)
+    if (std::lexicographical_compare(cs[i].p.data(), cs[i].p.data() + 3, cs[best].p.data(), cs[best].p.data() + 3)) best = i;
+  std::rotate(cs.begin(), cs.begin() + best, cs.end());
+  return cs;
+}
+
+void expect_same_corners(const Mesh& a, const Mesh& b, bool colors) {
+  ASSERT_EQ(a.om.n_faces(), b.om.n_faces());
+  for (size_t f = 0; f < a.om.n_faces(); ++f) {
+    const auto ca = corners(a, static_cast<int>(f)), cb = corners(b, static_cast<int>(f));
+    ASSERT_EQ(ca.size(), cb.size()) << f;
+    for (size_t k = 0; k < ca.size(); ++k) {
+      EXPECT_EQ(ca[k].p, cb[k].p) << "face " << f;
+      EXPECT_EQ(ca[k].uv, cb[k].uv) << "face " << f;
+      EXPECT_EQ(ca[k].n, cb[k].n) << "face " << f;
+      if (colors) EXPECT_EQ(ca[k].c, cb[k].c) << "face " << f;
+    }
+  }
+}
+
+// A cube with seams (corner UVs), flat corner normals, vertex colours, and positions that need all 17 digits.
+Mesh rich_cube() {
+  Mesh m = shapes::cube(0.5);
+  m.attrs.vertex_colors = true;
+  request_attributes(m);
+  std::mt19937 rng(3);
+  for (auto v : m.om.vertices()) {
+    m.om.set_point(v, m.om.point(v) * (1.0 + 1e-9 * std::uniform_real_distribution<double>(0, 1)(rng)) + Vec3d(1e6 / 3.0, 0.1, -7.0 / 3.0));
+    m.om.set_color(v, Vec4uc(static_cast<unsigned char>(rng()), static_cast<unsigned char>(rng()), static_cast<unsigned char>(rng()), 255));
+  }
+  for (auto h : m.om.halfedges())
+    if (!m.om.is_boundary(h)) m.om.set_texcoord2D(h, m.om.texcoord2D(h) + Vec2d(1.0 / 3.0, 1e-12));
+  return m;
+}
+
+TEST(RoundTrip, ObjKeepsEverythingExactly) {
+  test::TempDir d;
+  const Mesh m = rich_cube();
+  write_mesh(m, d.file("c.obj"));
+  Warnings w;
+  const Mesh b = read_mesh(d.file("c.obj"), w);
+  EXPECT_EQ(b.om.n_vertices(), 8u);  // seams are corner UVs, not split vertices
+  EXPECT_TRUE(b.attrs.corner_uvs && b.attrs.corner_normals && b.attrs.vertex_colors);
+  expect_same_corners(m, b, true);
+}
+
+TEST(RoundTrip, PlyBinaryAndAsciiSplitSeamVerticesAndKeepValues) {
+  const Mesh m = rich_cube();
+  // Independent count: each of the 8 cube vertices has 3 corners with 3 different flat normals -> 24 vertices.
+  for (bool ascii : {false, true}) {
+    test::TempDir d;
+    WriteOptions o;
+    o.ply_ascii = ascii;
+    const WriteReport r = write_mesh(m, d.file("c.ply"), o);
+    EXPECT_EQ(r.vertices_written, 24u);
+    EXPECT_EQ(r.vertices_split, 16u);
+    Warnings w;
+    const Mesh b = read_mesh(d.file("c.ply"), w);
+    EXPECT_EQ(b.om.n_vertices(), 24u);
+    EXPECT_TRUE(b.attrs.corner_uvs && b.attrs.vertex_normals && b.attrs.vertex_colors);
+    // PLY normals come back per vertex (of the split vertices); compare values per corner.
+    expect_same_corners(m, b, true);
+    // And back to OBJ: the seams are still exact.
+    write_mesh(b, d.file("c.obj"));
+    const Mesh c = read_mesh(d.file("c.obj"), w);
+    expect_same_corners(m, c, true);
+  }
+}
+
+TEST(RoundTrip, PlyReadsTextureUAndCornerTexcoordLists) {
+  test::TempDir d;
+  test::write_text(d.file("a.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "property float texture_u\nproperty float texture_v\nelement face 1\n"
+                   "property list uchar int vertex_indices\nend_header\n0 0 0 0.25 0.5\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n");
+  Warnings w;
+  Mesh a = read_mesh(d.file("a.ply"), w);
+  ASSERT_TRUE(a.attrs.corner_uvs);
+  bool found = false;
+  for (auto h : a.om.fh_range(OpenMesh::FaceHandle(0)))
+    if (a.om.to_vertex_handle(h).idx() == 0) found = a.om.texcoord2D(h) == Vec2d(0.25, 0.5);
+  EXPECT_TRUE(found);
+  test::write_text(d.file("b.ply"),
+                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nproperty list uchar float texcoord\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 6 0.5 0.5 1 0.5 0.5 1\n");
+  Mesh b = read_mesh(d.file("b.ply"), w);
+  ASSERT_TRUE(b.attrs.corner_uvs);
+  for (auto h : b.om.fh_range(OpenMesh::FaceHandle(0)))
+    if (b.om.to_vertex_handle(h).idx() == 1) EXPECT_EQ(b.om.texcoord2D(h), Vec2d(1, 0.5));
+}
+
+TEST(RoundTrip, DracoWithinQuantizationBound) {
+  test::TempDir d;
+  Mesh m = shapes::uv_sphere(24, 12, 2.0);
+  m.attrs.corner_uvs = true;
+  request_attributes(m);
+  for (auto h : m.om.halfedges())
+    if (!m.om.is_boundary(h)) {
+      const Vec3d p = m.om.point(m.om.to_vertex_handle(h));
+      m.om.set_texcoord2D(h, Vec2d(0.5 + 0.25 * p[0], 0.5 + 0.25 * p[1]));
+    }
+  for (int bits : {10, 14}) {
+    WriteOptions o;
+    o.draco_position_bits = bits;
+    o.draco_texcoord_bits = bits;
+    const WriteReport r = write_mesh(m, d.file("s.drc"), o);
+    EXPECT_GT(r.faces_triangulated, 0u);  // the sphere's quads became triangles
+    // Closed-form bound: Draco quantizes each axis over the largest extent (4 for the sphere of radius 2) into
+    // 2^bits - 1 steps; rounding errs by at most half a step per axis (plus float32 rounding).
+    const double step = 4.0 / ((1 << bits) - 1);
+    const double bound = 0.5 * step * std::sqrt(3.0) + 1e-6;
+    EXPECT_LE(r.max_position_error, bound);
+    EXPECT_GT(r.max_position_error, 0.05 * step);  // quantization did happen
+    Warnings w;
+    Mesh b = read_mesh(d.file("s.drc"), w);
+    EXPECT_TRUE(b.attrs.corner_uvs);
+    EXPECT_EQ(b.om.n_vertices(), m.om.n_vertices());
+    // Independently of the report: every decoded vertex lies within the bound of an original one.
+    double worst = 0;
+    for (auto v : b.om.vertices()) {
+      double best = 1e300;
+      for (auto u : m.om.vertices()) best = std::min(best, (b.om.point(v) - m.om.point(u)).norm());
+      worst = std::max(worst, best);
+    }
+    EXPECT_LE(worst, bound);
+    EXPECT_NEAR(worst, r.max_position_error, 1e-9 + 0.5 * step);
+  }
+}
+
+TEST(RoundTrip, OffAndStlRefuseToDropAttributesUnlessAsked) {
+  test::TempDir d;
+  const Mesh m = rich_cube();
+  EXPECT_THROW(write_mesh(m, d.file("c.off")), MeshError);
+  EXPECT_THROW(write_mesh(m, d.file("c.stl")), MeshError);
+  EXPECT_FALSE(test::file_exists(d.file("c.off")));
+  WriteOptions o;
+  o.drop_attributes = true;
+  write_mesh(m, d.file("c.off"), o);
+  const WriteReport r = write_mesh(m, d.file("c.stl"), o);
+  EXPECT_EQ(r.faces_written, 12u);
+  Warnings w;
+  const Mesh off = read_mesh(d.file("c.off"), w);
+  ASSERT_EQ(off.om.n_vertices(), 8u);
+  for (auto v : off.om.vertices()) EXPECT_EQ(off.om.point(v), m.om.point(v));  // 17 significant digits
+  const Mesh stl = read_mesh(d.file("c.stl"), w);
+  EXPECT_EQ(stl.om.n_faces(), 12u);
+  EXPECT_EQ(stl.om.n_vertices(), 8u);  // corners welded by exact (float) position
+}
+
+TEST(RoundTrip, FailedWriteLeavesNoFileAndKeepsOldOne) {
+  test::TempDir d;
+  test::write_text(d.file("keep.off"), "old");
+  Mesh m = rich_cube();
+  EXPECT_THROW(write_mesh(m, d.file("keep.off")), MeshError);  // refused: would drop attributes
+  EXPECT_EQ(test::read_text(d.file("keep.off")), "old");
+  EXPECT_THROW(write_mesh(m, d.file("nofolder/x.obj")), MeshError);
+}
+
+}  // namespace
+}  // namespace texmap
