@@ -3,6 +3,9 @@ add_executable(texmap
   cli_common.cpp
   cmd_convert.cpp
   cmd_info.cpp
+  cmd_project.cpp
+  parse_values.cpp
+  report_json.cpp
   write_options.cpp
 )
 target_link_libraries(texmap PRIVATE texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)

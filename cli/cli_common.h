@@ -32,5 +32,6 @@ void write_json(const nlohmann::json& j, const std::string& path);
 using Runner = std::function<int()>;
 Runner add_info_command(CLI::App& app);
 Runner add_convert_command(CLI::App& app);
+Runner add_project_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   };
   reg(add_info_command);
   reg(add_convert_command);
+  reg(add_project_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

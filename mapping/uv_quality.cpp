@@ -1,1 +1,92 @@
-#include "mesh/mesh.h"
+#include "uv_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace texmap {
+
+UVQuality measure_uv_quality(const Mesh& mesh) {
+  const PolyMesh& om = mesh.om;
+  UVQuality q;
+  if (!mesh.attrs.corner_uvs) return q;
+  constexpr int kRes = 512;
+  std::vector<char> covered(kRes * kRes, 0);
+  double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
+  size_t angle_n = 0;
+  struct Tri {
+    double a3, auv;
+  };
+  std::vector<Tri> tris;
+  tris.reserve(om.n_faces());
+  auto angle = [](const auto& a, const auto& b) { return std::atan2(std::abs(a[0] * b[1] - a[1] * b[0]), a[0] * b[0] + a[1] * b[1]); };
+  auto angle3 = [](const Vec3d& a, const Vec3d& b) { return std::atan2(cross(a, b).norm(), dot(a, b)); };
+  std::vector<OpenMesh::HalfedgeHandle> hs;
+  for (auto f : om.faces()) {
+    hs.clear();
+    for (auto h : om.fh_range(f)) hs.push_back(h);
+    double face_uv_area = 0;
+    for (size_t k = 1; k + 1 < hs.size(); ++k) {
+      const Vec3d p1 = om.point(om.to_vertex_handle(hs[0])), p2 = om.point(om.to_vertex_handle(hs[k])),
+                  p3 = om.point(om.to_vertex_handle(hs[k + 1]));
+      const Vec2d t1 = om.texcoord2D(hs[0]), t2 = om.texcoord2D(hs[k]), t3 = om.texcoord2D(hs[k + 1]);
+      const double a3 = 0.5 * cross(p2 - p1, p3 - p1).norm();
+      const double auv2 = (t2[0] - t1[0]) * (t3[1] - t1[1]) - (t3[0] - t1[0]) * (t2[1] - t1[1]);
+      face_uv_area += 0.5 * auv2;
+      // Coverage: cell centres inside the UV triangle.
+      {
+        const double x0 = std::min({t1[0], t2[0], t3[0]}), x1 = std::max({t1[0], t2[0], t3[0]});
+        const double y0 = std::min({t1[1], t2[1], t3[1]}), y1 = std::max({t1[1], t2[1], t3[1]});
+        const int i0 = std::max(0, static_cast<int>(std::floor(x0 * kRes - 0.5))), i1 = std::min(kRes - 1, static_cast<int>(std::ceil(x1 * kRes)));
+        const int j0 = std::max(0, static_cast<int>(std::floor(y0 * kRes - 0.5))), j1 = std::min(kRes - 1, static_cast<int>(std::ceil(y1 * kRes)));
+        if (auv2 != 0)
+          for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+              const double x = (i + 0.5) / kRes, y = (j + 0.5) / kRes;
+              auto edge = [&](const Vec2d& a, const Vec2d& b) { return (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]); };
+              const double e1 = edge(t1, t2), e2 = edge(t2, t3), e3 = edge(t3, t1);
+              if ((e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0)) covered[j * kRes + i] = 1;
+            }
+      }
+      if (auv2 == 0 || a3 == 0) continue;
+      // Sander et al.: partial derivatives of the 3-D position with respect to s and t.
+      const Vec3d Ss = (p1 * (t2[1] - t3[1]) + p2 * (t3[1] - t1[1]) + p3 * (t1[1] - t2[1])) / auv2;
+      const Vec3d St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
+      const double a = dot(Ss, Ss), b = dot(Ss, St), c = dot(St, St);
+      const double G = std::sqrt(0.5 * ((a + c) + std::sqrt((a - c) * (a - c) + 4 * b * b)));
+      l2acc += 0.5 * (a + c) * a3;
+      gmax = std::max(gmax, G);
+      sum3 += a3;
+      sumuv += 0.5 * std::abs(auv2);
+      tris.push_back({a3, 0.5 * std::abs(auv2)});
+      const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
+      angle_sum += std::abs(angle3(p2 - p1, p3 - p1) - angle(u1, u2)) + std::abs(angle3(p1 - p2, p3 - p2) - angle(-u1, u3)) +
+                   std::abs(angle3(p1 - p3, p2 - p3) - angle(-u2, -u3));
+      angle_n += 3;
+    }
+    if (face_uv_area == 0) ++q.zero_area_faces;
+    else if (face_uv_area < 0) ++q.flipped_faces;
+  }
+  if (sum3 > 0 && sumuv > 0) {
+    const double norm = std::sqrt(sumuv / sum3);  // Sander's normalization: stretch 1 for a uniform scaling
+    q.l2_stretch = std::sqrt(l2acc / sum3) * norm;
+    q.linf_stretch = gmax * norm;
+    double ad = 0;
+    for (const Tri& t : tris) ad += t.a3 * std::abs(std::log((t.auv / sumuv) / (t.a3 / sum3)));
+    q.area_distortion = ad / sum3;
+  }
+  if (angle_n) q.mean_angle_distortion_deg = angle_sum / angle_n * 180.0 / M_PI;
+  for (auto e : om.edges()) {
+    if (om.is_boundary(e)) continue;
+    const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
+    if (om.texcoord2D(h0) != om.texcoord2D(om.prev_halfedge_handle(h1)) ||
+        om.texcoord2D(om.prev_halfedge_handle(h0)) != om.texcoord2D(h1))
+      q.seam_length += om.calc_edge_length(e);
+  }
+  size_t cov = 0;
+  for (char c : covered) cov += c;
+  q.coverage = static_cast<double>(cov) / (kRes * kRes);
+  return q;
+}
+
+}  // namespace texmap

@@ -1,6 +1,8 @@
 # texmap_mesh: the mesh type, reading and writing (OpenMesh, Draco), validation and statistics.
 add_library(texmap_mesh STATIC
   atomic_file.cpp
+  centroid.cpp
+  normals.cpp
   diagnostics.cpp
   draco_format.cpp
   file_bytes.cpp

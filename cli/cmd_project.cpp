@@ -1,0 +1,137 @@
+// texmap project IN -o OUT --onto plane|cylinder|sphere|box [--via normal|centroid|surface] ...
+#include "cli_common.h"
+
+#include "mapping/project_mesh.h"
+#include "mapping/uv_quality.h"
+#include "mesh/mesh_io.h"
+#include "parse_values.h"
+#include "report_json.h"
+#include "write_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+namespace texmap::cli {
+namespace {
+
+struct ProjectCli {
+  std::string input, output, report;
+  std::string onto, via = "surface", center, axis = "0,0,1", ref = "1,0,0", bounds, centroid, theta, phi;
+  std::string normals = "input", on_miss = "surface";
+  double radius = 0, height = 0, max_uv_error = 0;
+  size_t max_faces = 20000000;
+  bool in_place = false;
+  WriteOptions write;
+};
+
+ProjectOptions to_options(const ProjectCli& c) {
+  ProjectOptions o;
+  const std::map<std::string, SurfaceKind> kinds = {{"plane", SurfaceKind::Plane}, {"cylinder", SurfaceKind::Cylinder},
+                                                    {"sphere", SurfaceKind::Sphere}, {"box", SurfaceKind::Box}};
+  o.onto = kinds.at(c.onto);
+  const std::map<std::string, Via> vias = {{"normal", Via::Normal}, {"centroid", Via::Centroid}, {"surface", Via::Surface}};
+  o.via = vias.at(c.via);
+  if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
+  o.axis = parse_vec3(c.axis, "--axis");
+  o.ref = parse_vec3(c.ref, "--ref");
+  if (c.radius > 0) o.radius = c.radius;
+  if (c.height > 0) o.height = c.height;
+  if (!c.bounds.empty()) o.bounds = parse_bounds(c.bounds, "--bounds");
+  if (!c.centroid.empty()) o.centroid = parse_vec3(c.centroid, "--centroid");
+  if (!c.theta.empty()) o.theta_deg = parse_range(c.theta, "--theta");
+  if (!c.phi.empty()) o.phi_deg = parse_range(c.phi, "--phi");
+  if ((o.theta_deg || o.phi_deg) && o.onto != SurfaceKind::Sphere) throw UsageError("--theta and --phi apply to --onto sphere only");
+  if (o.bounds && o.onto != SurfaceKind::Plane) throw UsageError("--bounds applies to --onto plane only");
+  if (c.height > 0 && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
+  const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
+                                                  {"area", NormalSource::Area}, {"face", NormalSource::Face}};
+  o.normals = ns.at(c.normals);
+  const std::map<std::string, OnMiss> om = {{"surface", OnMiss::Surface}, {"error", OnMiss::Error}, {"keep", OnMiss::Keep}};
+  o.on_miss = om.at(c.on_miss);
+  o.max_uv_error = c.max_uv_error;
+  o.max_faces = c.max_faces;
+  return o;
+}
+
+}  // namespace
+
+Runner add_project_command(CLI::App& app) {
+  auto c = std::make_shared<ProjectCli>();
+  CLI::App* sub = app.add_subcommand(
+      "project",
+      "Assign UVs by two-stage mapping (u,v) = S(O(p)): an intermediate surface S (--onto) and a projection O (--via).\n"
+      "Surfaces fit the mesh automatically (the report prints every fitted value so you can pin it):\n"
+      "  plane     through --center (default: centroid) with normal --axis; u along --ref, v along axis x ref;\n"
+      "            bounds = the mesh's extent, or --bounds UL:UR,VL:VR (object units)\n"
+      "  cylinder  axis --axis through the centroid (or base centre --center); u = theta/2pi from --ref,\n"
+      "            v = height along the axis / --height; radius = largest radial distance (or --radius)\n"
+      "  sphere    centre = centroid (or --center), radius = largest distance (or --radius); u from theta\n"
+      "            (angle around --axis from --ref), v = 1 at the pole +axis, 0 at -axis; a part with\n"
+      "            --theta T0:T1 --phi F0:F1 (degrees): u = (theta-T0)/(T1-T0), v = (F1-phi)/(F1-F0)\n"
+      "  box       six sides of the mesh's bounding box in the frame; each face mapped whole by the side\n"
+      "            facing its normal; cells of the unit square: top row +X +Y +Z, bottom row -X -Y -Z\n"
+      "Projections: normal = along the object's normal; centroid = on the ray from the centroid through the\n"
+      "point; surface = along the intermediate surface's own normal (orthographic, radial, central).\n"
+      "Seams get continuous u per face (edges on the seam carry two UVs); poles and axis points take\n"
+      "their face's mean u.");
+  sub->add_option("input", c->input, "Mesh to read")->required();
+  sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .drc keep UVs)")->required();
+  sub->add_option("--onto", c->onto, "Intermediate surface")->required()->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
+  sub->add_option("--via", c->via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
+  sub->add_option("--center", c->center, "X,Y,Z: sphere centre, cylinder base centre, plane origin, box centre (default: fitted)");
+  sub->add_option("--axis", c->axis, "X,Y,Z: the surface's axis (plane normal)")->capture_default_str();
+  sub->add_option("--ref", c->ref, "X,Y,Z: reference direction, u = 0 (made perpendicular to the axis)")->capture_default_str();
+  sub->add_option("--radius", c->radius, "Sphere or cylinder radius, object units (default: fitted)");
+  sub->add_option("--height", c->height, "Cylinder height along the axis, object units (default: fitted)");
+  sub->add_option("--bounds", c->bounds, "UL:UR,VL:VR plane bounds in object units (default: the mesh's extent)");
+  sub->add_option("--centroid", c->centroid, "X,Y,Z for --via centroid (default: volume centroid if closed, else area centroid)");
+  sub->add_option("--theta", c->theta, "T0:T1 sphere part, degrees around the axis (default 0:360)");
+  sub->add_option("--phi", c->phi, "F0:F1 sphere part, degrees from the +axis pole (default 0:180)");
+  sub->add_option("--normals", c->normals, "Normals for --via normal: the input's (else angle-weighted), or computed")
+      ->capture_default_str()->check(CLI::IsMember({"input", "angle", "area", "face"}));
+  sub->add_option("--on-miss", c->on_miss, "When the line misses the surface: fall back to --via surface, fail, or keep the input's UV")
+      ->capture_default_str()->check(CLI::IsMember({"surface", "error", "keep"}));
+  sub->add_option("--max-uv-error", c->max_uv_error,
+                  "Split faces (on their own plane) until linear UV interpolation is within E of the exact mapping, UV units "
+                  "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-faces", c->max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+  sub->add_option("--report", c->report, "Write a JSON report (fitted surface, counts, UV quality) to FILE ('-' for stdout)");
+  add_write_options(*sub, c->write, c->in_place);
+  return [c]() {
+    check_output_path(c->input, c->output, c->in_place);
+    format_of(c->output);
+    const ProjectOptions opt = to_options(*c);
+    const auto t0 = std::chrono::steady_clock::now();
+    Warnings w;
+    Mesh mesh = read_mesh(c->input, w);
+    print_warnings(w);
+    const auto t1 = std::chrono::steady_clock::now();
+    const ProjectReport rep = project_mesh(mesh, opt);
+    const auto t2 = std::chrono::steady_clock::now();
+    print_info(describe_surface(rep.surface));
+    if (rep.misses) print_info("warning: " + std::to_string(rep.misses) + " point(s) missed the surface; their UVs were kept");
+    if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
+    if (rep.refine_capped)
+      print_info("warning: --max-uv-error " + std::to_string(opt.max_uv_error) + " not reached (largest remaining error " +
+                 std::to_string(rep.max_uv_error) + "); raise --max-faces");
+    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    const auto t3 = std::chrono::steady_clock::now();
+    print_write_report(wr, c->output);
+    if (!c->report.empty()) {
+      nlohmann::json j;
+      j["input"] = c->input;
+      j["output"] = c->output;
+      j["projection"] = project_report_json(rep, opt);
+      j["uv_quality"] = uv_quality_json(measure_uv_quality(mesh));
+      j["write"] = write_report_json(wr);
+      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      j["seconds"] = {{"read", sec(t0, t1)}, {"project", sec(t1, t2)}, {"write", sec(t2, t3)}};
+      write_json(j, c->report);
+    }
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli

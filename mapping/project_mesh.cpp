@@ -1,0 +1,608 @@
+#include "project_mesh.h"
+
+#include "fit_surface.h"
+#include "mesh/centroid.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_soup.h"
+#include "mesh/normals.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace texmap {
+namespace {
+
+// ---- O-mapping: (p, n) -> point on the intermediate surface, in the surface's local coordinates ----
+
+// Of the line's intersections take the smallest t >= 0, else the largest t < 0.
+bool pick_line_root(int n, const double t[2], double& out) {
+  if (n == 0) return false;
+  if (n == 1) {
+    out = t[0];
+    return true;
+  }
+  if (t[0] >= 0) out = t[0];
+  else if (t[1] >= 0) out = t[1];
+  else out = t[1];
+  return true;
+}
+// On the ray from the centroid (t > 0), the nearest intersection.
+bool pick_ray_root(int n, const double t[2], double& out) {
+  for (int i = 0; i < n; ++i)
+    if (t[i] > 0) {
+      out = t[i];
+      return true;
+    }
+  return false;
+}
+
+template <class S>
+bool o_map(const S& s, Via via, const Vec3d& l, const Vec3d& ln, const Vec3d& lc, Vec3d& q) {
+  double t[2], tt;
+  switch (via) {
+    case Via::Normal: {
+      if (!(ln.sqrnorm() > 0)) return false;
+      if (!pick_line_root(s.intersect(l, ln, t), t, tt)) return false;
+      q = l + tt * ln;
+      return true;
+    }
+    case Via::Centroid: {
+      const Vec3d d = l - lc;
+      if (!(d.sqrnorm() > 0)) return false;
+      if (!pick_ray_root(s.intersect(lc, d, t), t, tt)) return false;
+      q = lc + tt * d;
+      return true;
+    }
+    case Via::Surface: return s.foot(l, q);
+  }
+  return false;
+}
+
+bool o_map_box(const BoxSurface& s, Via via, int side, const Vec3d& l, const Vec3d& ln, const Vec3d& lc, Vec3d& q) {
+  double t[2];
+  switch (via) {
+    case Via::Normal:
+      if (!s.intersect(l, ln, side, t)) return false;
+      q = l + t[0] * ln;
+      return true;
+    case Via::Centroid: {
+      const Vec3d d = l - lc;
+      if (!s.intersect(lc, d, side, t) || !(t[0] > 0)) return false;
+      q = lc + t[0] * d;
+      return true;
+    }
+    case Via::Surface: return s.foot(l, side, q);
+  }
+  return false;
+}
+
+const Frame& frame_of(const Surface& s) {
+  return std::visit([](const auto& x) -> const Frame& { return x.frame; }, s);
+}
+
+// ---- Polygon soup the mapping and the refinement work on ----
+struct Polygons {
+  std::vector<Vec3d> P;            // positions
+  std::vector<Vec3d> N;            // per-vertex sample normals (when not per corner)
+  std::vector<uint32_t> offs{0};   // face f: corners [offs[f], offs[f+1])
+  std::vector<int> cv;             // corner -> vertex
+  std::vector<Vec3d> CN;           // per-corner sample normals (when per corner), else empty
+  // Attributes carried to the output (interpolated for new vertices)
+  std::vector<Vec4uc> color;       // per vertex, or empty
+  std::vector<Vec3d> attr_vn;      // per-vertex normals of the input, or empty
+  std::vector<Vec3d> attr_cn;      // per-corner normals of the input, or empty
+  std::vector<Vec2d> old_uv;       // per-corner UVs of the input (for --on-miss keep), or empty
+  size_t faces() const { return offs.size() - 1; }
+};
+
+Polygons from_mesh(const Mesh& mesh) {
+  const PolyMesh& om = mesh.om;
+  Polygons g;
+  g.P.reserve(om.n_vertices());
+  for (auto v : om.vertices()) g.P.push_back(om.point(v));
+  if (mesh.attrs.vertex_colors)
+    for (auto v : om.vertices()) g.color.push_back(om.color(v));
+  if (mesh.attrs.vertex_normals)
+    for (auto v : om.vertices()) g.attr_vn.push_back(om.normal(v));
+  g.cv.reserve(om.n_halfedges() / 2);
+  for (auto f : om.faces()) {
+    for (auto h : om.fh_range(f)) {
+      g.cv.push_back(om.to_vertex_handle(h).idx());
+      if (mesh.attrs.corner_normals) g.attr_cn.push_back(om.normal(h));
+      if (mesh.attrs.corner_uvs) g.old_uv.push_back(om.texcoord2D(h));
+    }
+    g.offs.push_back(static_cast<uint32_t>(g.cv.size()));
+  }
+  return g;
+}
+
+Vec3d poly_normal(const Polygons& g, size_t f) {
+  const uint32_t b = g.offs[f], e = g.offs[f + 1];
+  const Vec3d o = g.P[g.cv[b]];
+  Vec3d n(0, 0, 0);
+  for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(g.P[g.cv[k]] - o, g.P[g.cv[k + 1]] - o);
+  return n;
+}
+Vec3d poly_center(const Polygons& g, size_t f) {
+  Vec3d c(0, 0, 0);
+  for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) c += g.P[g.cv[k]];
+  return c / static_cast<double>(g.offs[f + 1] - g.offs[f]);
+}
+
+struct Sample {
+  SurfaceUV uv;
+  bool miss = false;  // O-mapping missed and the fallback was "keep"
+};
+
+struct Context {
+  const Surface* surface;
+  const ProjectOptions* opt;
+  Vec3d centroid_local;
+  const Frame* frame;
+};
+
+// The exact mapping of one point (world coordinates) with its normal; side only for the box.
+// Returns false on a miss of the asked-for O-mapping (the caller applies --on-miss).
+bool map_local(const Context& cx, Via via, const Vec3d& p, const Vec3d& n, int side, SurfaceUV& out) {
+  const Vec3d l = cx.frame->local(p);
+  const Vec3d ln = cx.frame->local_dir(n);
+  Vec3d q;
+  return std::visit(
+      [&](const auto& s) -> bool {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, BoxSurface>) {
+          if (!o_map_box(s, via, side, l, ln, cx.centroid_local, q)) return false;
+          out = s.map(q, side);
+        } else {
+          if (!o_map(s, via, l, ln, cx.centroid_local, q)) return false;
+          out = s.map(q);
+        }
+        return true;
+      },
+      *cx.surface);
+}
+
+int box_side(const Context& cx, const Polygons& g, size_t f) {
+  const Vec3d d = cx.opt->via == Via::Centroid ? cx.frame->local(poly_center(g, f)) - cx.centroid_local
+                                               : cx.frame->local_dir(poly_normal(g, f));
+  return BoxSurface::side_for(d);
+}
+
+struct AssignStats {
+  size_t misses = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0;
+};
+
+double theta_span(const Surface& s) {
+  if (auto* c = std::get_if<CylinderSurface>(&s)) return c->theta_span();
+  if (auto* p = std::get_if<SphereSurface>(&s)) return p->theta_span();
+  return 0;
+}
+double theta0(const Surface& s) {
+  if (auto* p = std::get_if<SphereSurface>(&s)) return p->t0;
+  return 0;
+}
+
+// One sample: map, and on a miss apply --on-miss. Returns the sample.
+Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side, size_t element, bool per_corner) {
+  Sample s;
+  if (map_local(cx, cx.opt->via, p, n, side, s.uv)) return s;
+  switch (cx.opt->on_miss) {
+    case OnMiss::Surface:
+      map_local(cx, Via::Surface, p, n, side, s.uv);
+      s.miss = false;
+      break;
+    case OnMiss::Error:
+      throw MeshError("", std::string(per_corner ? "corner " : "vertex ") + std::to_string(element) + ": the line along " +
+                              (cx.opt->via == Via::Normal ? "its normal" : "the centroid direction") +
+                              " misses the intermediate surface (use --on-miss surface or keep)");
+    case OnMiss::Keep: s.miss = true; break;
+  }
+  s.uv.theta_defined = s.uv.theta_defined;  // unchanged
+  return s;
+}
+
+// Maps every corner. per_corner: samples per corner (corner normals); box: always per corner (side per face).
+void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, AssignStats& st) {
+  const Surface& surf = *cx.surface;
+  const bool is_box = std::holds_alternative<BoxSurface>(surf);
+  const bool per_corner = is_box || !g.CN.empty();
+  const size_t nf = g.faces();
+  const size_t ncorner = g.cv.size();
+  std::vector<Sample> samples(per_corner ? ncorner : g.P.size());
+  std::vector<int> side(is_box ? nf : 0);
+  if (is_box)
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const auto& r) {
+      for (size_t f = r.begin(); f < r.end(); ++f) side[f] = box_side(cx, g, f);
+    });
+  std::vector<uint32_t> face_of_corner;
+  if (is_box) {
+    face_of_corner.resize(ncorner);
+    for (size_t f = 0; f < nf; ++f)
+      for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) face_of_corner[k] = static_cast<uint32_t>(f);
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 4096), [&](const auto& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      if (per_corner) {
+        const Vec3d& n = g.CN.empty() ? g.N[g.cv[i]] : g.CN[i];
+        samples[i] = sample_point(cx, g.P[g.cv[i]], n, is_box ? side[face_of_corner[i]] : 0, i, true);
+      } else {
+        samples[i] = sample_point(cx, g.P[i], g.N[i], 0, i, false);
+      }
+    }
+  });
+  for (const auto& s : samples) st.misses += s.miss;
+  if (cx.opt->via == Via::Normal) {
+    if (g.CN.empty()) {
+      for (const auto& n : g.N) st.zero_normals += !(n.sqrnorm() > 0);
+    } else {
+      for (const auto& n : g.CN) st.zero_normals += !(n.sqrnorm() > 0);
+    }
+  }
+
+  // ---- Per face: unwrap the seam, fill poles, write corner UVs ----
+  uv.assign(ncorner, Vec2d(0, 0));
+  const double span = theta_span(surf), t0 = theta0(surf);
+  const bool periodic = span > 0;
+  const bool check_u = !periodic || span < 2 * M_PI - 1e-12;  // a whole revolution has no "outside" in u
+  std::vector<double> th;
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    auto S = [&](uint32_t k) -> const Sample& { return samples[per_corner ? k : g.cv[k]]; };
+    if (periodic) {
+      th.assign(e - b, 0);
+      int ref = -1;
+      for (uint32_t k = b; k < e; ++k)
+        if (!S(k).miss && S(k).uv.theta_defined) {
+          ref = static_cast<int>(k);
+          break;
+        }
+      bool unwrapped = false;
+      double mean = 0;
+      int defined = 0;
+      if (ref >= 0) {
+        const double tr = S(ref).uv.theta;
+        for (uint32_t k = b; k < e; ++k) {
+          const Sample& s = S(k);
+          if (s.miss || !s.uv.theta_defined) continue;
+          // The period that puts this corner within half a turn of the reference corner.
+          const double turns = std::nearbyint((tr - s.uv.theta) / (2 * M_PI));
+          if (turns != 0) unwrapped = true;
+          th[k - b] = s.uv.theta + turns * 2 * M_PI;
+          mean += th[k - b];
+          ++defined;
+        }
+        mean /= defined;
+        // Shift the whole face by whole turns so its mean angle lies in [t0, t0 + 2pi).
+        const double shift = std::floor((mean - t0) / (2 * M_PI)) * 2 * M_PI;
+        if (shift != 0) unwrapped = true;
+        mean -= shift;
+        for (uint32_t k = b; k < e; ++k) th[k - b] -= shift;
+      }
+      st.seam_faces += unwrapped;
+      const double mean_u = ref >= 0 ? (mean - t0) / span : 0.5;
+      for (uint32_t k = b; k < e; ++k) {
+        const Sample& s = S(k);
+        if (s.miss) continue;
+        double u;
+        if (s.uv.theta_defined && ref >= 0) {
+          u = (th[k - b] - t0) / span;
+        } else {
+          u = mean_u;  // pole or axis: the mean unwrapped u of the face's other corners
+          ++st.poles;
+        }
+        uv[k] = Vec2d(u, s.uv.v);
+      }
+    } else {
+      for (uint32_t k = b; k < e; ++k)
+        if (!S(k).miss) uv[k] = Vec2d(S(k).uv.u, S(k).uv.v);
+    }
+    // A sphere's centre has no direction: its v (and u) from the face's other corners.
+    double vsum = 0;
+    int vn = 0;
+    for (uint32_t k = b; k < e; ++k)
+      if (!S(k).miss && S(k).uv.v_defined) vsum += uv[k][1], ++vn;
+    for (uint32_t k = b; k < e; ++k) {
+      const Sample& s = S(k);
+      if (s.miss) {
+        uv[k] = g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[k];
+        continue;
+      }
+      if (!s.uv.v_defined) uv[k][1] = vn ? vsum / vn : 0.5;
+      const double u_raw = periodic ? s.uv.u : uv[k][0];
+      if ((check_u && (u_raw < 0 || u_raw > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
+    }
+  }
+}
+
+// ---- Refinement for --max-uv-error ----
+
+// The exact UV of an interior point of face f, unwrapped to lie near `near` (the linear interpolation).
+bool exact_near(const Context& cx, const Polygons& g, size_t f, int side, const Vec3d& p, const Vec3d& n, const Vec2d& near,
+                Vec2d& out) {
+  Sample s = sample_point(cx, p, n, side, f, false);
+  if (s.miss) return false;
+  out = Vec2d(s.uv.u, s.uv.v);
+  const double span = theta_span(*cx.surface);
+  if (span > 0) {
+    if (!s.uv.theta_defined) out[0] = near[0];
+    const double period = 2 * M_PI / span;
+    out[0] += std::nearbyint((near[0] - out[0]) / period) * period;
+  }
+  if (!s.uv.v_defined) out[1] = near[1];
+  return true;
+}
+
+Vec3d unit_or_zero(const Vec3d& v) {
+  const double l = v.norm();
+  return l > 0 ? v / l : Vec3d(0, 0, 0);
+}
+
+struct EdgeKey {
+  static uint64_t of(int a, int b) {
+    const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    return (static_cast<uint64_t>(lo) << 32) | hi;
+  }
+};
+
+// Tests every face edge's midpoint and each fan triangle's centroid; returns the largest error and fills the marks.
+double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& uv, double tol,
+               std::vector<char>& face_marked, std::unordered_map<uint64_t, int>& edge_marks) {
+  const bool is_box = std::holds_alternative<BoxSurface>(*cx.surface);
+  const size_t nf = g.faces();
+  face_marked.assign(nf, 0);
+  std::vector<double> face_err(nf, 0);
+  std::vector<std::vector<uint64_t>> local_marks(nf);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      const int side = is_box ? box_side(cx, g, f) : 0;
+      auto normal = [&](uint32_t k) { return g.CN.empty() ? g.N[g.cv[k]] : g.CN[k]; };
+      double worst = 0;
+      bool all = false;
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t k2 = k + 1 < e ? k + 1 : b;
+        const Vec3d m = 0.5 * (g.P[g.cv[k]] + g.P[g.cv[k2]]);
+        const Vec2d lin = 0.5 * (uv[k] + uv[k2]);
+        Vec2d ex;
+        if (!exact_near(cx, g, f, side, m, unit_or_zero(normal(k) + normal(k2)), lin, ex)) continue;
+        const double err = std::max(std::abs(ex[0] - lin[0]), std::abs(ex[1] - lin[1]));
+        worst = std::max(worst, err);
+        if (err > tol) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k2]));
+      }
+      // Centroids of the fan triangles (the face itself for a triangle).
+      for (uint32_t k = b + 1; k + 1 < e; ++k) {
+        const Vec3d m = (g.P[g.cv[b]] + g.P[g.cv[k]] + g.P[g.cv[k + 1]]) / 3.0;
+        const Vec2d lin = (uv[b] + uv[k] + uv[k + 1]) / 3.0;
+        Vec2d ex;
+        if (!exact_near(cx, g, f, side, m, unit_or_zero(normal(b) + normal(k) + normal(k + 1)), lin, ex)) continue;
+        const double err = std::max(std::abs(ex[0] - lin[0]), std::abs(ex[1] - lin[1]));
+        worst = std::max(worst, err);
+        if (err > tol) all = true;
+      }
+      if (all) {
+        local_marks[f].clear();
+        for (uint32_t k = b; k < e; ++k) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]));
+      }
+      face_err[f] = worst;
+    }
+  });
+  double worst = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    worst = std::max(worst, face_err[f]);
+    for (uint64_t key : local_marks[f]) edge_marks.emplace(key, -1);
+  }
+  return worst;
+}
+
+// Splits every marked edge at its midpoint; faces with a marked edge are fan-triangulated and each triangle is
+// split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
+Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
+  Polygons o;
+  o.P = g.P;
+  o.N = g.N;
+  o.color = g.color;
+  o.attr_vn = g.attr_vn;
+  const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty();
+  // New vertices at marked edges' midpoints.
+  for (auto& [key, idx] : marks) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    idx = static_cast<int>(o.P.size());
+    o.P.push_back(0.5 * (g.P[a] + g.P[b]));
+    if (!g.N.empty()) o.N.push_back(unit_or_zero(g.N[a] + g.N[b]));
+    if (!g.color.empty()) {
+      Vec4uc c;
+      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>((g.color[a][i] + g.color[b][i] + 1) / 2);
+      o.color.push_back(c);
+    }
+    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero(g.attr_vn[a] + g.attr_vn[b]));
+  }
+  struct C {
+    int v;
+    Vec3d n, an;
+  };
+  auto emit = [&](std::initializer_list<C> cs) {
+    for (const C& c : cs) {
+      o.cv.push_back(c.v);
+      if (cn) o.CN.push_back(c.n);
+      if (acn) o.attr_cn.push_back(c.an);
+    }
+    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+  };
+  auto mid = [](const C& a, const C& b, int v) { return C{v, unit_or_zero(a.n + b.n), unit_or_zero(a.an + b.an)}; };
+  for (size_t f = 0; f < g.faces(); ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    auto corner = [&](uint32_t k) { return C{g.cv[k], cn ? g.CN[k] : Vec3d(0, 0, 0), acn ? g.attr_cn[k] : Vec3d(0, 0, 0)}; };
+    auto mark_of = [&](int a, int c) {
+      auto it = marks.find(EdgeKey::of(a, c));
+      return it == marks.end() ? -1 : it->second;
+    };
+    bool any = false;
+    for (uint32_t k = b; k < e && !any; ++k) any = mark_of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]) >= 0;
+    if (!any) {
+      for (uint32_t k = b; k < e; ++k) {
+        o.cv.push_back(g.cv[k]);
+        if (cn) o.CN.push_back(g.CN[k]);
+        if (acn) o.attr_cn.push_back(g.attr_cn[k]);
+      }
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      continue;
+    }
+    const uint32_t n = e - b;
+    for (uint32_t k = 1; k + 1 < n; ++k) {
+      const C A = corner(b), B = corner(b + k), D = corner(b + k + 1);
+      // Only polygon edges (not the fan's diagonals) carry marks this round.
+      const int mab = (k == 1) ? mark_of(A.v, B.v) : -1;
+      const int mbd = mark_of(B.v, D.v);
+      const int mda = (k + 2 == n) ? mark_of(D.v, A.v) : -1;
+      const int count = (mab >= 0) + (mbd >= 0) + (mda >= 0);
+      if (count == 0) {
+        emit({A, B, D});
+      } else if (count == 3) {
+        const C m1 = mid(A, B, mab), m2 = mid(B, D, mbd), m3 = mid(D, A, mda);
+        emit({A, m1, m3});
+        emit({m1, B, m2});
+        emit({m3, m2, D});
+        emit({m1, m2, m3});
+      } else if (count == 1) {
+        if (mab >= 0) {
+          const C m = mid(A, B, mab);
+          emit({A, m, D});
+          emit({m, B, D});
+        } else if (mbd >= 0) {
+          const C m = mid(B, D, mbd);
+          emit({A, B, m});
+          emit({A, m, D});
+        } else {
+          const C m = mid(D, A, mda);
+          emit({A, B, m});
+          emit({m, B, D});
+        }
+      } else {
+        // Two marked edges: rotate so they are (X,Y) and (Y,Z) with (Z,X) unmarked.
+        C X = A, Y = B, Z = D;
+        int mxy = mab, myz = mbd;
+        if (mab < 0) X = B, Y = D, Z = A, mxy = mbd, myz = mda;
+        else if (mbd < 0) X = D, Y = A, Z = B, mxy = mda, myz = mab;
+        const C m1 = mid(X, Y, mxy), m2 = mid(Y, Z, myz);
+        emit({m1, Y, m2});
+        emit({X, m1, m2});
+        emit({X, m2, Z});
+      }
+    }
+  }
+  return o;
+}
+
+void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, std::string& used) {
+  const bool input_ok = opt.normals == NormalSource::Input && (mesh.attrs.vertex_normals || mesh.attrs.corner_normals);
+  if (input_ok && mesh.attrs.corner_normals) {
+    g.CN = g.attr_cn;
+    for (auto& n : g.CN) n = unit_or_zero(n);
+    used = "input (per corner)";
+    return;
+  }
+  if (input_ok) {
+    g.N = g.attr_vn;
+    for (auto& n : g.N) n = unit_or_zero(n);
+    used = "input";
+    return;
+  }
+  NormalWeighting w = NormalWeighting::Angle;
+  used = "angle";
+  if (opt.normals == NormalSource::Area) w = NormalWeighting::Area, used = "area";
+  if (opt.normals == NormalSource::Face) w = NormalWeighting::Face, used = "face";
+  g.N = vertex_normals(mesh.om, w);
+}
+
+Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
+  MeshSoup s;
+  s.file = in.source;
+  s.positions = g.P;
+  s.colors = g.color;
+  s.color_alpha = in.attrs.color_alpha;
+  s.vertex_normals = g.attr_vn;
+  s.face_offsets = g.offs;
+  s.corner_vertex.assign(g.cv.begin(), g.cv.end());
+  s.uv_pool = uv;
+  s.corner_uv.resize(uv.size());
+  for (size_t k = 0; k < uv.size(); ++k) s.corner_uv[k] = static_cast<int64_t>(k);
+  if (!g.attr_cn.empty()) {
+    s.normal_pool = g.attr_cn;
+    s.corner_normal.resize(g.attr_cn.size());
+    for (size_t k = 0; k < g.attr_cn.size(); ++k) s.corner_normal[k] = static_cast<int64_t>(k);
+  }
+  Warnings w;
+  Mesh m = build_mesh(std::move(s), w);
+  m.source = in.source;
+  return m;
+}
+
+}  // namespace
+
+bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const Vec3d& centroid, int side, SurfaceUV& out) {
+  ProjectOptions opt;
+  opt.via = via;
+  Context cx{&s, &opt, frame_of(s).local(centroid), &frame_of(s)};
+  return map_local(cx, via, p, n, side, out);
+}
+
+ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
+  if (mesh.om.n_faces() == 0) throw MeshError(mesh.source, "the mesh has no faces to map");
+  ProjectReport rep;
+  const Centroid cen = mesh_centroid(mesh.om);
+  rep.centroid = opt.centroid.value_or(cen.point);
+  rep.centroid_is_volume = !opt.centroid && cen.volume;
+  rep.surface = fit_surface(mesh.om, opt, cen.point);
+  Context cx{&rep.surface, &opt, frame_of(rep.surface).local(rep.centroid), &frame_of(rep.surface)};
+
+  Polygons g = from_mesh(mesh);
+  prepare_normals(mesh, opt, g, rep.normals_used);
+  rep.faces_before = g.faces();
+  std::vector<Vec2d> uv;
+  AssignStats st;
+  try {
+    assign(cx, g, uv, st);
+    if (opt.max_uv_error > 0) {
+      std::vector<char> fm;
+      while (true) {
+        std::unordered_map<uint64_t, int> marks;
+        rep.max_uv_error = measure(cx, g, uv, opt.max_uv_error, fm, marks);
+        if (marks.empty()) break;
+        if (rep.refine_rounds >= opt.max_rounds || g.faces() >= opt.max_faces) {
+          rep.refine_capped = true;
+          break;
+        }
+        g = split(g, marks);
+        ++rep.refine_rounds;
+        st = AssignStats{};
+        assign(cx, g, uv, st);
+      }
+    }
+  } catch (const MeshError& e) {
+    throw MeshError(mesh.source, e.diagnostic().message);
+  }
+  rep.faces_after = g.faces();
+  rep.samples = (std::holds_alternative<BoxSurface>(rep.surface) || !g.CN.empty()) ? g.cv.size() : g.P.size();
+  rep.corners = g.cv.size();
+  rep.misses = st.misses;
+  rep.outside = st.outside;
+  rep.pole_corners = st.poles;
+  rep.seam_faces = st.seam_faces;
+  rep.zero_normals = st.zero_normals;
+
+  if (rep.faces_after != rep.faces_before) {
+    mesh = to_mesh(mesh, g, uv);
+  } else {
+    mesh.attrs.corner_uvs = true;
+    request_attributes(mesh);
+    size_t k = 0;
+    for (auto f : mesh.om.faces())
+      for (auto h : mesh.om.fh_range(f)) mesh.om.set_texcoord2D(h, uv[k++]);
+  }
+  return rep;
+}
+
+}  // namespace texmap

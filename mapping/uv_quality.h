@@ -1,0 +1,24 @@
+// How good a mesh's UVs are: flips, stretch (Sander, Snyder, Gortler & Hoppe 2001, "Texture mapping progressive
+// meshes"), angle and area distortion, seams and coverage. Polygons are measured through their fan triangles.
+#pragma once
+
+#include "mesh/mesh.h"
+
+namespace texmap {
+
+struct UVQuality {
+  size_t flipped_faces = 0;    // negative signed UV area (orientation reversed)
+  size_t zero_area_faces = 0;  // no UV area (stretch undefined; left out of the stretch measures)
+  // Stretch, normalized so that 1 is an isometry up to global scale (Sander's normalization by total areas).
+  double l2_stretch = 0;       // sqrt(area-weighted mean of (Gamma^2 + gamma^2) / 2)
+  double linf_stretch = 0;     // largest singular value Gamma over triangles
+  double mean_angle_distortion_deg = 0;  // mean over triangle corners of |angle in 3-D - angle in UV|
+  double area_distortion = 0;  // area-weighted mean of |ln(relative UV area / relative 3-D area)|
+  double seam_length = 0;      // total 3-D length of edges whose two sides carry different UVs
+  double coverage = 0;         // fraction of [0,1]^2 covered by UV faces (cell centres of a 512 x 512 raster)
+};
+
+// Requires mesh.attrs.corner_uvs.
+UVQuality measure_uv_quality(const Mesh& mesh);
+
+}  // namespace texmap
