@@ -50,10 +50,23 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
   Vec3d lo, hi;
   local_extent(om, frame, lo, hi);
   const double size = std::max((hi - lo).norm(), std::numeric_limits<double>::min());
+  // Local coordinates p - c carry an absolute rounding error of a few ulps of the largest coordinate: closer to the
+  // axis than that, an angle around it is noise, so such points count as on the axis.
+  double mag = 0;
+  for (int k = 0; k < 3; ++k) mag = std::max(mag, std::abs(frame.c[k]));
+  const double axis_eps = 16 * std::numeric_limits<double>::epsilon() * (mag + size);
+  // Normals computed from positions carry that error divided by the edge lengths they come from.
+  double edge_sum = 0;
+  for (auto e : om.edges()) edge_sum += om.calc_edge_length(e);
+  const double mean_edge = om.n_edges() ? edge_sum / om.n_edges() : size;
+  NoiseLevel noise;
+  noise.position = axis_eps;
+  noise.direction = std::max(16 * std::numeric_limits<double>::epsilon(), mean_edge > 0 ? 4 * axis_eps / mean_edge : 0.0);
   switch (opt.onto) {
     case SurfaceKind::Plane: {
       PlaneSurface p;
       p.frame = frame;
+      p.noise = noise;
       if (opt.bounds) {
         const auto& b = *opt.bounds;
         p.ul = b[0], p.ur = b[1], p.vl = b[2], p.vr = b[3];
@@ -81,6 +94,8 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
         rmax = std::max(rmax, std::hypot(l[0], l[1]));
       }
       s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
+      s.axis_eps = axis_eps;
+      s.noise = noise;
       s.H = opt.height.value_or(hi[2] - lo[2] > 0 ? hi[2] - std::min(0.0, lo[2]) : size);
       check_positive(s.R, "--radius");
       check_positive(s.H, "--height");
@@ -92,6 +107,8 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
       double rmax = 0;
       for (auto v : om.vertices()) rmax = std::max(rmax, (om.point(v) - frame.c).norm());
       s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
+      s.axis_eps = axis_eps;
+      s.noise = noise;
       check_positive(s.R, "--radius");
       if (opt.theta_deg) {
         s.t0 = (*opt.theta_deg)[0] * M_PI / 180, s.t1 = (*opt.theta_deg)[1] * M_PI / 180;
@@ -108,6 +125,7 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
     case SurfaceKind::Box: {
       BoxSurface b;
       b.frame = frame;
+      b.noise = noise;
       b.lo = lo, b.hi = hi;
       for (int k = 0; k < 3; ++k)
         if (!(b.hi[k] > b.lo[k])) b.lo[k] -= 0.5 * size, b.hi[k] += 0.5 * size;  // flat mesh: give the box depth

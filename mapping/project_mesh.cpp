@@ -45,14 +45,14 @@ bool o_map(const S& s, Via via, const Vec3d& l, const Vec3d& ln, const Vec3d& lc
   switch (via) {
     case Via::Normal: {
       if (!(ln.sqrnorm() > 0)) return false;
-      if (!pick_line_root(s.intersect(l, ln, t), t, tt)) return false;
+      if (!pick_line_root(s.intersect(l, ln, t, s.noise.direction * ln.norm()), t, tt)) return false;
       q = l + tt * ln;
       return true;
     }
     case Via::Centroid: {
       const Vec3d d = l - lc;
       if (!(d.sqrnorm() > 0)) return false;
-      if (!pick_ray_root(s.intersect(lc, d, t), t, tt)) return false;
+      if (!pick_ray_root(s.intersect(lc, d, t, s.noise.position), t, tt)) return false;
       q = lc + tt * d;
       return true;
     }
@@ -65,12 +65,12 @@ bool o_map_box(const BoxSurface& s, Via via, int side, const Vec3d& l, const Vec
   double t[2];
   switch (via) {
     case Via::Normal:
-      if (!s.intersect(l, ln, side, t)) return false;
+      if (!s.intersect(l, ln, side, t, s.noise.direction * ln.norm())) return false;
       q = l + t[0] * ln;
       return true;
     case Via::Centroid: {
       const Vec3d d = l - lc;
-      if (!s.intersect(lc, d, side, t) || !(t[0] > 0)) return false;
+      if (!s.intersect(lc, d, side, t, s.noise.position) || !(t[0] > 0)) return false;
       q = lc + t[0] * d;
       return true;
     }
@@ -205,7 +205,7 @@ Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side,
 }
 
 // Maps every corner. per_corner: samples per corner (corner normals); box: always per corner (side per face).
-void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, AssignStats& st) {
+void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st) {
   const Surface& surf = *cx.surface;
   const bool is_box = std::holds_alternative<BoxSurface>(surf);
   const bool per_corner = is_box || !g.CN.empty();
@@ -244,6 +244,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, Assign
 
   // ---- Per face: unwrap the seam, fill poles, write corner UVs ----
   uv.assign(ncorner, Vec2d(0, 0));
+  pole.assign(ncorner, 0);
   const double span = theta_span(surf), t0 = theta0(surf);
   const bool periodic = span > 0;
   const bool check_u = !periodic || span < 2 * M_PI - 1e-12;  // a whole revolution has no "outside" in u
@@ -292,6 +293,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, Assign
         } else {
           u = mean_u;  // pole or axis: the mean unwrapped u of the face's other corners
           ++st.poles;
+          pole[k] = 1;
         }
         uv[k] = Vec2d(u, s.uv.v);
       }
@@ -311,8 +313,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, Assign
         continue;
       }
       if (!s.uv.v_defined) uv[k][1] = vn ? vsum / vn : 0.5;
-      const double u_raw = periodic ? s.uv.u : uv[k][0];
-      if ((check_u && (u_raw < 0 || u_raw > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
+      if ((check_u && (uv[k][0] < 0 || uv[k][0] > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
     }
   }
 }
@@ -348,7 +349,11 @@ struct EdgeKey {
 };
 
 // Tests every face edge's midpoint and each fan triangle's centroid; returns the largest error and fills the marks.
-double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& uv, double tol,
+//
+// At a pole or on the axis u has no value of its own (the corner carries its face's mean u), so u errors on edges
+// and triangles that touch such a corner are not counted: refining there cannot reduce them, and on the surface
+// they are errors of zero length. v errors are counted everywhere.
+double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& uv, const std::vector<char>& pole, double tol,
                std::vector<char>& face_marked, std::unordered_map<uint64_t, int>& edge_marks) {
   const bool is_box = std::holds_alternative<BoxSurface>(*cx.surface);
   const size_t nf = g.faces();
@@ -368,7 +373,8 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
         const Vec2d lin = 0.5 * (uv[k] + uv[k2]);
         Vec2d ex;
         if (!exact_near(cx, g, f, side, m, unit_or_zero(normal(k) + normal(k2)), lin, ex)) continue;
-        const double err = std::max(std::abs(ex[0] - lin[0]), std::abs(ex[1] - lin[1]));
+        const double eu = (pole[k] || pole[k2]) ? 0.0 : std::abs(ex[0] - lin[0]);
+        const double err = std::max(eu, std::abs(ex[1] - lin[1]));
         worst = std::max(worst, err);
         if (err > tol) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k2]));
       }
@@ -378,7 +384,8 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
         const Vec2d lin = (uv[b] + uv[k] + uv[k + 1]) / 3.0;
         Vec2d ex;
         if (!exact_near(cx, g, f, side, m, unit_or_zero(normal(b) + normal(k) + normal(k + 1)), lin, ex)) continue;
-        const double err = std::max(std::abs(ex[0] - lin[0]), std::abs(ex[1] - lin[1]));
+        const double eu = (pole[b] || pole[k] || pole[k + 1]) ? 0.0 : std::abs(ex[0] - lin[0]);
+        const double err = std::max(eu, std::abs(ex[1] - lin[1]));
         worst = std::max(worst, err);
         if (err > tol) all = true;
       }
@@ -562,14 +569,15 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();
   std::vector<Vec2d> uv;
+  std::vector<char> pole;
   AssignStats st;
   try {
-    assign(cx, g, uv, st);
+    assign(cx, g, uv, pole, st);
     if (opt.max_uv_error > 0) {
       std::vector<char> fm;
       while (true) {
         std::unordered_map<uint64_t, int> marks;
-        rep.max_uv_error = measure(cx, g, uv, opt.max_uv_error, fm, marks);
+        rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, fm, marks);
         if (marks.empty()) break;
         if (rep.refine_rounds >= opt.max_rounds || g.faces() >= opt.max_faces) {
           rep.refine_capped = true;
@@ -578,7 +586,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
         g = split(g, marks);
         ++rep.refine_rounds;
         st = AssignStats{};
-        assign(cx, g, uv, st);
+        assign(cx, g, uv, pole, st);
       }
     }
   } catch (const MeshError& e) {

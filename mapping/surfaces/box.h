@@ -17,6 +17,7 @@ struct BoxSurface {
   Frame frame;
   Vec3d lo{-1, -1, -1}, hi{1, 1, 1};  // local-coordinate bounds
 
+  NoiseLevel noise;
   static constexpr bool periodic = false;
 
   // Side index 0..5 = +X, +Y, +Z, -X, -Y, -Z: the one whose outward normal is closest to direction d (local).
@@ -53,9 +54,9 @@ struct BoxSurface {
     return s;
   }
   // Line o + t d against the plane of `side`.
-  int intersect(const Vec3d& o, const Vec3d& d, int side, double t[2]) const {
+  int intersect(const Vec3d& o, const Vec3d& d, int side, double t[2], double par_tol = 0) const {
     const int k = axis_of(side);
-    if (d[k] == 0) return 0;
+    if (!(std::abs(d[k]) > par_tol)) return 0;
     t[0] = (plane_coord(side) - o[k]) / d[k];
     return 1;
   }

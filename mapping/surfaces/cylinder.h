@@ -13,15 +13,23 @@ namespace texmap {
 struct CylinderSurface {
   Frame frame;
   double R = 1, H = 1;
+  // Below this distance from the axis a point counts as on it: the rounding error of local coordinates
+  // (set by fit_surface from the magnitude of the coordinates), under which theta carries no information.
+  double axis_eps = 0;
 
+  NoiseLevel noise;
   static constexpr bool periodic = true;
   double theta0() const { return 0; }
   double theta_span() const { return 2 * M_PI; }
 
+  // True when the local point is on the axis to within rounding: it has no angle.
+  bool on_axis(const Vec3d& l) const {
+    return !(std::hypot(l[0], l[1]) > std::max(axis_eps, 1e-14 * std::max(R, std::abs(l[2]))));
+  }
+
   SurfaceUV map(const Vec3d& l) const {
     SurfaceUV s;
-    const double rho = std::hypot(l[0], l[1]);
-    s.theta_defined = rho > 1e-14 * std::max(R, std::abs(l[2]));
+    s.theta_defined = !on_axis(l);
     double th = s.theta_defined ? std::atan2(l[1], l[0]) : 0.0;
     if (th < 0) th += 2 * M_PI;
     if (th >= 2 * M_PI) th -= 2 * M_PI;  // atan2 of -0 and rounding
@@ -38,8 +46,11 @@ struct CylinderSurface {
   }
   // Line o + t d against the infinite cylinder x^2 + y^2 = R^2 (local coordinates); a line parallel to the axis
   // misses.
-  int intersect(const Vec3d& o, const Vec3d& d, double t[2]) const {
+  // A direction whose part across the axis is not above `par_tol` (its rounding noise) is parallel to the axis:
+  // a miss, rather than a hit at a distance made of noise.
+  int intersect(const Vec3d& o, const Vec3d& d, double t[2], double par_tol = 0) const {
     const double A = d[0] * d[0] + d[1] * d[1];
+    if (!(std::sqrt(A) > par_tol)) return 0;
     const double B = o[0] * d[0] + o[1] * d[1];
     const double C = o[0] * o[0] + o[1] * o[1] - R * R;
     return solve_quadratic(A, B, C, t);
@@ -47,7 +58,7 @@ struct CylinderSurface {
   // Radially, perpendicular to the axis. A point on the axis stays there (its theta is undefined).
   bool foot(const Vec3d& l, Vec3d& q) const {
     const double rho = std::hypot(l[0], l[1]);
-    q = rho > 0 ? Vec3d(R * l[0] / rho, R * l[1] / rho, l[2]) : l;
+    q = on_axis(l) ? l : Vec3d(R * l[0] / rho, R * l[1] / rho, l[2]);
     return true;
   }
 };

@@ -12,6 +12,7 @@ struct PlaneSurface {
   Frame frame;
   double ul = 0, ur = 1, vl = 0, vr = 1;
 
+  NoiseLevel noise;
   static constexpr bool periodic = false;
 
   // (u, v) of a point given in local coordinates (its z is ignored: the point is on the plane).
@@ -27,9 +28,10 @@ struct PlaneSurface {
     if (dpdv) *dpdv = (vr - vl) * frame.s;
     return frame.world(Vec3d(ul + u * (ur - ul), vl + v * (vr - vl), 0));
   }
-  // Intersections of the line o + t d (local coordinates) with the plane z = 0.
-  int intersect(const Vec3d& o, const Vec3d& d, double t[2]) const {
-    if (d[2] == 0) return 0;
+  // Intersections of the line o + t d (local coordinates) with the plane z = 0; a direction whose part along the
+  // normal is not above par_tol (its rounding noise) is parallel to the plane: a miss.
+  int intersect(const Vec3d& o, const Vec3d& d, double t[2], double par_tol = 0) const {
+    if (!(std::abs(d[2]) > par_tol)) return 0;
     t[0] = -o[2] / d[2];
     return 1;
   }

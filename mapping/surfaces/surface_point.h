@@ -10,6 +10,13 @@ struct SurfaceUV {
   bool v_defined = true;      // false only at a sphere's centre (no direction at all)
 };
 
+// Rounding noise of a fitted surface's inputs, set by fit_surface from the mesh: below these, a distance from the
+// axis or a direction's component is indistinguishable from zero.
+struct NoiseLevel {
+  double position = 0;   // absolute, object units: rounding of local coordinates p - c
+  double direction = 0;  // relative, for unit normals computed from rounded positions (position / mean edge length)
+};
+
 // Roots of A t^2 + 2 B t + C = 0 without cancellation (Numerical Recipes' q form); returns how many (0..2),
 // in ascending order.
 inline int solve_quadratic(double A, double B, double C, double t[2]) {
