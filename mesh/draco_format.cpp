@@ -16,7 +16,8 @@
 namespace texmap {
 
 MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
-  const std::string data = read_file_bytes(path);
+  const FileBytes file(path);
+  const std::string_view data = file.view();
   draco::DecoderBuffer buf;
   buf.Init(data.data(), data.size());
   draco::Decoder decoder;

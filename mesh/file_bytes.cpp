@@ -3,25 +3,44 @@
 #include "diagnostics.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace texmap {
 
-std::string read_file_bytes(const std::string& path) {
+FileBytes::FileBytes(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw MeshError(path, "cannot read: is a folder");
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
-  std::string data;
-  data.resize(static_cast<size_t>(st.st_size));
-  size_t got = data.empty() ? 0 : std::fread(&data[0], 1, data.size(), f);
-  const bool err = std::ferror(f);
-  std::fclose(f);
-  if (err || got != data.size()) throw MeshError(path, "read failed");
-  return data;
+  if (fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw MeshError(path, std::string("cannot read: ") + std::strerror(e));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw MeshError(path, "cannot read: is a folder");
+  }
+  size_ = static_cast<size_t>(st.st_size);
+  if (size_ > 0) {
+    void* m = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m == MAP_FAILED) {
+      const int e = errno;
+      ::close(fd);
+      throw MeshError(path, std::string("cannot map the file: ") + std::strerror(e));
+    }
+    madvise(m, size_, MADV_SEQUENTIAL);
+    map_ = m;
+    data_ = static_cast<const char*>(m);
+  }
+  ::close(fd);
+}
+
+FileBytes::~FileBytes() {
+  if (map_) munmap(map_, size_);
 }
 
 }  // namespace texmap

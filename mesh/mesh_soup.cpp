@@ -11,7 +11,7 @@ namespace {
 bool finite3(const Vec3d& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
 
 std::string where_vertex(const MeshSoup& s, size_t i, long* line) {
-  *line = s.position_line.empty() ? -1 : s.position_line[i];
+  *line = s.line_of_vertex(i);
   return *line > 0 ? std::string() : "vertex " + std::to_string(i) + ": ";
 }
 
@@ -43,7 +43,7 @@ void check_values(const MeshSoup& s) {
 }
 
 std::string face_prefix(const MeshSoup& s, size_t f) {
-  return s.face_line.empty() ? "face " + std::to_string(f) + ": " : std::string();
+  return s.has_lines() ? std::string() : "face " + std::to_string(f) + ": ";
 }
 
 std::string plural(const std::string& what, size_t n) {
@@ -67,34 +67,35 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
   const size_t nf = s.num_faces();
   const bool has_corner_uv = !s.corner_uv.empty();
   const bool has_corner_n = !s.corner_normal.empty();
-  const int base = s.face_line.empty() ? 0 : 1;  // text formats number from 1 (OBJ) - OFF numbers from 0 too
   const int vbase = s.index_base;
 
-  // ---- Per-face checks: sizes, indices, repeated vertices ----
+  // ---- Per-face checks: sizes, indices, repeated vertices; compacted in place (no copy of a large mesh) ----
   size_t removed_repeats = 0, dropped_faces = 0, first_repeat_face = 0;
-  std::vector<uint32_t> offsets{0};
-  std::vector<int64_t> cv, cuv, cn;
-  std::vector<size_t> src_face;  // original face index of each kept face
-  offsets.reserve(nf + 1);
-  cv.reserve(s.corner_vertex.size());
+  std::vector<int64_t>& cv = s.corner_vertex;
+  std::vector<int64_t>& cuv = s.corner_uv;
+  std::vector<int64_t>& cn = s.corner_normal;
+  std::vector<uint32_t>& offsets = s.face_offsets;
+  std::vector<uint32_t> src_face;  // original index of each kept face; empty while none was dropped (identity)
+  std::vector<uint32_t> keep;
+  size_t w = 0, fo = 0;
+  uint32_t b = offsets[0];
   for (size_t f = 0; f < nf; ++f) {
-    const uint32_t b = s.face_offsets[f], e = s.face_offsets[f + 1];
+    const uint32_t e = offsets[f + 1];
     const uint32_t n = e - b;
     if (n < 3)
       throw MeshError(s.file, s.line_of_face(f),
                       face_prefix(s, f) + "face has " + std::to_string(n) + " " + plural("vertex", n) +
                           " (a face needs at least 3)");
     for (uint32_t k = b; k < e; ++k) {
-      check_index(s, f, s.corner_vertex[k], nv, "vertex", vbase);
-      if (has_corner_uv && s.corner_uv[k] >= 0) check_index(s, f, s.corner_uv[k], s.uv_pool.size(), "texture coordinate", vbase);
-      if (has_corner_n && s.corner_normal[k] >= 0) check_index(s, f, s.corner_normal[k], s.normal_pool.size(), "normal", vbase);
+      check_index(s, f, cv[k], nv, "vertex", vbase);
+      if (has_corner_uv && cuv[k] >= 0) check_index(s, f, cuv[k], s.uv_pool.size(), "texture coordinate", vbase);
+      if (has_corner_n && cn[k] >= 0) check_index(s, f, cn[k], s.normal_pool.size(), "normal", vbase);
     }
     // Drop a corner that repeats the previous one (cyclically): the polygon's shape is unchanged.
-    std::vector<uint32_t> keep;
-    keep.reserve(n);
+    keep.clear();
     for (uint32_t k = b; k < e; ++k) {
       const uint32_t prev = (k == b) ? e - 1 : k - 1;
-      if (s.corner_vertex[k] == s.corner_vertex[prev] && !(k == b && n == 1)) continue;
+      if (cv[k] == cv[prev]) continue;
       keep.push_back(k);
     }
     if (keep.size() != n) {
@@ -102,24 +103,31 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       removed_repeats += n - keep.size();
     }
     if (keep.size() < 3) {
-      ++dropped_faces;
+      if (dropped_faces++ == 0)
+        for (uint32_t i = 0; i < fo; ++i) src_face.push_back(i);
+      b = e;
       continue;
     }
     for (size_t i = 0; i < keep.size(); ++i)
       for (size_t j = i + 1; j < keep.size(); ++j)
-        if (s.corner_vertex[keep[i]] == s.corner_vertex[keep[j]])
+        if (cv[keep[i]] == cv[keep[j]])
           throw MeshError(s.file, s.line_of_face(f),
-                          face_prefix(s, f) + "vertex " + std::to_string(s.corner_vertex[keep[i]] + vbase) +
-                              " appears twice in the face");
-    for (uint32_t k : keep) {
-      cv.push_back(s.corner_vertex[k]);
-      if (has_corner_uv) cuv.push_back(s.corner_uv[k]);
-      if (has_corner_n) cn.push_back(s.corner_normal[k]);
+                          face_prefix(s, f) + "vertex " + std::to_string(cv[keep[i]] + vbase) + " appears twice in the face");
+    for (uint32_t k : keep) {  // w <= k always: moving down in place is safe
+      cv[w] = cv[k];
+      if (has_corner_uv) cuv[w] = cuv[k];
+      if (has_corner_n) cn[w] = cn[k];
+      ++w;
     }
-    offsets.push_back(static_cast<uint32_t>(cv.size()));
-    src_face.push_back(f);
+    offsets[++fo] = static_cast<uint32_t>(w);
+    if (dropped_faces) src_face.push_back(static_cast<uint32_t>(f));
+    b = e;
   }
-  (void)base;
+  offsets.resize(fo + 1);
+  cv.resize(w);
+  if (has_corner_uv) cuv.resize(w);
+  if (has_corner_n) cn.resize(w);
+  auto source_face = [&](size_t f) -> size_t { return src_face.empty() ? f : src_face[f]; };
   if (removed_repeats > 0)
     warnings.add(s.file, s.line_of_face(first_repeat_face),
                  std::to_string(removed_repeats) + " repeated consecutive corner(s) removed, " +
@@ -197,17 +205,17 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       scale = std::max(scale, (p - q).sqrnorm());
     }
     if (!(nrm.norm() > 1e-300) || nrm.norm() <= 1e-15 * scale) {
-      if (zero_area++ == 0) first_zero_area = src_face[f];
+      if (zero_area++ == 0) first_zero_area = source_face(f);
     }
     auto fh = om.add_face(vh);
     if (!fh.is_valid()) {
       // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own
       // copies of its vertices (same positions and attributes), as OpenMesh's own OBJ reader does.
-      if (nonmanifold++ == 0) first_nonmanifold = src_face[f];
+      if (nonmanifold++ == 0) first_nonmanifold = source_face(f);
       for (auto& h : vh) h = add_vertex(source_vertex[h.idx()]);
       fh = om.add_face(vh);
       if (!fh.is_valid())
-        throw MeshError(s.file, s.line_of_face(src_face[f]), face_prefix(s, src_face[f]) + "face could not be added");
+        throw MeshError(s.file, s.line_of_face(source_face(f)), face_prefix(s, source_face(f)) + "face could not be added");
     }
     if (!a.corner_uvs && !a.corner_normals) continue;
     // Walk the face's halfedges in order; each points to the corner's vertex.

@@ -6,6 +6,7 @@
 #include "mesh.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace texmap {
@@ -31,8 +32,20 @@ struct MeshSoup {
   std::vector<long> face_line;            // source line per face (text formats), else empty
   int index_base = 0;                     // how the file numbers vertices in messages (OBJ: 1)
 
+  // For text readers that keep no per-element lines (OBJ): finds the line of element `index` of kind 'v' or 'f'
+  // by rescanning the file, only when a message needs it.
+  std::function<long(char kind, size_t index)> locate_line;
+
   size_t num_faces() const { return face_offsets.size() - 1; }
-  long line_of_face(size_t f) const { return face_line.empty() ? -1 : face_line[f]; }
+  bool has_lines() const { return !face_line.empty() || static_cast<bool>(locate_line); }
+  long line_of_face(size_t f) const {
+    if (!face_line.empty()) return face_line[f];
+    return locate_line ? locate_line('f', f) : -1;
+  }
+  long line_of_vertex(size_t v) const {
+    if (!position_line.empty()) return position_line[v];
+    return locate_line ? locate_line('v', v) : -1;
+  }
 };
 
 // Validates the soup and builds the mesh. Errors throw MeshError naming the file and line or element;

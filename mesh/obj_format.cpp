@@ -47,7 +47,8 @@ bool parse_corner(const char*& p, const char* end, long long idx[3], bool has[3]
 }  // namespace
 
 MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
-  const std::string data = read_file_bytes(path);
+  const FileBytes file(path);
+  const std::string_view data = file.view();
   MeshSoup s;
   s.file = path;
   s.index_base = 1;
@@ -60,6 +61,46 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   bool any_uv = false, any_n = false;
   if (memchr(data.data(), '\0', data.size()) != nullptr)
     throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
+  // Reserve from a quick count of statements (no reallocation while parsing a large file).
+  {
+    size_t nv = 0, nvt = 0, nvn = 0, nf = 0;
+    for (const char* q = p; q < end;) {
+      if (q + 1 < end && q[0] == 'v') {
+        if (q[1] == ' ' || q[1] == '\t') ++nv;
+        else if (q[1] == 't') ++nvt;
+        else if (q[1] == 'n') ++nvn;
+      } else if (q + 1 < end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
+        ++nf;
+      }
+      const char* nl = static_cast<const char*>(memchr(q, '\n', end - q));
+      q = nl ? nl + 1 : end;
+    }
+    s.positions.reserve(nv);
+    s.uv_pool.reserve(nvt);
+    s.normal_pool.reserve(nvn);
+    s.face_offsets.reserve(nf + 1);
+    s.corner_vertex.reserve(nf * 3 + nf / 2);
+  }
+  // Lines are found again only when a message needs one.
+  s.locate_line = [path](char kind, size_t index) -> long {
+    try {
+      const FileBytes again(path);
+      const std::string_view d = again.view();
+      size_t seen = 0;
+      long ln = 0;
+      for (size_t i = 0; i < d.size();) {
+        ++ln;
+        size_t e = d.find('\n', i);
+        if (e == std::string_view::npos) e = d.size();
+        size_t k = i;
+        while (k < e && (d[k] == ' ' || d[k] == '\t')) ++k;
+        if (k + 1 < e && d[k] == kind && (d[k + 1] == ' ' || d[k + 1] == '\t') && seen++ == index) return ln;
+        i = e + 1;
+      }
+    } catch (const MeshError&) {
+    }
+    return -1;
+  };
 
   while (p < end) {
     ++line;
@@ -83,7 +124,6 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       while (q < le && is_space(*q)) ++q;
       if (n < 3 || q != le) fail("cannot read vertex: expected 'v x y z' (optionally 'w' or 'r g b')");
       s.positions.emplace_back(x[0], x[1], x[2]);
-      s.position_line.push_back(line);
       if (n == 6) {
         if (!any_color) {
           s.colors.assign(s.positions.size() - 1, Vec4uc(255, 255, 255, 255));
@@ -140,15 +180,15 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
             resolved[i] = idx[i] - 1;  // range checked in build_mesh (OBJ allows forward references there)
           }
         }
+        // Per-corner UV and normal indices are kept only once some corner has one.
+        if (has[1] && !any_uv) uv_of_corner.reserve(s.corner_vertex.capacity()), uv_of_corner.assign(s.corner_vertex.size(), -1), any_uv = true;
+        if (has[2] && !any_n) n_of_corner.reserve(s.corner_vertex.capacity()), n_of_corner.assign(s.corner_vertex.size(), -1), any_n = true;
         s.corner_vertex.push_back(resolved[0]);
-        uv_of_corner.push_back(resolved[1]);
-        n_of_corner.push_back(resolved[2]);
-        any_uv |= has[1];
-        any_n |= has[2];
+        if (any_uv) uv_of_corner.push_back(resolved[1]);
+        if (any_n) n_of_corner.push_back(resolved[2]);
         ++count;
       }
       s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
-      s.face_line.push_back(line);
     } else if ((kwlen == 1 && (kw[0] == 'o' || kw[0] == 'g' || kw[0] == 's' || kw[0] == 'l' || kw[0] == 'p')) ||
                (kwlen == 6 && (!memcmp(kw, "usemtl", 6) || !memcmp(kw, "mtllib", 6)))) {
       ++ignored_statements;

@@ -24,7 +24,7 @@ struct Tokens {
   std::vector<std::pair<const char*, const char*>> tok;
   std::vector<long> line;
 };
-Tokens tokenize(const std::string& data) {
+Tokens tokenize(std::string_view data) {
   Tokens t;
   const char* p = data.data();
   const char* end = p + data.size();
@@ -45,7 +45,8 @@ Tokens tokenize(const std::string& data) {
 }  // namespace
 
 MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
-  const std::string data = read_file_bytes(path);
+  const FileBytes file(path);
+  const std::string_view data = file.view();
   if (memchr(data.data(), '\0', data.size())) throw MeshError(path, "binary OFF is not supported (file contains NUL bytes)");
   Tokens t = tokenize(data);
   MeshSoup s;
@@ -128,7 +129,8 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
 }
 
 MeshSoup read_stl_soup(const std::string& path, Warnings& warnings) {
-  const std::string data = read_file_bytes(path);
+  const FileBytes file(path);
+  const std::string_view data = file.view();
   MeshSoup s;
   s.file = path;
   // Vertices are shared by exact position (STL stores each triangle's corners separately).

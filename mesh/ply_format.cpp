@@ -122,7 +122,8 @@ class Body {
 }  // namespace
 
 MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
-  const std::string data = read_file_bytes(path);
+  const FileBytes file(path);
+  const std::string_view data = file.view();
   MeshSoup s;
   s.file = path;
   // ---- Header ----
@@ -131,8 +132,8 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
   auto next_line = [&](std::string& out) {
     if (pos >= data.size()) return false;
     size_t e = data.find('\n', pos);
-    if (e == std::string::npos) e = data.size();
-    out.assign(data, pos, e - pos);
+    if (e == std::string_view::npos) e = data.size();
+    out.assign(data.substr(pos, e - pos));
     if (!out.empty() && out.back() == '\r') out.pop_back();
     pos = e + 1;
     ++line;
