@@ -1,5 +1,6 @@
 // texmap: mesh texturing and UV parameterization from the command line.
 #include "cli_common.h"
+#include "huge_pages.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,7 @@
 #include <map>
 
 int main(int argc, char** argv) {
+  texmap::reexec_with_huge_pages(argv);
   using namespace texmap::cli;
   CLI::App app{"texmap: mesh texturing and UV parameterization.\n"
                "Meshes: .obj .ply .off .stl .drc (chosen by extension).\n"

@@ -57,8 +57,9 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
   const double axis_eps = 16 * std::numeric_limits<double>::epsilon() * (mag + size);
   // Normals computed from positions carry that error divided by the edge lengths they come from.
   double edge_sum = 0;
-  for (auto e : om.edges()) edge_sum += om.calc_edge_length(e);
-  const double mean_edge = om.n_edges() ? edge_sum / om.n_edges() : size;
+  if (opt.via == Via::Normal)  // only lines along normals use it
+    for (auto e : om.edges()) edge_sum += om.calc_edge_length(e);
+  const double mean_edge = om.n_edges() && edge_sum > 0 ? edge_sum / om.n_edges() : size;
   NoiseLevel noise;
   noise.position = axis_eps;
   noise.direction = std::max(16 * std::numeric_limits<double>::epsilon(), mean_edge > 0 ? 4 * axis_eps / mean_edge : 0.0);

@@ -6,6 +6,7 @@
 #include "mesh/mesh_soup.h"
 #include "mesh/normals.h"
 
+#include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -85,7 +86,10 @@ const Frame& frame_of(const Surface& s) {
 
 // ---- Polygon soup the mapping and the refinement work on ----
 struct Polygons {
-  std::vector<Vec3d> P;            // positions
+  // Positions: the input mesh's own array (no copy) until refinement makes new ones in P_own.
+  const Vec3d* P = nullptr;
+  size_t nv = 0;
+  std::vector<Vec3d> P_own;
   std::vector<Vec3d> N;            // per-vertex sample normals (when not per corner)
   std::vector<uint32_t> offs{0};   // face f: corners [offs[f], offs[f+1])
   std::vector<int> cv;             // corner -> vertex
@@ -101,8 +105,8 @@ struct Polygons {
 Polygons from_mesh(const Mesh& mesh) {
   const PolyMesh& om = mesh.om;
   Polygons g;
-  g.P.reserve(om.n_vertices());
-  for (auto v : om.vertices()) g.P.push_back(om.point(v));
+  g.P = om.points();
+  g.nv = om.n_vertices();
   if (mesh.attrs.vertex_colors)
     for (auto v : om.vertices()) g.color.push_back(om.color(v));
   if (mesh.attrs.vertex_normals)
@@ -211,7 +215,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
   const bool per_corner = is_box || !g.CN.empty();
   const size_t nf = g.faces();
   const size_t ncorner = g.cv.size();
-  std::vector<Sample> samples(per_corner ? ncorner : g.P.size());
+  std::vector<Sample> samples(per_corner ? ncorner : g.nv);
   std::vector<int> side(is_box ? nf : 0);
   if (is_box)
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const auto& r) {
@@ -226,10 +230,10 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
   tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 4096), [&](const auto& r) {
     for (size_t i = r.begin(); i < r.end(); ++i) {
       if (per_corner) {
-        const Vec3d& n = g.CN.empty() ? g.N[g.cv[i]] : g.CN[i];
+        const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
         samples[i] = sample_point(cx, g.P[g.cv[i]], n, is_box ? side[face_of_corner[i]] : 0, i, true);
       } else {
-        samples[i] = sample_point(cx, g.P[i], g.N[i], 0, i, false);
+        samples[i] = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], 0, i, false);
       }
     }
   });
@@ -248,8 +252,11 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
   const double span = theta_span(surf), t0 = theta0(surf);
   const bool periodic = span > 0;
   const bool check_u = !periodic || span < 2 * M_PI - 1e-12;  // a whole revolution has no "outside" in u
+  tbb::combinable<AssignStats> part;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 2048), [&](const tbb::blocked_range<size_t>& range) {
+  AssignStats& st = part.local();
   std::vector<double> th;
-  for (size_t f = 0; f < nf; ++f) {
+  for (size_t f = range.begin(); f < range.end(); ++f) {
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
     auto S = [&](uint32_t k) -> const Sample& { return samples[per_corner ? k : g.cv[k]]; };
     if (periodic) {
@@ -316,6 +323,12 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
       if ((check_u && (uv[k][0] < 0 || uv[k][0] > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
     }
   }
+  });
+  part.combine_each([&](const AssignStats& p) {
+    st.outside += p.outside;
+    st.poles += p.poles;
+    st.seam_faces += p.seam_faces;
+  });
 }
 
 // ---- Refinement for --max-uv-error ----
@@ -364,7 +377,7 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
     for (size_t f = r.begin(); f < r.end(); ++f) {
       const uint32_t b = g.offs[f], e = g.offs[f + 1];
       const int side = is_box ? box_side(cx, g, f) : 0;
-      auto normal = [&](uint32_t k) { return g.CN.empty() ? g.N[g.cv[k]] : g.CN[k]; };
+      auto normal = [&](uint32_t k) { return !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]]; };
       double worst = 0;
       bool all = false;
       for (uint32_t k = b; k < e; ++k) {
@@ -408,7 +421,7 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
 // split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
 Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
   Polygons o;
-  o.P = g.P;
+  o.P_own.assign(g.P, g.P + g.nv);
   o.N = g.N;
   o.color = g.color;
   o.attr_vn = g.attr_vn;
@@ -416,8 +429,8 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
   // New vertices at marked edges' midpoints.
   for (auto& [key, idx] : marks) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    idx = static_cast<int>(o.P.size());
-    o.P.push_back(0.5 * (g.P[a] + g.P[b]));
+    idx = static_cast<int>(o.P_own.size());
+    o.P_own.push_back(0.5 * (g.P[a] + g.P[b]));
     if (!g.N.empty()) o.N.push_back(unit_or_zero(g.N[a] + g.N[b]));
     if (!g.color.empty()) {
       Vec4uc c;
@@ -500,10 +513,16 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
       }
     }
   }
+  o.P = o.P_own.data();
+  o.nv = o.P_own.size();
   return o;
 }
 
 void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, std::string& used) {
+  if (opt.via != Via::Normal) {
+    used = "not used (--via " + std::string(to_string(opt.via)) + ")";
+    return;  // only the normal O-mapping reads normals
+  }
   const bool input_ok = opt.normals == NormalSource::Input && (mesh.attrs.vertex_normals || mesh.attrs.corner_normals);
   if (input_ok && mesh.attrs.corner_normals) {
     g.CN = g.attr_cn;
@@ -527,7 +546,7 @@ void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, s
 Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
   MeshSoup s;
   s.file = in.source;
-  s.positions = g.P;
+  s.positions.assign(g.P, g.P + g.nv);
   s.colors = g.color;
   s.color_alpha = in.attrs.color_alpha;
   s.vertex_normals = g.attr_vn;
@@ -593,7 +612,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
     throw MeshError(mesh.source, e.diagnostic().message);
   }
   rep.faces_after = g.faces();
-  rep.samples = (std::holds_alternative<BoxSurface>(rep.surface) || !g.CN.empty()) ? g.cv.size() : g.P.size();
+  rep.samples = (std::holds_alternative<BoxSurface>(rep.surface) || !g.CN.empty()) ? g.cv.size() : g.nv;
   rep.corners = g.cv.size();
   rep.misses = st.misses;
   rep.outside = st.outside;
@@ -606,9 +625,13 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   } else {
     mesh.attrs.corner_uvs = true;
     request_attributes(mesh);
-    size_t k = 0;
-    for (auto f : mesh.om.faces())
-      for (auto h : mesh.om.fh_range(f)) mesh.om.set_texcoord2D(h, uv[k++]);
+    PolyMesh& om = mesh.om;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, om.n_faces(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t f = r.begin(); f < r.end(); ++f) {
+        uint32_t k = g.offs[f];
+        for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) om.set_texcoord2D(h, uv[k++]);
+      }
+    });
   }
   return rep;
 }

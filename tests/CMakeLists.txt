@@ -23,5 +23,10 @@ gtest_discover_tests(texmap_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Benchmarks: built with the tests, run by hand (README); a tiny run of each is a ctest smoke test.
 add_executable(texmap_bench_io bench/bench_io.cpp)
-target_link_libraries(texmap_bench_io PRIVATE texmap_testsupport texmap_mesh)
+find_package(tinyobjloader CONFIG REQUIRED)
+target_link_libraries(texmap_bench_io PRIVATE texmap_testsupport texmap_mesh tinyobjloader::tinyobjloader)
 add_test(NAME bench_io_smoke COMMAND texmap_bench_io --triangles 20000 --dir ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(texmap_bench_project bench/bench_project.cpp)
+target_link_libraries(texmap_bench_project PRIVATE texmap_testsupport texmap_mapping TBB::tbb)
+add_test(NAME bench_project_smoke COMMAND texmap_bench_project --triangles 20000)

@@ -2,13 +2,18 @@
 // and Draco and prints MB/s, vertices/s and peak memory per step. Each step runs in its own child process so its
 // peak RSS is its own.  Usage: texmap_bench_io [--triangles N] [--dir DIR] [--csv FILE]
 #include "mesh/mesh_io.h"
+#include "cli/huge_pages.h"
 #include "tests/support/shapes.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <tiny_obj_loader.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <malloc.h>
 #include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -55,6 +60,7 @@ Row in_child(F fn) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  texmap::reexec_with_huge_pages(argv);  // as the texmap CLI does
   long triangles = 2000000;
   std::string dir = std::filesystem::temp_directory_path().string();
   std::string csv;
@@ -81,28 +87,51 @@ int main(int argc, char** argv) {
   FILE* out = csv.empty() ? nullptr : std::fopen(csv.c_str(), "w");
   if (out) std::fprintf(out, "format,step,seconds,megabytes,mb_per_s,mvertices_per_s,peak_mb\n");
   int failures = 0;
-  for (const char* ext : {"obj", "ply", "drc"}) {
-    const std::string path = dir + "/texmap_bench." + ext;
-    for (int step = 0; step < 2; ++step) {
-      Row r = in_child([&]() -> size_t {
-        if (step == 0) return write_mesh(m, path).vertices_written;
-        Warnings w;
-        return read_mesh(path, w).om.n_vertices();
-      });
-      if (!r.ok) {
-        ++failures;
-        std::printf("| %s | %s | failed |\n", ext, step ? "read" : "write");
-        continue;
-      }
-      const double mb = std::filesystem::file_size(path) / 1e6;
-      std::printf("| %s | %s | %.3f | %.1f | %.1f | %.2f | %.0f |\n", ext, step ? "read" : "write", r.seconds, mb,
-                  mb / r.seconds, r.vertices / r.seconds / 1e6, r.peak_kb / 1024.0);
-      if (out)
-        std::fprintf(out, "%s,%s,%.4f,%.2f,%.2f,%.3f,%.1f\n", ext, step ? "read" : "write", r.seconds, mb, mb / r.seconds,
-                     r.vertices / r.seconds / 1e6, r.peak_kb / 1024.0);
+  auto row = [&](const std::string& name, const char* step, const Row& r, const std::string& path) {
+    if (!r.ok) {
+      ++failures;
+      std::printf("| %s | %s | failed |\n", name.c_str(), step);
+      return;
     }
-    std::filesystem::remove(path);
+    const double mb = std::filesystem::file_size(path) / 1e6;
+    std::printf("| %s | %s | %.3f | %.1f | %.1f | %.2f | %.0f |\n", name.c_str(), step, r.seconds, mb, mb / r.seconds,
+                r.vertices / r.seconds / 1e6, r.peak_kb / 1024.0);
+    if (out)
+      std::fprintf(out, "%s,%s,%.4f,%.2f,%.2f,%.3f,%.1f\n", name.c_str(), step, r.seconds, mb, mb / r.seconds,
+                   r.vertices / r.seconds / 1e6, r.peak_kb / 1024.0);
+  };
+  const char* exts[3] = {"obj", "ply", "drc"};
+  auto path_of = [&](const char* ext) { return dir + "/texmap_bench." + ext; };
+  // Writes first (their peak includes the mesh being written), then the mesh is freed so that each read's
+  // peak is the reader's own.
+  for (const char* ext : exts) row(ext, "write", in_child([&]() -> size_t { return write_mesh(m, path_of(ext)).vertices_written; }), path_of(ext));
+  m = Mesh();
+  malloc_trim(0);
+  for (const char* ext : exts) {
+    const std::string path = path_of(ext);
+    row(ext, "read", in_child([&]() -> size_t {
+          Warnings w;
+          return read_mesh(path, w).om.n_vertices();
+        }), path);
+    if (std::string(ext) == "obj") {
+      // Peers on the same file, same run: OpenMesh 9's reader (double traits, per-corner UVs kept) and
+      // tinyobjloader (parse only, no mesh built).
+      row("obj (OpenMesh 9 reader)", "read", in_child([&]() -> size_t {
+            PolyMesh om;
+            om.request_halfedge_texcoords2D();
+            om.request_vertex_normals();
+            OpenMesh::IO::Options o = OpenMesh::IO::Options::FaceTexCoord | OpenMesh::IO::Options::VertexNormal;
+            return OpenMesh::IO::read_mesh(om, path, o) ? om.n_vertices() : 0;
+          }), path);
+      row("obj (tinyobjloader, parse only)", "read", in_child([&]() -> size_t {
+            tinyobj::ObjReaderConfig cfg;
+            cfg.triangulate = false;
+            tinyobj::ObjReader reader;
+            return reader.ParseFromFile(path, cfg) ? reader.GetAttrib().vertices.size() / 3 : 0;
+          }), path);
+    }
   }
+  for (const char* ext : exts) std::filesystem::remove(path_of(ext));
   if (out) std::fclose(out);
   return failures ? 1 : 0;
 }
