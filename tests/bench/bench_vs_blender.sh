@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Whole job side by side, in one run: read a ~2M-triangle sphere OBJ, sphere-project it, write OBJ;
+# texmap project against Blender 3.4 headless (Debian's blender package). Prints wall time, peak memory and ratios.
+# Usage: tests/bench/bench_vs_blender.sh [BUILD_DIR] [TRIANGLES] [RUNS]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-build}
+tri=${2:-2000000}
+runs=${3:-3}
+command -v blender >/dev/null || { echo "bench_vs_blender: install Debian's blender package first" >&2; exit 1; }
+[ -x /usr/bin/time ] || { echo "bench_vs_blender: needs /usr/bin/time (Debian package 'time')" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$build/tests/texmap_make_samples" --sphere "$tri" "$work/in.obj"
+echo "input: $(du -m "$work/in.obj" | cut -f1) MB, $tri triangles (target)"
+measure() {  # prints "seconds peak_mb"
+  /usr/bin/time -f "%e %M" -o "$work/t" "$@" >"$work/log" 2>&1 || { cat "$work/log" >&2; exit 1; }
+  awk '{printf "%s %.0f\n", $1, $2 / 1024}' "$work/t"
+}
+printf '| run | texmap s | texmap peak MB | Blender s | Blender peak MB | time ratio | memory ratio |\n|---|---|---|---|---|---|---|\n'
+for r in $(seq 1 "$runs"); do
+  read -r ts tm < <(measure "$build/cli/texmap" -q project "$work/in.obj" -o "$work/t.obj" --onto sphere)
+  read -r bs bm < <(measure blender -b --factory-startup -noaudio --python "$here/blender_sphere_project.py" -- "$work/in.obj" "$work/b.obj")
+  printf '| %d | %s | %s | %s | %s | %.3f | %.3f |\n' "$r" "$ts" "$tm" "$bs" "$bm" "$(echo "$ts / $bs" | bc -l)" "$(echo "$tm / $bm" | bc -l)"
+done
+grep BLENDER_STEPS "$work/log" || true
