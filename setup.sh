@@ -38,8 +38,10 @@ case "${1:-run}" in
     mkdir -p "$BUILD_DIR/out"
     set -x
     "$T" info data/sphere.obj
-    "$T" convert data/cube.obj "$BUILD_DIR/out/cube.ply"
-    "$T" info "$BUILD_DIR/out/cube.ply"
+    "$T" project data/sphere.obj -o "$BUILD_DIR/out/sphere_uv.obj" --onto sphere --report "$BUILD_DIR/out/sphere_uv.json"
+    "$T" project data/cylinder.ply -o "$BUILD_DIR/out/cylinder_uv.ply" --onto cylinder
+    "$T" convert "$BUILD_DIR/out/sphere_uv.obj" "$BUILD_DIR/out/sphere_uv.drc"
+    "$T" info "$BUILD_DIR/out/sphere_uv.drc"
     ;;
   *)
     echo "usage: ./setup.sh [run|test]" >&2
