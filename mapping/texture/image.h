@@ -1,0 +1,27 @@
+// A map in memory: float texels, 1 to 4 channels, row 0 at v = 0 (the bottom of the picture, as OBJ and Blender
+// have it; converted once when the file is read).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace texmap {
+
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> texels;  // row-major, row 0 = v = 0 (bottom), channels interleaved
+
+  float at(int x, int y, int c) const { return texels[(static_cast<size_t>(y) * width + x) * channels + c]; }
+  float& at(int x, int y, int c) { return texels[(static_cast<size_t>(y) * width + x) * channels + c]; }
+};
+
+// Reads any image OpenImageIO reads (PNG 8/16, EXR half/float, TIFF, JPEG, HDR, PFM) as raw data: no colour
+// transform, 8- and 16-bit integers scaled to [0, 1]. Throws MeshError naming the file for an unreadable file and
+// for a NaN or Inf texel (naming its x, y and channel).
+Image read_image(const std::string& path);
+
+// Writes an image (8-bit for .png/.jpg unless `bits16`, float for .exr/.hdr/.pfm), flipped back so row 0 is the
+// top of the file; atomically (temporary file + rename).
+void write_image(const Image& img, const std::string& path, bool bits16 = false);
+
+}  // namespace texmap

@@ -1,0 +1,63 @@
+// The one place that talks to OpenImageIO for reading and writing pictures.
+#include "image.h"
+
+#include "mesh/atomic_file.h"
+#include "mesh/diagnostics.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace texmap {
+
+Image read_image(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw MeshError(path, "image has no pixels");
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = std::min(spec.nchannels, 4);
+  std::vector<float> top_down(static_cast<size_t>(img.width) * img.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, top_down.data()))
+    throw MeshError(path, "cannot read image: " + in->geterror());
+  in->close();
+  img.texels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
+  for (int y = 0; y < img.height; ++y) {
+    const int src_row = img.height - 1 - y;  // the file's top row is v = 1
+    for (int x = 0; x < img.width; ++x)
+      for (int c = 0; c < img.channels; ++c) {
+        const float t = top_down[(static_cast<size_t>(src_row) * img.width + x) * spec.nchannels + c];
+        if (!std::isfinite(t))
+          throw MeshError(path, "texel (x " + std::to_string(x) + ", y " + std::to_string(src_row) + " from the top, channel " +
+                                    std::to_string(c) + ") is " + (std::isnan(t) ? "NaN" : "infinite"));
+        img.at(x, y, c) = t;
+      }
+  }
+  return img;
+}
+
+void write_image(const Image& img, const std::string& path, bool bits16) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool is_float = ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff";
+  const OIIO::TypeDesc type = is_float ? OIIO::TypeDesc::FLOAT : bits16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  AtomicFile af(path);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw MeshError(path, "cannot write image: " + OIIO::geterror());
+  OIIO::ImageSpec spec(img.width, img.height, img.channels, type);
+  if (!out->open(af.temp_path(), spec)) throw MeshError(path, "cannot write image: " + out->geterror());
+  std::vector<float> top_down(img.texels.size());
+  const size_t row = static_cast<size_t>(img.width) * img.channels;
+  for (int y = 0; y < img.height; ++y)
+    std::copy_n(img.texels.data() + static_cast<size_t>(img.height - 1 - y) * row, row, top_down.data() + static_cast<size_t>(y) * row);
+  if (!out->write_image(OIIO::TypeDesc::FLOAT, top_down.data()) || !out->close())
+    throw MeshError(path, "cannot write image: " + out->geterror());
+  af.commit();
+}
+
+}  // namespace texmap
