@@ -30,3 +30,8 @@ add_test(NAME bench_io_smoke COMMAND texmap_bench_io --triangles 20000 --dir ${C
 add_executable(texmap_bench_project bench/bench_project.cpp)
 target_link_libraries(texmap_bench_project PRIVATE texmap_testsupport texmap_mapping TBB::tbb)
 add_test(NAME bench_project_smoke COMMAND texmap_bench_project --triangles 20000)
+
+add_executable(texmap_bench_texture bench/bench_texture.cpp)
+target_link_libraries(texmap_bench_texture PRIVATE texmap_mapping texmap_mesh OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+target_include_directories(texmap_bench_texture PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME bench_texture_smoke COMMAND texmap_bench_texture --size 256 --lookups 100)

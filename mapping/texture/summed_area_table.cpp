@@ -123,21 +123,59 @@ void SummedAreaTable::rect_sum(long x0, long x1, long y0, long y1, WrapMode wrap
     }
 }
 
+namespace {
+
+// A weighted sum of in-range prefix values P(k), k in [0, n], along one axis.
+struct PrefixCombination {
+  int terms = 0;
+  long idx[32];
+  double w[32];
+  void add(long k, double ww) {
+    if (ww == 0) return;
+    for (int t = 0; t < terms; ++t)
+      if (idx[t] == k) {
+        w[t] += ww;
+        return;
+      }
+    idx[terms] = k, w[terms] = ww, ++terms;
+  }
+  // Adds c times the extended prefix at any integer x.
+  void add_extended(long x, double c, long n, Wrap m) {
+    const Prefix p = extended_prefix(x, n, m);
+    for (int t = 0; t < p.terms; ++t) add(p.k[t], c * p.w[t]);
+  }
+};
+
+// The integral weights of one axis as a combination of prefix values: a run [p, q) of weight 1 is
+// E(q) - E(p), an extra texel i of weight w is w (E(i + 1) - E(i)).
+PrefixCombination to_prefix(const AxisWeights& aw, long n, Wrap m) {
+  PrefixCombination pc;
+  if (aw.run1 > aw.run0) {
+    pc.add_extended(aw.run1, 1, n, m);
+    pc.add_extended(aw.run0, -1, n, m);
+  }
+  for (int i = 0; i < aw.extras; ++i) {
+    pc.add_extended(aw.idx[i] + 1, aw.w[i], n, m);
+    pc.add_extended(aw.idx[i], -aw.w[i], n, m);
+  }
+  return pc;
+}
+
+}  // namespace
+
 void SummedAreaTable::box_integral(double a, double b, double c, double d, WrapMode wrap, double* out) const {
-  const AxisWeights X = axis_weights(std::min(a, b), std::max(a, b));
-  const AxisWeights Y = axis_weights(std::min(c, d), std::max(c, d));
-  double tmp[4];
+  // The 2-D integral is separable: sum over x and y prefix positions of alpha_x beta_y S(x, y).
+  const PrefixCombination X = to_prefix(axis_weights(std::min(a, b), std::max(a, b)), w_, wrap.u);
+  const PrefixCombination Y = to_prefix(axis_weights(std::min(c, d), std::max(c, d)), h_, wrap.v);
   for (int k = 0; k < ch_; ++k) out[k] = 0;
-  auto acc = [&](double wgt, long x0, long x1, long y0, long y1) {
-    if (wgt == 0 || x1 <= x0 || y1 <= y0) return;
-    rect_sum(x0, x1, y0, y1, wrap, tmp);
-    for (int k = 0; k < ch_; ++k) out[k] += wgt * tmp[k];
-  };
-  acc(1, X.run0, X.run1, Y.run0, Y.run1);
-  for (int i = 0; i < X.extras; ++i) acc(X.w[i], X.idx[i], X.idx[i] + 1, Y.run0, Y.run1);
-  for (int j = 0; j < Y.extras; ++j) acc(Y.w[j], X.run0, X.run1, Y.idx[j], Y.idx[j] + 1);
-  for (int i = 0; i < X.extras; ++i)
-    for (int j = 0; j < Y.extras; ++j) acc(X.w[i] * Y.w[j], X.idx[i], X.idx[i] + 1, Y.idx[j], Y.idx[j] + 1);
+  for (int j = 0; j < Y.terms; ++j) {
+    const double* row = table_.data() + static_cast<size_t>(Y.idx[j]) * (w_ + 1) * ch_;
+    for (int i = 0; i < X.terms; ++i) {
+      const double wgt = X.w[i] * Y.w[j];
+      const double* cell = row + static_cast<size_t>(X.idx[i]) * ch_;
+      for (int k = 0; k < ch_; ++k) out[k] += wgt * cell[k];
+    }
+  }
 }
 
 }  // namespace texmap

@@ -3,6 +3,7 @@
 #include "mesh/diagnostics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace texmap {
@@ -132,17 +133,39 @@ void Texture::ewa_level(int level, double u, double v, double du0, double dv0, d
   const double uSqrt = std::sqrt(det * C), vSqrt = std::sqrt(A * det);
   const long s0 = static_cast<long>(std::ceil(s - 2 * invDet * uSqrt)), s1 = static_cast<long>(std::floor(s + 2 * invDet * uSqrt));
   const long t0 = static_cast<long>(std::ceil(t - 2 * invDet * vSqrt)), t1 = static_cast<long>(std::floor(t + 2 * invDet * vSqrt));
+  (void)s0, (void)s1;
+  // Gaussian exp(-2 r^2) - exp(-2), truncated at r^2 = 1 (pbrt's choice), from a table: exp() per texel would cost
+  // more than the rest of the loop.
+  static const std::array<float, 1025> lut = [] {
+    std::array<float, 1025> t{};
+    for (int i = 0; i <= 1024; ++i) t[i] = static_cast<float>(std::exp(-2.0 * i / 1024.0) - std::exp(-2.0));
+    return t;
+  }();
   double sum[4] = {0, 0, 0, 0}, wsum = 0;
-  constexpr double alpha = 2;  // Gaussian exp(-alpha r^2), truncated at r^2 = 1 (pbrt's choice)
+  const int ch = img.channels;
   for (long it = t0; it <= t1; ++it) {
     const double tt = it - t;
-    for (long is = s0; is <= s1; ++is) {
+    // The texels of this row inside the ellipse: A ss^2 + (B tt) ss + (C tt^2 - 1) < 0.
+    const double bq = B * tt, cq = C * tt * tt - 1;
+    const double disc = bq * bq - 4 * A * cq;
+    if (!(disc > 0)) continue;
+    const double sq = std::sqrt(disc);
+    const long is0 = static_cast<long>(std::ceil(s + (-bq - sq) / (2 * A)));
+    const long is1 = static_cast<long>(std::floor(s + (-bq + sq) / (2 * A)));
+    const long yi = wrap_index(it, img.height, wrap_.v);
+    if (yi < 0) continue;
+    const float* row = img.texels.data() + static_cast<size_t>(yi) * img.width * ch;
+    const bool inside = is0 >= 0 && is1 < img.width;
+    for (long is = is0; is <= is1; ++is) {
       const double ss = is - s;
-      const double r2 = A * ss * ss + B * ss * tt + C * tt * tt;
-      if (r2 >= 1) continue;
-      const double w = std::exp(-alpha * r2) - std::exp(-alpha);
-      for (int c = 0; c < img.channels; ++c) sum[c] += w * texel(img, is, it, c);
+      const double r2 = A * ss * ss + bq * ss + C * tt * tt;
+      if (!(r2 < 1)) continue;
+      const double w = lut[static_cast<int>(std::max(0.0, r2) * 1024)];
+      const long xi = inside ? is : wrap_index(is, img.width, wrap_.u);
       wsum += w;
+      if (xi < 0) continue;  // black
+      const float* px = row + xi * ch;
+      for (int c = 0; c < ch; ++c) sum[c] += w * px[c];
     }
   }
   for (int c = 0; c < img.channels; ++c) out[c] = static_cast<float>(wsum > 0 ? sum[c] / wsum : 0);
@@ -163,8 +186,13 @@ void Texture::ewa(double u, double v, const Footprint& fp, float* out) const {
   }
   if (!(shorter > 0) || !(longer > 0)) return bilinear(0, u, v, out);
   const int nlevels = static_cast<int>(pyramid().size());
-  // Level where the minor axis covers about one texel.
-  const double lod = std::max(0.0, std::log2(shorter));
+  // The pyramid level: pbrt-v4 takes the one where the minor axis spans one texel, which leaves a nearly isotropic
+  // ellipse only a few coarse texels (measured: 0.10 of the map's deviation from the exact elliptical Gaussian on
+  // 4-texel footprints). Here the level is the coarser of that one and the one where the ellipse covers about
+  // ewa_texels texels (pi a b / 4^level = ewa_texels), so round footprints get enough texels and long thin ones
+  // do not get more than pbrt gives them.
+  const double by_area = 0.5 * std::log2(M_PI * longer * shorter / ewa_texels);
+  const double lod = std::max(0.0, std::min(std::log2(shorter), by_area));
   const int l0 = static_cast<int>(std::floor(lod));
   if (l0 >= nlevels - 1) return bilinear(nlevels - 1, u, v, out);
   const double t = lod - l0;

@@ -36,7 +36,8 @@ class Texture {
   int height() const { return base_.height; }
   int channels() const { return base_.channels; }
   WrapMode wrap() const { return wrap_; }
-  double max_anisotropy = 16;  // EWA: longer axis at most this many times the shorter (the shorter is widened)
+  double max_anisotropy = 16;   // EWA: longer axis at most this many times the shorter (the shorter is widened)
+  double ewa_texels = 16;       // EWA: texels the ellipse should cover on its pyramid level (see ewa())
 
   // The filtered value at (u, v) over the footprint, one float per channel into out.
   void lookup(Filter f, double u, double v, const Footprint& fp, float* out) const;
