@@ -3,6 +3,8 @@ add_executable(texmap
   cli_common.cpp
   cmd_convert.cpp
   cmd_info.cpp
+  cmd_lookup.cpp
+  texture_options.cpp
   cmd_project.cpp
   parse_values.cpp
   report_json.cpp

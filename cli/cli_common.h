@@ -33,5 +33,6 @@ using Runner = std::function<int()>;
 Runner add_info_command(CLI::App& app);
 Runner add_convert_command(CLI::App& app);
 Runner add_project_command(CLI::App& app);
+Runner add_lookup_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -7,9 +7,7 @@
 #include <vector>
 
 namespace texmap::cli {
-namespace {
-
-std::vector<double> numbers(const std::string& text, char sep, size_t count, const std::string& option, const char* form) {
+std::vector<double> parse_list(const std::string& text, size_t count, char sep, const std::string& option, const char* form) {
   std::vector<double> out;
   const char* p = text.data();
   const char* end = p + text.size();
@@ -25,15 +23,13 @@ std::vector<double> numbers(const std::string& text, char sep, size_t count, con
   return out;
 }
 
-}  // namespace
-
 Vec3d parse_vec3(const std::string& text, const std::string& option) {
-  auto v = numbers(text, ',', 3, option, "X,Y,Z");
+  auto v = parse_list(text, 3, ',', option, "X,Y,Z");
   return Vec3d(v[0], v[1], v[2]);
 }
 
 std::array<double, 2> parse_range(const std::string& text, const std::string& option) {
-  auto v = numbers(text, ':', 2, option, "A:B");
+  auto v = parse_list(text, 2, ':', option, "A:B");
   return {v[0], v[1]};
 }
 

@@ -4,10 +4,18 @@ add_library(texmap_mapping STATIC
   frame.cpp
   project_mesh.cpp
   uv_quality.cpp
-  texture/image_io.cpp
+  texture/image_loader.cpp
   texture/mip_pyramid.cpp
   texture/summed_area_table.cpp
   texture/texture.cpp
 )
 target_include_directories(texmap_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb OpenImageIO::OpenImageIO)
+target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
+
+# OpenImageIO lives in a module loaded on first use (see texture/image_io.cpp), next to the texmap executable.
+add_library(texmap_imageio MODULE texture/image_io.cpp)
+target_include_directories(texmap_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(texmap_imageio PRIVATE texmap_mesh OpenImageIO::OpenImageIO)
+set_target_properties(texmap_imageio PROPERTIES POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
+target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_BUILD_PATH="$<TARGET_FILE:texmap_imageio>")
+add_dependencies(texmap_mapping texmap_imageio)

@@ -15,6 +15,7 @@ add_library(texmap_mesh STATIC
   ply_format.cpp
   silence_openmesh.cpp
 )
+set_target_properties(texmap_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(texmap_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco)

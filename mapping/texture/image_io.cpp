@@ -1,4 +1,6 @@
-// The one place that talks to OpenImageIO for reading and writing pictures.
+// The one place that talks to OpenImageIO for reading and writing pictures. Built as a module that texmap loads
+// only when a command reads or writes an image (image_loader.cpp): OpenImageIO brings 260 shared libraries whose
+// loading costs 0.3 s at every start of the program otherwise.
 #include "image.h"
 
 #include "mesh/atomic_file.h"
@@ -12,7 +14,7 @@
 
 namespace texmap {
 
-Image read_image(const std::string& path) {
+Image read_image_oiio(const std::string& path) {
   if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
@@ -41,7 +43,7 @@ Image read_image(const std::string& path) {
   return img;
 }
 
-void write_image(const Image& img, const std::string& path, bool bits16) {
+void write_image_oiio(const Image& img, const std::string& path, bool bits16) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   const bool is_float = ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff";
@@ -60,4 +62,34 @@ void write_image(const Image& img, const std::string& path, bool bits16) {
   af.commit();
 }
 
+
 }  // namespace texmap
+
+// The module's entry points: errors come back as text (no exception crosses the module boundary).
+extern "C" {
+__attribute__((visibility("default"))) int texmap_module_read_image(const char* path, texmap::Image* out, std::string* error) {
+  try {
+    *out = texmap::read_image_oiio(path);
+    return 0;
+  } catch (const texmap::MeshError& e) {
+    *error = e.diagnostic().message;
+    return 1;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 2;
+  }
+}
+__attribute__((visibility("default"))) int texmap_module_write_image(const texmap::Image* img, const char* path, int bits16,
+                                                                      std::string* error) {
+  try {
+    texmap::write_image_oiio(*img, path, bits16 != 0);
+    return 0;
+  } catch (const texmap::MeshError& e) {
+    *error = e.diagnostic().message;
+    return 1;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 2;
+  }
+}
+}

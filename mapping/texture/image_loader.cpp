@@ -1,0 +1,69 @@
+// read_image / write_image through the OpenImageIO module (image_io.cpp), loaded on first use.
+#include "image.h"
+
+#include "mesh/diagnostics.h"
+
+#include <dlfcn.h>
+#include <filesystem>
+#include <mutex>
+
+namespace texmap {
+namespace {
+
+using ReadFn = int (*)(const char*, Image*, std::string*);
+using WriteFn = int (*)(const Image*, const char*, int, std::string*);
+
+struct Module {
+  ReadFn read = nullptr;
+  WriteFn write = nullptr;
+  std::string error;
+};
+
+const Module& module() {
+  static Module m;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // TEXMAP_IMAGEIO_MODULE, then next to the executable, then where the build put it.
+    std::vector<std::string> candidates;
+    if (const char* env = std::getenv("TEXMAP_IMAGEIO_MODULE")) candidates.push_back(env);
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) candidates.push_back((exe.parent_path() / "libtexmap_imageio.so").string());
+    candidates.push_back(TEXMAP_IMAGEIO_BUILD_PATH);
+    void* h = nullptr;
+    for (const auto& c : candidates) {
+      if (!std::filesystem::exists(c, ec)) continue;
+      h = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (h) break;
+      m.error = dlerror();
+    }
+    if (!h) {
+      if (m.error.empty()) m.error = "module libtexmap_imageio.so not found (set TEXMAP_IMAGEIO_MODULE)";
+      return;
+    }
+    m.read = reinterpret_cast<ReadFn>(dlsym(h, "texmap_module_read_image"));
+    m.write = reinterpret_cast<WriteFn>(dlsym(h, "texmap_module_write_image"));
+    if (!m.read || !m.write) m.error = "libtexmap_imageio.so lacks its entry points";
+  });
+  return m;
+}
+
+}  // namespace
+
+Image read_image(const std::string& path) {
+  const Module& m = module();
+  if (!m.read) throw MeshError(path, "cannot read images: " + m.error);
+  Image img;
+  std::string err;
+  if (m.read(path.c_str(), &img, &err) != 0) throw MeshError(path, err);
+  return img;
+}
+
+void write_image(const Image& img, const std::string& path, bool bits16) {
+  const Module& m = module();
+  if (!m.write) throw MeshError(path, "cannot write images: " + m.error);
+  std::string err;
+  if (m.write(&img, path.c_str(), bits16 ? 1 : 0, &err) != 0) throw MeshError(path, err);
+}
+
+}  // namespace texmap
