@@ -4,6 +4,8 @@ add_executable(texmap
   cmd_convert.cpp
   cmd_info.cpp
   cmd_lookup.cpp
+  cmd_preview.cpp
+  preview_options.cpp
   texture_options.cpp
   cmd_project.cpp
   parse_values.cpp

@@ -5,6 +5,7 @@
 #include "mapping/uv_quality.h"
 #include "mesh/mesh_io.h"
 #include "parse_values.h"
+#include "preview_options.h"
 #include "report_json.h"
 #include "write_options.h"
 
@@ -22,6 +23,7 @@ struct ProjectCli {
   std::string normals = "input", on_miss = "surface";
   double radius = 0, height = 0, max_uv_error = 0;
   size_t max_faces = 20000000;
+  std::string preview, uv_layout;
   bool in_place = false;
   WriteOptions write;
 };
@@ -98,8 +100,12 @@ Runner add_project_command(CLI::App& app) {
                   "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
   sub->add_option("--max-faces", c->max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
   sub->add_option("--report", c->report, "Write a JSON report (fitted surface, counts, UV quality) to FILE ('-' for stdout)");
+  sub->add_option("--preview", c->preview, "Also render the result to this PNG (a checker on two views; see texmap preview)");
+  sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
+    for (const std::string& out : {c->preview, c->uv_layout})
+      if (!out.empty()) check_output_path(c->input, out, false);
     check_output_path(c->input, c->output, c->in_place);
     format_of(c->output);
     const ProjectOptions opt = to_options(*c);
@@ -119,6 +125,8 @@ Runner add_project_command(CLI::App& app) {
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     const auto t3 = std::chrono::steady_clock::now();
     print_write_report(wr, c->output);
+    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
+    if (!c->uv_layout.empty()) write_uv_layout(mesh, c->uv_layout, 512);
     if (!c->report.empty()) {
       nlohmann::json j;
       j["input"] = c->input;

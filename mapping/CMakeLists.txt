@@ -4,6 +4,9 @@ add_library(texmap_mapping STATIC
   frame.cpp
   project_mesh.cpp
   uv_quality.cpp
+  preview/render_view.cpp
+  preview/tiny_font.cpp
+  preview/uv_layout.cpp
   texture/image_loader.cpp
   texture/mip_pyramid.cpp
   texture/summed_area_table.cpp

@@ -89,4 +89,35 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
   return q;
 }
 
+std::vector<double> face_l2_stretch(const Mesh& mesh) {
+  const PolyMesh& om = mesh.om;
+  std::vector<double> out(om.n_faces(), std::nan(""));
+  if (!mesh.attrs.corner_uvs) return out;
+  std::vector<double> acc(om.n_faces(), 0), a3s(om.n_faces(), 0);
+  double sum3 = 0, sumuv = 0;
+  std::vector<OpenMesh::HalfedgeHandle> hs;
+  for (auto f : om.faces()) {
+    hs.clear();
+    for (auto h : om.fh_range(f)) hs.push_back(h);
+    for (size_t k = 1; k + 1 < hs.size(); ++k) {
+      const Vec3d p1 = om.point(om.to_vertex_handle(hs[0])), p2 = om.point(om.to_vertex_handle(hs[k])),
+                  p3 = om.point(om.to_vertex_handle(hs[k + 1]));
+      const Vec2d t1 = om.texcoord2D(hs[0]), t2 = om.texcoord2D(hs[k]), t3 = om.texcoord2D(hs[k + 1]);
+      const double a3 = 0.5 * cross(p2 - p1, p3 - p1).norm();
+      const double auv2 = (t2[0] - t1[0]) * (t3[1] - t1[1]) - (t3[0] - t1[0]) * (t2[1] - t1[1]);
+      if (auv2 == 0 || a3 == 0) continue;
+      const Vec3d Ss = (p1 * (t2[1] - t3[1]) + p2 * (t3[1] - t1[1]) + p3 * (t1[1] - t2[1])) / auv2;
+      const Vec3d St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
+      acc[f.idx()] += 0.5 * (dot(Ss, Ss) + dot(St, St)) * a3;
+      a3s[f.idx()] += a3;
+      sum3 += a3;
+      sumuv += 0.5 * std::abs(auv2);
+    }
+  }
+  const double norm = (sum3 > 0 && sumuv > 0) ? std::sqrt(sumuv / sum3) : 1;
+  for (size_t f = 0; f < out.size(); ++f)
+    if (a3s[f] > 0) out[f] = std::sqrt(acc[f] / a3s[f]) * norm;
+  return out;
+}
+
 }  // namespace texmap

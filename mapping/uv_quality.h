@@ -4,6 +4,8 @@
 
 #include "mesh/mesh.h"
 
+#include <vector>
+
 namespace texmap {
 
 struct UVQuality {
@@ -20,5 +22,9 @@ struct UVQuality {
 
 // Requires mesh.attrs.corner_uvs.
 UVQuality measure_uv_quality(const Mesh& mesh);
+
+// Per face: L2 stretch with the same global normalization as UVQuality::l2_stretch (1 = an isometry up to the
+// mesh's overall UV scale); NaN for faces with no UV or 3-D area. Requires corner UVs.
+std::vector<double> face_l2_stretch(const Mesh& mesh);
 
 }  // namespace texmap

@@ -1,0 +1,32 @@
+// Pictures from the command line: `texmap preview` and the --preview option of commands that write a mesh.
+#pragma once
+
+#include "mesh/mesh.h"
+#include "texture_options.h"
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace texmap::cli {
+
+struct PreviewCli {
+  std::string size = "800x400";
+  std::string texture = "checker";
+  std::vector<std::string> views;  // empty: two views from opposite sides
+  int checker = 8;
+  int supersample = 3;
+  TextureCli tex;
+};
+
+// --size, --texture, --view, --checker, --supersample (and --filter/--wrap for a texture file) on `texmap preview`.
+void add_preview_options(CLI::App& sub, PreviewCli& p);
+// Renders `mesh` as `p` says and writes the PNG atomically.
+void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& p);
+// Writes the UV layout picture (size: the height of `p.size`, at least 256).
+void write_uv_layout(const Mesh& mesh, const std::string& path, int size);
+
+}  // namespace texmap::cli

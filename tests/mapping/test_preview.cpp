@@ -1,0 +1,107 @@
+// Pictures: a plane seen head-on with a checker shows the expected colours at known pixels; a cube's hidden faces
+// do not show; the UV layout fills the expected pixels and paints a flipped face red.
+#include "mapping/preview/render_view.h"
+#include "mapping/preview/uv_layout.h"
+#include "tests/support/shapes.h"
+
+#include <gtest/gtest.h>
+
+namespace texmap {
+namespace {
+
+Vec3d px(const Image& img, int x, int y) { return Vec3d(img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)); }
+
+TEST(Preview, PlaneHeadOnShowsCheckerQuadrants) {
+  // The unit square in z = 0 with UV = (x, y), seen from +z: the camera's up is +y, so up in the picture is +v.
+  Mesh g = shapes::grid(4, 4);
+  RenderOptions o;
+  o.width = o.height = 101;
+  o.views = {Vec3d(0, 0, 1)};
+  o.checker_cells = 2;  // four quadrants: (u<1/2, v<1/2) and (u>1/2, v>1/2) light, the others dark
+  const Image img = render_views(g, o);
+  ASSERT_EQ(img.width, 101);
+  ASSERT_EQ(img.height, 101);
+  const int c = 50;
+  const double light = px(img, c + 10, c + 10)[0], dark = px(img, c - 10, c + 10)[0];
+  EXPECT_GT(light, 0.8);  // 0.93 x (0.22 + 0.78 |n.l|), n.l close to 1
+  EXPECT_LT(dark, 0.35);
+  EXPECT_NEAR(px(img, c - 10, c - 10)[0], light, 0.02);  // lower-left: u, v < 1/2, light
+  EXPECT_NEAR(px(img, c + 10, c - 10)[0], dark, 0.02);   // lower-right: dark
+  // The dark colour is blue-ish (0.22, 0.30, 0.45 before shading): blue > red.
+  EXPECT_GT(px(img, c - 10, c + 10)[2], px(img, c - 10, c + 10)[0]);
+  // The corners of the picture are background (the framing leaves a margin around the bounding sphere).
+  EXPECT_NEAR(px(img, 0, 0)[0], 0.15, 1e-6);
+}
+
+TEST(Preview, HiddenFacesOfACubeDoNotShow) {
+  // The sample cube's cross atlas: every side has its own cell, so a texture with one colour per cell tells which
+  // side is seen. Looking along -x (camera on +x), only the +x side (cell 2,1) may appear.
+  Mesh m = shapes::cube(0.5);
+  Image t;
+  t.width = 4, t.height = 3, t.channels = 3;
+  t.texels.assign(4 * 3 * 3, 0.f);
+  auto cell = [&](int cu, int cv, Vec3d c) {
+    for (int k = 0; k < 3; ++k) t.at(cu, cv, k) = static_cast<float>(c[k]);
+  };
+  cell(2, 1, Vec3d(0, 1, 0));  // +x: green
+  cell(0, 1, Vec3d(1, 0, 0));  // -x: red
+  cell(1, 0, Vec3d(0, 0, 1));  // -z
+  cell(1, 2, Vec3d(1, 1, 0));  // +z
+  cell(1, 1, Vec3d(1, 0, 1));  // -y
+  cell(3, 1, Vec3d(0, 1, 1));  // +y
+  const Texture tex(t, {Wrap::Clamp, Wrap::Clamp});
+  RenderOptions o;
+  o.width = o.height = 64;
+  o.views = {Vec3d(1, 0, 0)};
+  o.texture = &tex;
+  o.filter = Filter::Nearest;
+  o.supersample = 1;
+  const Image img = render_views(m, o);
+  int green = 0, other = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const Vec3d c = px(img, x, y);
+      if (c[1] > 0.3 && c[0] < 0.05 && c[2] < 0.05) ++green;
+      else if (c[0] > 0.3 || c[2] > 0.3) ++other;  // any other side's colour
+    }
+  EXPECT_GT(green, 400);
+  EXPECT_EQ(other, 0);
+}
+
+TEST(Preview, UVLayoutFillsTheFacesAndPaintsFlippedRed) {
+  // One quad covering [0, 1/2]^2 in UV, and one flipped triangle in the upper-right quadrant.
+  Mesh m;
+  m.attrs.corner_uvs = true;
+  request_attributes(m);
+  auto& om = m.om;
+  auto a = om.add_vertex(Vec3d(0, 0, 0)), b = om.add_vertex(Vec3d(1, 0, 0)), c = om.add_vertex(Vec3d(1, 1, 0)),
+       d = om.add_vertex(Vec3d(0, 1, 0));
+  auto f = om.add_face(std::vector<OpenMesh::VertexHandle>{a, b, c, d});
+  for (auto h : om.fh_range(f)) om.set_texcoord2D(h, om.point(om.to_vertex_handle(h))[0] * Vec2d(0.5, 0) + om.point(om.to_vertex_handle(h))[1] * Vec2d(0, 0.5));
+  auto e = om.add_vertex(Vec3d(2, 0, 0)), g = om.add_vertex(Vec3d(2, 1, 0));
+  auto f2 = om.add_face(std::vector<OpenMesh::VertexHandle>{b, e, g});
+  for (auto h : om.fh_range(f2)) {
+    const auto v = om.to_vertex_handle(h);
+    // Mirrored in u: the triangle's UV winding is opposite to its 3-D winding.
+    om.set_texcoord2D(h, v == b ? Vec2d(0.9, 0.6) : v == e ? Vec2d(0.6, 0.6) : Vec2d(0.6, 0.9));
+  }
+  UVLayoutOptions o;
+  o.size = 200;
+  const Image img = render_uv_layout(m, o);
+  EXPECT_EQ(img.width, 350);
+  EXPECT_EQ(img.height, 200);
+  // Inside the quad (not on an edge): its stretch colour (stretch 1 after normalization? the quad maps 1 -> 1/2
+  // uniformly: an isometry up to scale, so the colour of stretch 1).
+  const Vec3d q = px(img, 50, 50), want = stretch_colour(1.0);
+  EXPECT_NEAR(q[0], want[0], 1e-6);
+  EXPECT_NEAR(q[2], want[2], 1e-6);
+  // Outside every face: white.
+  EXPECT_NEAR(px(img, 150, 40)[0], 0.97, 1e-6);
+  // Inside the flipped triangle: red.
+  const Vec3d r = px(img, 130, 130);
+  EXPECT_NEAR(r[0], kFlippedRGB[0], 1e-6);
+  EXPECT_NEAR(r[1], kFlippedRGB[1], 1e-6);
+}
+
+}  // namespace
+}  // namespace texmap
