@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
             OpenMesh::IO::Options o = OpenMesh::IO::Options::FaceTexCoord | OpenMesh::IO::Options::VertexNormal;
             return OpenMesh::IO::read_mesh(om, path, o) ? om.n_vertices() : 0;
           }), path);
-      row("obj (tinyobjloader, parse only)", "read", in_child([&]() -> size_t {
+      row("obj (tinyobjloader parse only)", "read", in_child([&]() -> size_t {
             tinyobj::ObjReaderConfig cfg;
             cfg.triangulate = false;
             tinyobj::ObjReader reader;

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The README's pictures: the sample meshes under each projection, and UV layouts.
+# Usage: tests/tools/make_pictures.sh [BUILD_DIR] [OUT_DIR]   (defaults: build data/pictures)
+set -euo pipefail
+build=${1:-build}
+out=${2:-data/pictures}
+T="$build/cli/texmap"
+mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for onto in sphere cylinder box plane; do
+  "$T" -q project data/sphere.obj -o "$tmp/sphere_$onto.obj" --onto "$onto" \
+    --preview "$out/sphere_$onto.png" --uv-layout "$tmp/layout.png"
+  cp "$tmp/layout.png" "$out/sphere_${onto}_uv.png"
+done
+"$T" -q project data/torus.off -o "$tmp/torus.obj" --onto cylinder --via centroid --preview "$out/torus_cylinder_centroid.png"
+"$T" -q project data/sphere.obj -o "$tmp/cap.obj" --onto sphere --theta 0:90 --phi 45:90 --preview "$out/sphere_part.png"
+"$T" -q preview data/cube.obj -o "$out/cube_input.png" --uv-layout "$out/cube_input_uv.png" --checker 16
+ls -1 "$out"
