@@ -8,6 +8,7 @@ add_executable(texmap
   preview_options.cpp
   texture_options.cpp
   cmd_project.cpp
+  projection_cli.cpp
   parse_values.cpp
   report_json.cpp
   write_options.cpp

@@ -4,7 +4,7 @@
 #include "mapping/project_mesh.h"
 #include "mapping/uv_quality.h"
 #include "mesh/mesh_io.h"
-#include "parse_values.h"
+#include "projection_cli.h"
 #include "preview_options.h"
 #include "report_json.h"
 #include "write_options.h"
@@ -19,43 +19,11 @@ namespace {
 
 struct ProjectCli {
   std::string input, output, report;
-  std::string onto, via = "surface", center, axis = "0,0,1", ref = "1,0,0", bounds, centroid, theta, phi;
-  std::string normals = "input", on_miss = "surface";
-  double radius = 0, height = 0, max_uv_error = 0;
-  size_t max_faces = 20000000;
   std::string preview, uv_layout;
+  ProjectionCli proj;
   bool in_place = false;
   WriteOptions write;
 };
-
-ProjectOptions to_options(const ProjectCli& c) {
-  ProjectOptions o;
-  const std::map<std::string, SurfaceKind> kinds = {{"plane", SurfaceKind::Plane}, {"cylinder", SurfaceKind::Cylinder},
-                                                    {"sphere", SurfaceKind::Sphere}, {"box", SurfaceKind::Box}};
-  o.onto = kinds.at(c.onto);
-  const std::map<std::string, Via> vias = {{"normal", Via::Normal}, {"centroid", Via::Centroid}, {"surface", Via::Surface}};
-  o.via = vias.at(c.via);
-  if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
-  o.axis = parse_vec3(c.axis, "--axis");
-  o.ref = parse_vec3(c.ref, "--ref");
-  if (c.radius > 0) o.radius = c.radius;
-  if (c.height > 0) o.height = c.height;
-  if (!c.bounds.empty()) o.bounds = parse_bounds(c.bounds, "--bounds");
-  if (!c.centroid.empty()) o.centroid = parse_vec3(c.centroid, "--centroid");
-  if (!c.theta.empty()) o.theta_deg = parse_range(c.theta, "--theta");
-  if (!c.phi.empty()) o.phi_deg = parse_range(c.phi, "--phi");
-  if ((o.theta_deg || o.phi_deg) && o.onto != SurfaceKind::Sphere) throw UsageError("--theta and --phi apply to --onto sphere only");
-  if (o.bounds && o.onto != SurfaceKind::Plane) throw UsageError("--bounds applies to --onto plane only");
-  if (c.height > 0 && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
-  const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
-                                                  {"area", NormalSource::Area}, {"face", NormalSource::Face}};
-  o.normals = ns.at(c.normals);
-  const std::map<std::string, OnMiss> om = {{"surface", OnMiss::Surface}, {"error", OnMiss::Error}, {"keep", OnMiss::Keep}};
-  o.on_miss = om.at(c.on_miss);
-  o.max_uv_error = c.max_uv_error;
-  o.max_faces = c.max_faces;
-  return o;
-}
 
 }  // namespace
 
@@ -80,25 +48,7 @@ Runner add_project_command(CLI::App& app) {
       "their face's mean u.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .drc keep UVs)")->required();
-  sub->add_option("--onto", c->onto, "Intermediate surface")->required()->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
-  sub->add_option("--via", c->via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
-  sub->add_option("--center", c->center, "X,Y,Z: sphere centre, cylinder base centre, plane origin, box centre (default: fitted)");
-  sub->add_option("--axis", c->axis, "X,Y,Z: the surface's axis (plane normal)")->capture_default_str();
-  sub->add_option("--ref", c->ref, "X,Y,Z: reference direction, u = 0 (made perpendicular to the axis)")->capture_default_str();
-  sub->add_option("--radius", c->radius, "Sphere or cylinder radius, object units (default: fitted)");
-  sub->add_option("--height", c->height, "Cylinder height along the axis, object units (default: fitted)");
-  sub->add_option("--bounds", c->bounds, "UL:UR,VL:VR plane bounds in object units (default: the mesh's extent)");
-  sub->add_option("--centroid", c->centroid, "X,Y,Z for --via centroid (default: volume centroid if closed, else area centroid)");
-  sub->add_option("--theta", c->theta, "T0:T1 sphere part, degrees around the axis (default 0:360)");
-  sub->add_option("--phi", c->phi, "F0:F1 sphere part, degrees from the +axis pole (default 0:180)");
-  sub->add_option("--normals", c->normals, "Normals for --via normal: the input's (else angle-weighted), or computed")
-      ->capture_default_str()->check(CLI::IsMember({"input", "angle", "area", "face"}));
-  sub->add_option("--on-miss", c->on_miss, "When the line misses the surface: fall back to --via surface, fail, or keep the input's UV")
-      ->capture_default_str()->check(CLI::IsMember({"surface", "error", "keep"}));
-  sub->add_option("--max-uv-error", c->max_uv_error,
-                  "Split faces (on their own plane) until linear UV interpolation is within E of the exact mapping, UV units "
-                  "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-faces", c->max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+  add_projection_options(*sub, c->proj, true);
   sub->add_option("--report", c->report, "Write a JSON report (fitted surface, counts, UV quality) to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG (a checker on two views; see texmap preview)");
   sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout to this PNG");
@@ -108,7 +58,7 @@ Runner add_project_command(CLI::App& app) {
       if (!out.empty()) check_output_path(c->input, out, false);
     check_output_path(c->input, c->output, c->in_place);
     format_of(c->output);
-    const ProjectOptions opt = to_options(*c);
+    const ProjectOptions opt = to_options(c->proj);
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);

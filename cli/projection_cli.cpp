@@ -1,0 +1,65 @@
+#include "projection_cli.h"
+
+#include "mesh/diagnostics.h"
+#include "parse_values.h"
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+
+namespace texmap::cli {
+
+void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required) {
+  CLI::Option* onto = sub.add_option("--onto", c.onto, "Intermediate surface")->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
+  if (onto_required) onto->required();
+  sub.add_option("--via", c.via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
+  sub.add_option("--center", c.center, "X,Y,Z: sphere centre, cylinder base centre, plane origin, box centre (default: fitted)");
+  sub.add_option("--axis", c.axis, "X,Y,Z: the surface's axis (plane normal)")->capture_default_str();
+  sub.add_option("--ref", c.ref, "X,Y,Z: reference direction, u = 0 (made perpendicular to the axis)")->capture_default_str();
+  sub.add_option("--radius", c.radius, "Sphere or cylinder radius, object units (default: fitted)");
+  sub.add_option("--height", c.height, "Cylinder height along the axis, object units (default: fitted)");
+  sub.add_option("--bounds", c.bounds, "UL:UR,VL:VR plane bounds in object units (default: the mesh's extent)");
+  sub.add_option("--centroid", c.centroid, "X,Y,Z for --via centroid (default: volume centroid if closed, else area centroid)");
+  sub.add_option("--theta", c.theta, "T0:T1 sphere part, degrees around the axis (default 0:360)");
+  sub.add_option("--phi", c.phi, "F0:F1 sphere part, degrees from the +axis pole (default 0:180)");
+  sub.add_option("--normals", c.normals, "Normals for --via normal: the input's (else angle-weighted), or computed")
+      ->capture_default_str()->check(CLI::IsMember({"input", "angle", "area", "face"}));
+  sub.add_option("--on-miss", c.on_miss, "When the line misses the surface: fall back to --via surface, fail, or keep the input's UV")
+      ->capture_default_str()->check(CLI::IsMember({"surface", "error", "keep"}));
+  sub.add_option("--max-uv-error", c.max_uv_error,
+                  "Split faces (on their own plane) until linear UV interpolation is within E of the exact mapping, UV units "
+                  "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
+  sub.add_option("--max-faces", c.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+}
+
+ProjectOptions to_options(const ProjectionCli& c) {
+  ProjectOptions o;
+  const std::map<std::string, SurfaceKind> kinds = {{"plane", SurfaceKind::Plane}, {"cylinder", SurfaceKind::Cylinder},
+                                                    {"sphere", SurfaceKind::Sphere}, {"box", SurfaceKind::Box}};
+  o.onto = kinds.at(c.onto);
+  const std::map<std::string, Via> vias = {{"normal", Via::Normal}, {"centroid", Via::Centroid}, {"surface", Via::Surface}};
+  o.via = vias.at(c.via);
+  if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
+  o.axis = parse_vec3(c.axis, "--axis");
+  o.ref = parse_vec3(c.ref, "--ref");
+  if (c.radius > 0) o.radius = c.radius;
+  if (c.height > 0) o.height = c.height;
+  if (!c.bounds.empty()) o.bounds = parse_bounds(c.bounds, "--bounds");
+  if (!c.centroid.empty()) o.centroid = parse_vec3(c.centroid, "--centroid");
+  if (!c.theta.empty()) o.theta_deg = parse_range(c.theta, "--theta");
+  if (!c.phi.empty()) o.phi_deg = parse_range(c.phi, "--phi");
+  if ((o.theta_deg || o.phi_deg) && o.onto != SurfaceKind::Sphere) throw UsageError("--theta and --phi apply to --onto sphere only");
+  if (o.bounds && o.onto != SurfaceKind::Plane) throw UsageError("--bounds applies to --onto plane only");
+  if (c.height > 0 && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
+  const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
+                                                  {"area", NormalSource::Area}, {"face", NormalSource::Face}};
+  o.normals = ns.at(c.normals);
+  const std::map<std::string, OnMiss> om = {{"surface", OnMiss::Surface}, {"error", OnMiss::Error}, {"keep", OnMiss::Keep}};
+  o.on_miss = om.at(c.on_miss);
+  o.max_uv_error = c.max_uv_error;
+  o.max_faces = c.max_faces;
+  return o;
+}
+
+
+}  // namespace texmap::cli
