@@ -35,5 +35,6 @@ Runner add_convert_command(CLI::App& app);
 Runner add_project_command(CLI::App& app);
 Runner add_lookup_command(CLI::App& app);
 Runner add_preview_command(CLI::App& app);
+Runner add_bump_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   reg(add_project_command);
   reg(add_lookup_command);
   reg(add_preview_command);
+  reg(add_bump_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,8 @@
 # texmap_mapping: surfaces (S), projections (O), per-corner assignment over a mesh, UV quality.
 add_library(texmap_mapping STATIC
+  bump/bump.cpp
+  bump/normal_map.cpp
+  bump/surface_derivatives.cpp
   fit_surface.cpp
   frame.cpp
   project_mesh.cpp

@@ -35,3 +35,7 @@ add_executable(texmap_bench_texture bench/bench_texture.cpp)
 target_link_libraries(texmap_bench_texture PRIVATE texmap_mapping texmap_mesh OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 target_include_directories(texmap_bench_texture PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_texture_smoke COMMAND texmap_bench_texture --size 256 --lookups 100)
+
+add_executable(texmap_bench_bump bench/bench_bump.cpp)
+target_link_libraries(texmap_bench_bump PRIVATE texmap_testsupport texmap_mapping)
+add_test(NAME bench_bump_smoke COMMAND texmap_bench_bump --triangles 2000 --size 64)

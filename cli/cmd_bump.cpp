@@ -1,0 +1,132 @@
+// texmap bump IN -o OUT --map FILE [--scale S] [--filter F] [--normal-map FILE --size N [--gutter G] [--green up|down]]
+//   [--report FILE.json], with the projection options of texmap project when the input has no UVs.
+#include "cli_common.h"
+#include "preview_options.h"
+#include "projection_cli.h"
+#include "report_json.h"
+#include "texture_options.h"
+#include "write_options.h"
+
+#include "mapping/bump/normal_map.h"
+#include "mapping/project_mesh.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+
+namespace texmap::cli {
+namespace {
+
+struct BumpCli {
+  std::string input, output, map, report, normal_map, green = "up", preview;
+  double scale = 1;
+  int size = 1024, gutter = 4, bits = 8;
+  bool in_place = false;
+  TextureCli tex;
+  ProjectionCli proj;
+  WriteOptions write;
+};
+
+}  // namespace
+
+Runner add_bump_command(CLI::App& app) {
+  auto c = std::make_shared<BumpCli>();
+  CLI::App* sub = app.add_subcommand(
+      "bump",
+      "Bake bump mapping onto a mesh's normals (seed: N' = N + B_u (N^ x O_v) - B_v (N^ x O_u), N = O_u x O_v,\n"
+      "then normalized), and optionally into a tangent-space normal map. B = --scale x the map's --channel.\n"
+      "O_u, O_v come from each face's positions and UVs (least squares; the inverse UV Jacobian), averaged per corner\n"
+      "over the faces that share its UV. B_u, B_v are central differences of the filtered map at footprint scale\n"
+      "(+-h, h = max(one texel, half the local UV spacing), each lookup filtered over 2h).\n"
+      "Faces with no UV area keep their normal and are counted. Normals are written per vertex where all corners of\n"
+      "a vertex agree, else per corner. If the input has no UVs, give --onto (and any option of texmap project).\n"
+      "Normal map: MikkTSpace conventions (angle-weighted per-corner tangents, bitangent sign, per-pixel bitangent\n"
+      "from the interpolated N and T), --green up = OpenGL (default), down = DirectX.");
+  sub->add_option("input", c->input, "Mesh to read")->required();
+  sub->add_option("-o,--output", c->output, "Mesh to write with the bumped normals")->required();
+  sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
+  sub->add_option("--scale", c->scale, "Height of a map value of 1, object units")->capture_default_str();
+  add_texture_options(*sub, c->tex, true);
+  sub->add_option("--normal-map", c->normal_map, "Also bake a tangent-space normal map to this image (.png 8/16 bit, .exr)");
+  sub->add_option("--size", c->size, "Normal map size N (N x N texels)")->capture_default_str()->check(CLI::Range(1, 32768));
+  sub->add_option("--gutter", c->gutter, "Texels of dilation around each UV chart")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--green", c->green, "Green channel: up (OpenGL) or down (DirectX)")->capture_default_str()->check(CLI::IsMember({"up", "down"}));
+  sub->add_option("--bits", c->bits, "PNG bit depth of the normal map")->capture_default_str()->check(CLI::IsMember({8, 16}));
+  sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
+  sub->add_option("--preview", c->preview, "Also render the result to this PNG");
+  add_projection_options(*sub, c->proj, false);
+  add_write_options(*sub, c->write, c->in_place);
+  return [c]() {
+    check_output_path(c->input, c->output, c->in_place);
+    if (!c->normal_map.empty()) check_output_path(c->input, c->normal_map, false);
+    format_of(c->output);
+    const Filter filter = parse_filter(c->tex);
+    const auto t0 = std::chrono::steady_clock::now();
+    Warnings w;
+    Mesh mesh = read_mesh(c->input, w);
+    print_warnings(w);
+    nlohmann::json j;
+    bool periodic_u = false;
+    if (!c->proj.onto.empty()) {
+      const ProjectOptions po = to_options(c->proj);
+      const ProjectReport pr = project_mesh(mesh, po);
+      print_info(describe_surface(pr.surface));
+      j["projection"] = project_report_json(pr, po);
+      periodic_u = po.onto == SurfaceKind::Cylinder || po.onto == SurfaceKind::Sphere;
+    } else if (!mesh.attrs.corner_uvs) {
+      throw UsageError("'" + c->input + "' has no UVs: give --onto plane|cylinder|sphere|box to assign them");
+    }
+    const WrapMode wrap = parse_wrap(c->tex, WrapMode{periodic_u ? Wrap::Periodic : Wrap::Clamp, Wrap::Clamp});
+    Texture map(read_image(c->map), wrap);
+    BumpOptions bo;
+    bo.scale = c->scale;
+    bo.filter = filter;
+    bo.channel = c->tex.channel < 0 ? 0 : c->tex.channel;
+    const auto t1 = std::chrono::steady_clock::now();
+    NormalMapReport nr;
+    Image nm;
+    if (!c->normal_map.empty()) {
+      NormalMapOptions no;
+      no.size = c->size;
+      no.gutter = c->gutter;
+      no.green_up = c->green == "up";
+      nm = bake_normal_map(mesh, map, bo, no, nr);  // from the input's own normals, before they are replaced
+    }
+    const BumpReport br = bump_normals(mesh, map, bo);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (br.faces_without_uv_area)
+      print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
+    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    print_write_report(wr, c->output);
+    if (!c->normal_map.empty()) {
+      write_image(nm, c->normal_map, c->bits == 16);
+      print_info("wrote " + c->normal_map);
+    }
+    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
+    if (!c->report.empty()) {
+      j["input"] = c->input;
+      j["output"] = c->output;
+      j["bump"] = {{"scale", c->scale},
+                   {"filter", to_string(filter)},
+                   {"derivative", "central differences at footprint scale"},
+                   {"corners", br.corners},
+                   {"faces_without_uv_area", br.faces_without_uv_area},
+                   {"corners_unperturbed", br.corners_unperturbed},
+                   {"normals_written", br.per_vertex ? "per vertex" : "per corner"},
+                   {"max_tilt_deg", br.max_tilt_deg},
+                   {"mean_tilt_deg", br.mean_tilt_deg}};
+      if (!c->normal_map.empty())
+        j["normal_map"] = {{"file", c->normal_map}, {"size", c->size}, {"green", c->green}, {"texels_covered", nr.texels_covered},
+                           {"texels_dilated", nr.texels_dilated}};
+      j["write"] = write_report_json(wr);
+      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"bump", sec(t1, t2)}};
+      write_json(j, c->report);
+    }
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli
