@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   reg(add_lookup_command);
   reg(add_preview_command);
   reg(add_bump_command);
+  reg(add_envmap_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

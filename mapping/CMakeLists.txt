@@ -3,6 +3,10 @@ add_library(texmap_mapping STATIC
   bump/bump.cpp
   bump/normal_map.cpp
   bump/surface_derivatives.cpp
+  envmap/cube_map.cpp
+  envmap/environment.cpp
+  envmap/envmap_bake.cpp
+  envmap/latlong.cpp
   fit_surface.cpp
   frame.cpp
   project_mesh.cpp
