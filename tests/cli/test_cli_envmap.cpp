@@ -37,8 +37,10 @@ TEST(CliEnvmap, BakesUVAndColour) {
   const Mesh c = read_mesh(d.file("c.ply"), w);
   ASSERT_TRUE(c.attrs.vertex_colors);
   // The vertex facing the eye reflects +z: the top rows of the map (red = v) under the oiio convention, averaged over
-  // the footprint its neighbours span (R turns by 2 x 11.25 degrees: dv = 0.125, so red is at least 1 - 0.125).
-  EXPECT_GE(c.om.color(OpenMesh::VertexHandle(0))[0], 0.875 * 255 - 2);
+  // the footprint its neighbours span (R turns by 2 x 11.25 degrees: dv = 0.125; the EWA Gaussian on a coarse level
+  // reaches a little further). Vertex 200, on the seventh ring (near the equator), reflects lower directions: less red.
+  EXPECT_GE(c.om.color(OpenMesh::VertexHandle(0))[0], 0.8 * 255);
+  EXPECT_GT(c.om.color(OpenMesh::VertexHandle(0))[0], c.om.color(OpenMesh::VertexHandle(200))[0]);
 }
 
 TEST(CliEnvmap, Errors) {
