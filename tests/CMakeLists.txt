@@ -39,3 +39,7 @@ add_test(NAME bench_texture_smoke COMMAND texmap_bench_texture --size 256 --look
 add_executable(texmap_bench_bump bench/bench_bump.cpp)
 target_link_libraries(texmap_bench_bump PRIVATE texmap_testsupport texmap_mapping)
 add_test(NAME bench_bump_smoke COMMAND texmap_bench_bump --triangles 2000 --size 64)
+
+add_executable(texmap_bench_envmap bench/bench_envmap.cpp)
+target_link_libraries(texmap_bench_envmap PRIVATE texmap_testsupport texmap_mapping OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+add_test(NAME bench_envmap_smoke COMMAND texmap_bench_envmap --triangles 2000 --lookups 50)
