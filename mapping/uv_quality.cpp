@@ -6,6 +6,18 @@
 
 namespace texmap {
 
+namespace {
+
+// Sander et al. 2001: the partial derivatives of the 3-D position with respect to s and t over a triangle, from its
+// positions and UVs (auv2 = twice the signed UV area, not zero).
+void sander_derivatives(const Vec3d& p1, const Vec3d& p2, const Vec3d& p3, const Vec2d& t1, const Vec2d& t2, const Vec2d& t3,
+                        double auv2, Vec3d& Ss, Vec3d& St) {
+  Ss = (p1 * (t2[1] - t3[1]) + p2 * (t3[1] - t1[1]) + p3 * (t1[1] - t2[1])) / auv2;
+  St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
+}
+
+}  // namespace
+
 UVQuality measure_uv_quality(const Mesh& mesh) {
   const PolyMesh& om = mesh.om;
   UVQuality q;
@@ -49,9 +61,8 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
             }
       }
       if (auv2 == 0 || a3 == 0) continue;
-      // Sander et al.: partial derivatives of the 3-D position with respect to s and t.
-      const Vec3d Ss = (p1 * (t2[1] - t3[1]) + p2 * (t3[1] - t1[1]) + p3 * (t1[1] - t2[1])) / auv2;
-      const Vec3d St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
+      Vec3d Ss, St;
+      sander_derivatives(p1, p2, p3, t1, t2, t3, auv2, Ss, St);
       const double a = dot(Ss, Ss), b = dot(Ss, St), c = dot(St, St);
       const double G = std::sqrt(0.5 * ((a + c) + std::sqrt((a - c) * (a - c) + 4 * b * b)));
       l2acc += 0.5 * (a + c) * a3;
@@ -106,8 +117,8 @@ std::vector<double> face_l2_stretch(const Mesh& mesh) {
       const double a3 = 0.5 * cross(p2 - p1, p3 - p1).norm();
       const double auv2 = (t2[0] - t1[0]) * (t3[1] - t1[1]) - (t3[0] - t1[0]) * (t2[1] - t1[1]);
       if (auv2 == 0 || a3 == 0) continue;
-      const Vec3d Ss = (p1 * (t2[1] - t3[1]) + p2 * (t3[1] - t1[1]) + p3 * (t1[1] - t2[1])) / auv2;
-      const Vec3d St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
+      Vec3d Ss, St;
+      sander_derivatives(p1, p2, p3, t1, t2, t3, auv2, Ss, St);
       acc[f.idx()] += 0.5 * (dot(Ss, Ss) + dot(St, St)) * a3;
       a3s[f.idx()] += a3;
       sum3 += a3;

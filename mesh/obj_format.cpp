@@ -224,11 +224,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   for (auto v : om.vertices()) {
     const Vec3d& p = om.point(v);
     buf += "v ";
-    append_number(buf, p[0]);
-    buf += ' ';
-    append_number(buf, p[1]);
-    buf += ' ';
-    append_number(buf, p[2]);
+    append_numbers(buf, p, 3);
     if (a.vertex_colors) {
       const Vec4uc c = om.color(v);
       for (int i = 0; i < 3; ++i) {
@@ -264,9 +260,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             vt_of[h.idx()] = ++nvt;
             const Vec2d t = om.texcoord2D(h);
             buf += "vt ";
-            append_number(buf, t[0]);
-            buf += ' ';
-            append_number(buf, t[1]);
+            append_numbers(buf, t, 2);
             buf += '\n';
           }
         }
@@ -280,11 +274,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             vn_of[h.idx()] = ++nvn;
             const Vec3d n = om.normal(h);
             buf += "vn ";
-            append_number(buf, n[0]);
-            buf += ' ';
-            append_number(buf, n[1]);
-            buf += ' ';
-            append_number(buf, n[2]);
+            append_numbers(buf, n, 3);
             buf += '\n';
           }
         }
@@ -296,11 +286,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     for (auto v : om.vertices()) {
       const Vec3d n = om.normal(v);
       buf += "vn ";
-      append_number(buf, n[0]);
-      buf += ' ';
-      append_number(buf, n[1]);
-      buf += ' ';
-      append_number(buf, n[2]);
+      append_numbers(buf, n, 3);
       buf += '\n';
       flush(false);
     }

@@ -229,11 +229,7 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
                       std::to_string(om.n_edges()) + "\n";
     for (auto v : om.vertices()) {
       const Vec3d& p = om.point(v);
-      append_number(buf, p[0]);
-      buf += ' ';
-      append_number(buf, p[1]);
-      buf += ' ';
-      append_number(buf, p[2]);
+      append_numbers(buf, p, 3);
       buf += '\n';
       if (buf.size() > (1 << 20)) out.write(buf), buf.clear();
     }

@@ -19,6 +19,15 @@ inline void append_number(std::string& out, long long x) {
   out.append(buf, r.ptr);
 }
 
+// Appends the components separated by single spaces.
+template <class V>
+inline void append_numbers(std::string& out, const V& v, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (i) out += ' ';
+    append_number(out, static_cast<double>(v[i]));
+  }
+}
+
 // Parses a double at p (skipping spaces and tabs first); returns false when there is no number there.
 // Accepts a leading '+', which std::from_chars does not.
 inline bool parse_number(const char*& p, const char* end, double& x) {
