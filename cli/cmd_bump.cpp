@@ -35,8 +35,9 @@ Runner add_bump_command(CLI::App& app) {
   auto c = std::make_shared<BumpCli>();
   CLI::App* sub = app.add_subcommand(
       "bump",
-      "Bake bump mapping onto a mesh's normals (seed: N' = N + B_u (N^ x O_v) - B_v (N^ x O_u), N = O_u x O_v,\n"
-      "then normalized), and optionally into a tangent-space normal map. B = --scale x the map's --channel.\n"
+      "Bake a height map's bump onto the mesh's normals, and optionally into a tangent-space normal map.\n"
+      "The seed's N' = N + B_u (N^ x O_v) - B_v (N^ x O_u), N = O_u x O_v, then normalized; B = --scale x the\n"
+      "map's --channel.\n"
       "O_u, O_v come from each face's positions and UVs (least squares; the inverse UV Jacobian), averaged per corner\n"
       "over the faces that share its UV. B_u, B_v are central differences of the filtered map at footprint scale\n"
       "(+-h, h = max(one texel, half the local UV spacing), each lookup filtered over 2h).\n"

@@ -30,7 +30,8 @@ Runner add_envmap_command(CLI::App& app) {
   auto c = std::make_shared<EnvmapCli>();
   CLI::App* sub = app.add_subcommand(
       "envmap",
-      "Environment mapping by reflection direction: per vertex (per corner where normals are per corner)\n"
+      "Bake environment reflections (lat-long or cube maps) as UVs or vertex colours.\n"
+      "Per vertex (per corner where normals are per corner)\n"
       "V = unit vector from the point to --eye, R = 2 (N.V) N - V. --bake uv writes the (u,v) of R in the map as the\n"
       "mesh's UVs (continuous u across the lat-long seam; poles take their face's mean u); --bake color writes the\n"
       "environment at R as vertex colours (PLY, OBJ 'v x y z r g b'), filtered over the spread of R across each\n"

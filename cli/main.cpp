@@ -33,6 +33,14 @@ int main(int argc, char** argv) {
   reg(add_preview_command);
   reg(add_bump_command);
   reg(add_envmap_command);
+  // The top-level list shows each command's first line; the rest of its description is the footer of its own --help.
+  for (CLI::App* sub : app.get_subcommands({})) {
+    const std::string d = sub->get_description();
+    const size_t nl = d.find('\n');
+    if (nl == std::string::npos) continue;
+    sub->description(d.substr(0, nl));
+    sub->footer("\n" + d.substr(nl + 1));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
