@@ -9,6 +9,7 @@ add_library(texmap_mapping STATIC
   envmap/latlong.cpp
   fit_surface.cpp
   frame.cpp
+  polygon_soup.cpp
   project_mesh.cpp
   uv_quality.cpp
   preview/render_view.cpp

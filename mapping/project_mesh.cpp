@@ -1,6 +1,7 @@
 #include "project_mesh.h"
 
 #include "fit_surface.h"
+#include "polygon_soup.h"
 #include "mesh/centroid.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_soup.h"
@@ -82,58 +83,6 @@ bool o_map_box(const BoxSurface& s, Via via, int side, const Vec3d& l, const Vec
 
 const Frame& frame_of(const Surface& s) {
   return std::visit([](const auto& x) -> const Frame& { return x.frame; }, s);
-}
-
-// ---- Polygon soup the mapping and the refinement work on ----
-struct Polygons {
-  // Positions: the input mesh's own array (no copy) until refinement makes new ones in P_own.
-  const Vec3d* P = nullptr;
-  size_t nv = 0;
-  std::vector<Vec3d> P_own;
-  std::vector<Vec3d> N;            // per-vertex sample normals (when not per corner)
-  std::vector<uint32_t> offs{0};   // face f: corners [offs[f], offs[f+1])
-  std::vector<int> cv;             // corner -> vertex
-  std::vector<Vec3d> CN;           // per-corner sample normals (when per corner), else empty
-  // Attributes carried to the output (interpolated for new vertices)
-  std::vector<Vec4uc> color;       // per vertex, or empty
-  std::vector<Vec3d> attr_vn;      // per-vertex normals of the input, or empty
-  std::vector<Vec3d> attr_cn;      // per-corner normals of the input, or empty
-  std::vector<Vec2d> old_uv;       // per-corner UVs of the input (for --on-miss keep), or empty
-  size_t faces() const { return offs.size() - 1; }
-};
-
-Polygons from_mesh(const Mesh& mesh) {
-  const PolyMesh& om = mesh.om;
-  Polygons g;
-  g.P = om.points();
-  g.nv = om.n_vertices();
-  if (mesh.attrs.vertex_colors)
-    for (auto v : om.vertices()) g.color.push_back(om.color(v));
-  if (mesh.attrs.vertex_normals)
-    for (auto v : om.vertices()) g.attr_vn.push_back(om.normal(v));
-  g.cv.reserve(om.n_halfedges() / 2);
-  for (auto f : om.faces()) {
-    for (auto h : om.fh_range(f)) {
-      g.cv.push_back(om.to_vertex_handle(h).idx());
-      if (mesh.attrs.corner_normals) g.attr_cn.push_back(om.normal(h));
-      if (mesh.attrs.corner_uvs) g.old_uv.push_back(om.texcoord2D(h));
-    }
-    g.offs.push_back(static_cast<uint32_t>(g.cv.size()));
-  }
-  return g;
-}
-
-Vec3d poly_normal(const Polygons& g, size_t f) {
-  const uint32_t b = g.offs[f], e = g.offs[f + 1];
-  const Vec3d o = g.P[g.cv[b]];
-  Vec3d n(0, 0, 0);
-  for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(g.P[g.cv[k]] - o, g.P[g.cv[k + 1]] - o);
-  return n;
-}
-Vec3d poly_center(const Polygons& g, size_t f) {
-  Vec3d c(0, 0, 0);
-  for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) c += g.P[g.cv[k]];
-  return c / static_cast<double>(g.offs[f + 1] - g.offs[f]);
 }
 
 struct Sample {
@@ -349,18 +298,6 @@ bool exact_near(const Context& cx, const Polygons& g, size_t f, int side, const 
   return true;
 }
 
-Vec3d unit_or_zero(const Vec3d& v) {
-  const double l = v.norm();
-  return l > 0 ? v / l : Vec3d(0, 0, 0);
-}
-
-struct EdgeKey {
-  static uint64_t of(int a, int b) {
-    const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
-    return (static_cast<uint64_t>(lo) << 32) | hi;
-  }
-};
-
 // Tests every face edge's midpoint and each fan triangle's centroid; returns the largest error and fills the marks.
 //
 // At a pole or on the axis u has no value of its own (the corner carries its face's mean u), so u errors on edges
@@ -417,107 +354,6 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
   return worst;
 }
 
-// Splits every marked edge at its midpoint; faces with a marked edge are fan-triangulated and each triangle is
-// split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
-Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
-  Polygons o;
-  o.P_own.assign(g.P, g.P + g.nv);
-  o.N = g.N;
-  o.color = g.color;
-  o.attr_vn = g.attr_vn;
-  const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty();
-  // New vertices at marked edges' midpoints.
-  for (auto& [key, idx] : marks) {
-    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    idx = static_cast<int>(o.P_own.size());
-    o.P_own.push_back(0.5 * (g.P[a] + g.P[b]));
-    if (!g.N.empty()) o.N.push_back(unit_or_zero(g.N[a] + g.N[b]));
-    if (!g.color.empty()) {
-      Vec4uc c;
-      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>((g.color[a][i] + g.color[b][i] + 1) / 2);
-      o.color.push_back(c);
-    }
-    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero(g.attr_vn[a] + g.attr_vn[b]));
-  }
-  struct C {
-    int v;
-    Vec3d n, an;
-  };
-  auto emit = [&](std::initializer_list<C> cs) {
-    for (const C& c : cs) {
-      o.cv.push_back(c.v);
-      if (cn) o.CN.push_back(c.n);
-      if (acn) o.attr_cn.push_back(c.an);
-    }
-    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
-  };
-  auto mid = [](const C& a, const C& b, int v) { return C{v, unit_or_zero(a.n + b.n), unit_or_zero(a.an + b.an)}; };
-  for (size_t f = 0; f < g.faces(); ++f) {
-    const uint32_t b = g.offs[f], e = g.offs[f + 1];
-    auto corner = [&](uint32_t k) { return C{g.cv[k], cn ? g.CN[k] : Vec3d(0, 0, 0), acn ? g.attr_cn[k] : Vec3d(0, 0, 0)}; };
-    auto mark_of = [&](int a, int c) {
-      auto it = marks.find(EdgeKey::of(a, c));
-      return it == marks.end() ? -1 : it->second;
-    };
-    bool any = false;
-    for (uint32_t k = b; k < e && !any; ++k) any = mark_of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]) >= 0;
-    if (!any) {
-      for (uint32_t k = b; k < e; ++k) {
-        o.cv.push_back(g.cv[k]);
-        if (cn) o.CN.push_back(g.CN[k]);
-        if (acn) o.attr_cn.push_back(g.attr_cn[k]);
-      }
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
-      continue;
-    }
-    const uint32_t n = e - b;
-    for (uint32_t k = 1; k + 1 < n; ++k) {
-      const C A = corner(b), B = corner(b + k), D = corner(b + k + 1);
-      // Only polygon edges (not the fan's diagonals) carry marks this round.
-      const int mab = (k == 1) ? mark_of(A.v, B.v) : -1;
-      const int mbd = mark_of(B.v, D.v);
-      const int mda = (k + 2 == n) ? mark_of(D.v, A.v) : -1;
-      const int count = (mab >= 0) + (mbd >= 0) + (mda >= 0);
-      if (count == 0) {
-        emit({A, B, D});
-      } else if (count == 3) {
-        const C m1 = mid(A, B, mab), m2 = mid(B, D, mbd), m3 = mid(D, A, mda);
-        emit({A, m1, m3});
-        emit({m1, B, m2});
-        emit({m3, m2, D});
-        emit({m1, m2, m3});
-      } else if (count == 1) {
-        if (mab >= 0) {
-          const C m = mid(A, B, mab);
-          emit({A, m, D});
-          emit({m, B, D});
-        } else if (mbd >= 0) {
-          const C m = mid(B, D, mbd);
-          emit({A, B, m});
-          emit({A, m, D});
-        } else {
-          const C m = mid(D, A, mda);
-          emit({A, B, m});
-          emit({m, B, D});
-        }
-      } else {
-        // Two marked edges: rotate so they are (X,Y) and (Y,Z) with (Z,X) unmarked.
-        C X = A, Y = B, Z = D;
-        int mxy = mab, myz = mbd;
-        if (mab < 0) X = B, Y = D, Z = A, mxy = mbd, myz = mda;
-        else if (mbd < 0) X = D, Y = A, Z = B, mxy = mda, myz = mab;
-        const C m1 = mid(X, Y, mxy), m2 = mid(Y, Z, myz);
-        emit({m1, Y, m2});
-        emit({X, m1, m2});
-        emit({X, m2, Z});
-      }
-    }
-  }
-  o.P = o.P_own.data();
-  o.nv = o.P_own.size();
-  return o;
-}
-
 void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, std::string& used) {
   if (opt.via != Via::Normal) {
     used = "not used (--via " + std::string(to_string(opt.via)) + ")";
@@ -541,29 +377,6 @@ void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, s
   if (opt.normals == NormalSource::Area) w = NormalWeighting::Area, used = "area";
   if (opt.normals == NormalSource::Face) w = NormalWeighting::Face, used = "face";
   g.N = vertex_normals(mesh.om, w);
-}
-
-Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
-  MeshSoup s;
-  s.file = in.source;
-  s.positions.assign(g.P, g.P + g.nv);
-  s.colors = g.color;
-  s.color_alpha = in.attrs.color_alpha;
-  s.vertex_normals = g.attr_vn;
-  s.face_offsets = g.offs;
-  s.corner_vertex.assign(g.cv.begin(), g.cv.end());
-  s.uv_pool = uv;
-  s.corner_uv.resize(uv.size());
-  for (size_t k = 0; k < uv.size(); ++k) s.corner_uv[k] = static_cast<int64_t>(k);
-  if (!g.attr_cn.empty()) {
-    s.normal_pool = g.attr_cn;
-    s.corner_normal.resize(g.attr_cn.size());
-    for (size_t k = 0; k < g.attr_cn.size(); ++k) s.corner_normal[k] = static_cast<int64_t>(k);
-  }
-  Warnings w;
-  Mesh m = build_mesh(std::move(s), w);
-  m.source = in.source;
-  return m;
 }
 
 }  // namespace

@@ -1,0 +1,181 @@
+#include "polygon_soup.h"
+
+#include "mesh/mesh_soup.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texmap {
+
+Polygons from_mesh(const Mesh& mesh) {
+  const PolyMesh& om = mesh.om;
+  Polygons g;
+  g.P = om.points();
+  g.nv = om.n_vertices();
+  if (mesh.attrs.vertex_colors)
+    for (auto v : om.vertices()) g.color.push_back(om.color(v));
+  if (mesh.attrs.vertex_normals)
+    for (auto v : om.vertices()) g.attr_vn.push_back(om.normal(v));
+  g.cv.reserve(om.n_halfedges() / 2);
+  for (auto f : om.faces()) {
+    for (auto h : om.fh_range(f)) {
+      g.cv.push_back(om.to_vertex_handle(h).idx());
+      if (mesh.attrs.corner_normals) g.attr_cn.push_back(om.normal(h));
+      if (mesh.attrs.corner_uvs) g.old_uv.push_back(om.texcoord2D(h));
+    }
+    g.offs.push_back(static_cast<uint32_t>(g.cv.size()));
+  }
+  return g;
+}
+
+Vec3d poly_normal(const Polygons& g, size_t f) {
+  const uint32_t b = g.offs[f], e = g.offs[f + 1];
+  const Vec3d o = g.P[g.cv[b]];
+  Vec3d n(0, 0, 0);
+  for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(g.P[g.cv[k]] - o, g.P[g.cv[k + 1]] - o);
+  return n;
+}
+Vec3d poly_center(const Polygons& g, size_t f) {
+  Vec3d c(0, 0, 0);
+  for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) c += g.P[g.cv[k]];
+  return c / static_cast<double>(g.offs[f + 1] - g.offs[f]);
+}
+
+Vec3d unit_or_zero(const Vec3d& v) {
+  const double l = v.norm();
+  return l > 0 ? v / l : Vec3d(0, 0, 0);
+}
+
+// Splits every marked edge at its midpoint; faces with a marked edge are fan-triangulated and each triangle is
+// split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
+Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
+  Polygons o;
+  o.P_own.assign(g.P, g.P + g.nv);
+  o.N = g.N;
+  o.color = g.color;
+  o.attr_vn = g.attr_vn;
+  const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
+  // New vertices at marked edges' midpoints.
+  for (auto& [key, idx] : marks) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    idx = static_cast<int>(o.P_own.size());
+    o.P_own.push_back(0.5 * (g.P[a] + g.P[b]));
+    if (!g.N.empty()) o.N.push_back(unit_or_zero(g.N[a] + g.N[b]));
+    if (!g.color.empty()) {
+      Vec4uc c;
+      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>((g.color[a][i] + g.color[b][i] + 1) / 2);
+      o.color.push_back(c);
+    }
+    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero(g.attr_vn[a] + g.attr_vn[b]));
+  }
+  struct C {
+    int v;
+    Vec3d n, an;
+    Vec2d uv;
+  };
+  auto emit = [&](std::initializer_list<C> cs) {
+    for (const C& c : cs) {
+      o.cv.push_back(c.v);
+      if (cn) o.CN.push_back(c.n);
+      if (acn) o.attr_cn.push_back(c.an);
+      if (cuv) o.old_uv.push_back(c.uv);
+    }
+    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+  };
+  auto mid = [](const C& a, const C& b, int v) {
+    return C{v, unit_or_zero(a.n + b.n), unit_or_zero(a.an + b.an), 0.5 * (a.uv + b.uv)};
+  };
+  for (size_t f = 0; f < g.faces(); ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    auto corner = [&](uint32_t k) {
+      return C{g.cv[k], cn ? g.CN[k] : Vec3d(0, 0, 0), acn ? g.attr_cn[k] : Vec3d(0, 0, 0), cuv ? g.old_uv[k] : Vec2d(0, 0)};
+    };
+    auto mark_of = [&](int a, int c) {
+      auto it = marks.find(EdgeKey::of(a, c));
+      return it == marks.end() ? -1 : it->second;
+    };
+    bool any = false;
+    for (uint32_t k = b; k < e && !any; ++k) any = mark_of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]) >= 0;
+    if (!any) {
+      for (uint32_t k = b; k < e; ++k) {
+        o.cv.push_back(g.cv[k]);
+        if (cn) o.CN.push_back(g.CN[k]);
+        if (acn) o.attr_cn.push_back(g.attr_cn[k]);
+        if (cuv) o.old_uv.push_back(g.old_uv[k]);
+      }
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      continue;
+    }
+    const uint32_t n = e - b;
+    for (uint32_t k = 1; k + 1 < n; ++k) {
+      const C A = corner(b), B = corner(b + k), D = corner(b + k + 1);
+      // Only polygon edges (not the fan's diagonals) carry marks this round.
+      const int mab = (k == 1) ? mark_of(A.v, B.v) : -1;
+      const int mbd = mark_of(B.v, D.v);
+      const int mda = (k + 2 == n) ? mark_of(D.v, A.v) : -1;
+      const int count = (mab >= 0) + (mbd >= 0) + (mda >= 0);
+      if (count == 0) {
+        emit({A, B, D});
+      } else if (count == 3) {
+        const C m1 = mid(A, B, mab), m2 = mid(B, D, mbd), m3 = mid(D, A, mda);
+        emit({A, m1, m3});
+        emit({m1, B, m2});
+        emit({m3, m2, D});
+        emit({m1, m2, m3});
+      } else if (count == 1) {
+        if (mab >= 0) {
+          const C m = mid(A, B, mab);
+          emit({A, m, D});
+          emit({m, B, D});
+        } else if (mbd >= 0) {
+          const C m = mid(B, D, mbd);
+          emit({A, B, m});
+          emit({A, m, D});
+        } else {
+          const C m = mid(D, A, mda);
+          emit({A, B, m});
+          emit({m, B, D});
+        }
+      } else {
+        // Two marked edges: rotate so they are (X,Y) and (Y,Z) with (Z,X) unmarked.
+        C X = A, Y = B, Z = D;
+        int mxy = mab, myz = mbd;
+        if (mab < 0) X = B, Y = D, Z = A, mxy = mbd, myz = mda;
+        else if (mbd < 0) X = D, Y = A, Z = B, mxy = mda, myz = mab;
+        const C m1 = mid(X, Y, mxy), m2 = mid(Y, Z, myz);
+        emit({m1, Y, m2});
+        emit({X, m1, m2});
+        emit({X, m2, Z});
+      }
+    }
+  }
+  o.P = o.P_own.data();
+  o.nv = o.P_own.size();
+  return o;
+}
+
+Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
+  MeshSoup s;
+  s.file = in.source;
+  s.positions.assign(g.P, g.P + g.nv);
+  s.colors = g.color;
+  s.color_alpha = in.attrs.color_alpha;
+  s.vertex_normals = g.attr_vn;
+  s.face_offsets = g.offs;
+  s.corner_vertex.assign(g.cv.begin(), g.cv.end());
+  s.uv_pool = uv;
+  s.corner_uv.resize(uv.size());
+  for (size_t k = 0; k < uv.size(); ++k) s.corner_uv[k] = static_cast<int64_t>(k);
+  if (!g.attr_cn.empty()) {
+    s.normal_pool = g.attr_cn;
+    s.corner_normal.resize(g.attr_cn.size());
+    for (size_t k = 0; k < g.attr_cn.size(); ++k) s.corner_normal[k] = static_cast<int64_t>(k);
+  }
+  Warnings w;
+  Mesh m = build_mesh(std::move(s), w);
+  m.source = in.source;
+  return m;
+}
+
+
+}  // namespace texmap

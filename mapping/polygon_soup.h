@@ -1,0 +1,51 @@
+// The polygon soup that per-corner mapping and refinement work on: positions (the input mesh's own array until
+// refinement makes new ones), faces as corner lists, per-vertex and per-corner attributes carried along, and the
+// conforming split of marked edges (red-green on fan triangles) that --max-uv-error and displacement share.
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace texmap {
+
+struct Polygons {
+  const Vec3d* P = nullptr;       // positions: the input's own array, or P_own after a split
+  size_t nv = 0;
+  std::vector<Vec3d> P_own;
+  std::vector<Vec3d> N;           // per-vertex sample normals (when not per corner), or empty
+  std::vector<uint32_t> offs{0};  // face f: corners [offs[f], offs[f+1])
+  std::vector<int> cv;            // corner -> vertex
+  std::vector<Vec3d> CN;          // per-corner sample normals, or empty
+  // Attributes carried to the output (interpolated for new vertices and corners)
+  std::vector<Vec4uc> color;      // per vertex, or empty
+  std::vector<Vec3d> attr_vn;     // per-vertex normals of the input, or empty
+  std::vector<Vec3d> attr_cn;     // per-corner normals of the input, or empty
+  std::vector<Vec2d> old_uv;      // per-corner UVs of the input, or empty
+  size_t faces() const { return offs.size() - 1; }
+};
+
+Polygons from_mesh(const Mesh& mesh);
+Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
+Vec3d poly_center(const Polygons& g, size_t f);
+Vec3d unit_or_zero(const Vec3d& v);
+
+struct EdgeKey {
+  static uint64_t of(int a, int b) {
+    const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    return (static_cast<uint64_t>(lo) << 32) | hi;
+  }
+};
+
+// Splits every marked edge (key -> filled with the new vertex) at its midpoint; faces with a marked edge are
+// fan-triangulated and each triangle split by the red-green patterns, so no T-junction arises. Per-vertex values are
+// averaged at the new vertices, per-corner values (normals, UVs) averaged along each face's own edge.
+Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks);
+
+// Builds a mesh from the soup with `uv` as corner UVs (validated through build_mesh), keeping the input's
+// colours and normals.
+Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv);
+
+}  // namespace texmap
