@@ -3,6 +3,7 @@ add_executable(texmap
   cli_common.cpp
   cmd_bump.cpp
   cmd_convert.cpp
+  cmd_displace.cpp
   cmd_envmap.cpp
   cmd_info.cpp
   cmd_lookup.cpp

@@ -37,5 +37,6 @@ Runner add_lookup_command(CLI::App& app);
 Runner add_preview_command(CLI::App& app);
 Runner add_bump_command(CLI::App& app);
 Runner add_envmap_command(CLI::App& app);
+Runner add_displace_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -9,7 +9,7 @@
 
 namespace texmap::cli {
 
-void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required) {
+void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces) {
   CLI::Option* onto = sub.add_option("--onto", c.onto, "Intermediate surface")->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
   if (onto_required) onto->required();
   sub.add_option("--via", c.via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
@@ -29,7 +29,8 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required)
   sub.add_option("--max-uv-error", c.max_uv_error,
                   "Split faces (on their own plane) until linear UV interpolation is within E of the exact mapping, UV units "
                   "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
-  sub.add_option("--max-faces", c.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+  if (with_max_faces)
+    sub.add_option("--max-faces", c.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
 }
 
 ProjectOptions to_options(const ProjectionCli& c) {

@@ -21,7 +21,8 @@ struct ProjectionCli {
 
 // Adds --onto (required when onto_required), --via, --center, --axis, --ref, --radius, --height, --bounds,
 // --centroid, --theta, --phi, --normals, --on-miss, --max-uv-error, --max-faces.
-void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required);
+// with_max_faces = false for commands that have a --max-faces of their own (it then applies to both).
+void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces = true);
 // Throws UsageError for inconsistent values.
 ProjectOptions to_options(const ProjectionCli& c);
 

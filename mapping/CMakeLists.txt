@@ -3,6 +3,7 @@ add_library(texmap_mapping STATIC
   bump/bump.cpp
   bump/normal_map.cpp
   bump/surface_derivatives.cpp
+  displace/displace.cpp
   envmap/cube_map.cpp
   envmap/environment.cpp
   envmap/envmap_bake.cpp

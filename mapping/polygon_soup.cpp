@@ -48,7 +48,28 @@ Vec3d unit_or_zero(const Vec3d& v) {
 
 // Splits every marked edge at its midpoint; faces with a marked edge are fan-triangulated and each triangle is
 // split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
-Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks) {
+Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure) {
+  // Longest-edge closure (Rivara): a triangle with any marked edge also gets its longest edge marked, repeated until
+  // nothing changes. Without it, a triangle whose short edge is split gains a new edge as long as its old ones
+  // (opposite vertex to midpoint), and rounds of refinement can chase an error along a fan of ever thinner slivers.
+  for (bool changed = longest_edge_closure; changed;) {
+    changed = false;
+    for (size_t f = 0; f < g.faces(); ++f) {
+      const uint32_t b0 = g.offs[f];
+      if (g.offs[f + 1] - b0 != 3) continue;
+      const int v[3] = {g.cv[b0], g.cv[b0 + 1], g.cv[b0 + 2]};
+      bool any = false;
+      int longest = 0;
+      double best = -1;
+      for (int i = 0; i < 3; ++i) {
+        const int a1 = v[i], a2 = v[(i + 1) % 3];
+        any |= marks.count(EdgeKey::of(a1, a2)) > 0;
+        const double l = (g.P[a1] - g.P[a2]).sqrnorm();
+        if (l > best) best = l, longest = i;
+      }
+      if (any && marks.emplace(EdgeKey::of(v[longest], v[(longest + 1) % 3]), -1).second) changed = true;
+    }
+  }
   Polygons o;
   o.P_own.assign(g.P, g.P + g.nv);
   o.N = g.N;

@@ -42,7 +42,11 @@ struct EdgeKey {
 // Splits every marked edge (key -> filled with the new vertex) at its midpoint; faces with a marked edge are
 // fan-triangulated and each triangle split by the red-green patterns, so no T-junction arises. Per-vertex values are
 // averaged at the new vertices, per-corner values (normals, UVs) averaged along each face's own edge.
-Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks);
+// longest_edge_closure: also split the longest edge of every triangle that has a marked edge (Rivara), which keeps
+// triangles from degenerating into slivers over many rounds; measured necessary for displacement (without it an
+// error was chased along a fan of ever thinner triangles), while --max-uv-error converges faster without it (its
+// pole fans would otherwise keep bisecting their spokes).
+Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure = false);
 
 // Builds a mesh from the soup with `uv` as corner UVs (validated through build_mesh), keeping the input's
 // colours and normals.

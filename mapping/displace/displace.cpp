@@ -1,0 +1,230 @@
+#include "displace.h"
+
+#include "mapping/polygon_soup.h"
+#include "mesh/diagnostics.h"
+#include "mesh/normals.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace texmap {
+namespace {
+
+// Displacement at one UV with an isotropic footprint of `spacing` (UV units).
+double sample(const Texture& map, const DisplaceOptions& opt, const Vec2d& uv, double spacing) {
+  float v[4];
+  map.lookup(opt.filter, uv[0], uv[1], Footprint{spacing, 0, 0, spacing}, v);
+  return opt.scale * (static_cast<double>(v[opt.channel]) - opt.midlevel);
+}
+
+// Per vertex: the displacement (mean over its corners' samples; seams) and the local UV spacing (mean UV edge length
+// of its corners).
+void vertex_displacements(const Polygons& g, const Texture& map, const DisplaceOptions& opt, std::vector<double>& d,
+                          std::vector<double>& spacing, size_t* seam_positions) {
+  const size_t nv = g.nv;
+  std::vector<double> sum(nv, 0), len(nv, 0);
+  std::vector<int> cnt(nv, 0);
+  std::vector<Vec2d> first(nv, Vec2d(std::numeric_limits<double>::quiet_NaN(), 0));
+  std::vector<char> seam(nv, 0);
+  // Spacing first: each corner's two UV edges.
+  for (size_t f = 0; f < g.faces(); ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t k2 = k + 1 < e ? k + 1 : b;
+      const double l = (g.old_uv[k2] - g.old_uv[k]).norm();
+      len[g.cv[k]] += l, len[g.cv[k2]] += l;
+      cnt[g.cv[k]] += 2;
+    }
+  }
+  spacing.assign(nv, 0);
+  for (size_t v = 0; v < nv; ++v) spacing[v] = cnt[v] ? len[v] / cnt[v] : 0;
+  // Distinct corner UVs per vertex, sampled once each.
+  std::vector<std::vector<Vec2d>> uvs(nv);
+  for (size_t k = 0; k < g.cv.size(); ++k) {
+    auto& list = uvs[g.cv[k]];
+    if (std::find(list.begin(), list.end(), g.old_uv[k]) == list.end()) list.push_back(g.old_uv[k]);
+  }
+  d.assign(nv, 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v < r.end(); ++v) {
+      double s = 0;
+      for (const Vec2d& uv : uvs[v]) s += sample(map, opt, uv, spacing[v]);
+      d[v] = uvs[v].empty() ? 0 : s / uvs[v].size();
+    }
+  });
+  if (seam_positions) {
+    *seam_positions = 0;
+    for (size_t v = 0; v < nv; ++v) *seam_positions += uvs[v].size() > 1;
+  }
+}
+
+// Displacement at an interior point given the UVs it has in each face around it (one for a face interior, two for
+// an edge that is a seam): the mean of the samples, as at vertices.
+struct Tester {
+  const Polygons& g;
+  const Texture& map;
+  const DisplaceOptions& opt;
+  const std::vector<double>& d;
+  const std::vector<double>& spacing;
+  Vec3d displaced(int v) const { return g.P[v] + d[v] * g.N[v]; }
+};
+
+double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double tol) {
+  const Polygons& g = t.g;
+  const size_t nf = g.faces();
+  // Edge midpoints: collect each edge's UV midpoints from both sides first, then test once per edge.
+  struct EdgeSample {
+    Vec2d uv[2];
+    int n = 0;
+    int a, b;
+  };
+  std::unordered_map<uint64_t, EdgeSample> edges;
+  edges.reserve(g.cv.size());
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t k2 = k + 1 < e ? k + 1 : b;
+      auto& es = edges[EdgeKey::of(g.cv[k], g.cv[k2])];
+      es.a = g.cv[k], es.b = g.cv[k2];
+      if (es.n < 2) es.uv[es.n++] = 0.5 * (g.old_uv[k] + g.old_uv[k2]);
+    }
+  }
+  std::vector<std::pair<uint64_t, EdgeSample>> list(edges.begin(), edges.end());
+  std::vector<double> err(list.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, list.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const EdgeSample& es = list[i].second;
+      const Vec3d m = 0.5 * (g.P[es.a] + g.P[es.b]);
+      const Vec3d n = unit_or_zero(g.N[es.a] + g.N[es.b]);
+      const double sp = 0.5 * (t.spacing[es.a] + t.spacing[es.b]);
+      double dm = 0;
+      for (int k = 0; k < es.n; ++k) dm += sample(t.map, t.opt, es.uv[k], 0.5 * sp);
+      dm /= es.n;
+      const Vec3d exact = m + dm * n;
+      const Vec3d chord = 0.5 * (t.displaced(es.a) + t.displaced(es.b));
+      err[i] = (exact - chord).norm();
+    }
+  });
+  double worst = 0;
+  for (size_t i = 0; i < list.size(); ++i) {
+    worst = std::max(worst, err[i]);
+    if (err[i] > tol) marks.emplace(list[i].first, -1);
+  }
+  // Fan-triangle centroids: a face whose interior departs splits all its edges.
+  std::vector<double> ferr(nf, 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      for (uint32_t k = b + 1; k + 1 < e; ++k) {
+        const int v0 = g.cv[b], v1 = g.cv[k], v2 = g.cv[k + 1];
+        const Vec3d m = (g.P[v0] + g.P[v1] + g.P[v2]) / 3.0;
+        const Vec3d n = unit_or_zero(g.N[v0] + g.N[v1] + g.N[v2]);
+        const Vec2d uv = (g.old_uv[b] + g.old_uv[k] + g.old_uv[k + 1]) / 3.0;
+        const double sp = (t.spacing[v0] + t.spacing[v1] + t.spacing[v2]) / 3.0;
+        const Vec3d exact = m + sample(t.map, t.opt, uv, 0.5 * sp) * n;
+        const Vec3d lin = (t.displaced(v0) + t.displaced(v1) + t.displaced(v2)) / 3.0;
+        ferr[f] = std::max(ferr[f], (exact - lin).norm());
+      }
+    }
+  });
+  for (size_t f = 0; f < nf; ++f) {
+    worst = std::max(worst, ferr[f]);
+    if (ferr[f] > tol) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      for (uint32_t k = b; k < e; ++k) marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]), -1);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptions& opt) {
+  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  if (opt.channel < 0 || opt.channel >= map.channels())
+    throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+  DisplaceReport rep;
+  rep.faces_in = mesh.om.n_faces();
+  Polygons g = from_mesh(mesh);
+  // Unit normals per position (corner normals averaged: one normal per position keeps seams closed).
+  if (mesh.attrs.vertex_normals) {
+    g.N.resize(g.nv);
+    for (size_t v = 0; v < g.nv; ++v) g.N[v] = unit_or_zero(mesh.om.normal(OpenMesh::VertexHandle(static_cast<int>(v))));
+  } else if (mesh.attrs.corner_normals) {
+    g.N.assign(g.nv, Vec3d(0, 0, 0));
+    for (size_t k = 0; k < g.cv.size(); ++k) g.N[g.cv[k]] += unit_or_zero(g.attr_cn[k]);
+    for (auto& n : g.N) n = unit_or_zero(n);
+  } else {
+    g.N = vertex_normals(mesh.om, NormalWeighting::Angle);
+  }
+  g.attr_cn.clear();  // normals are recomputed from the displaced geometry
+  g.attr_vn.clear();
+  if (opt.scale == 0) {  // nothing moves: the mesh stays exactly as it is
+    rep.faces_out = rep.faces_in;
+    rep.vertices_out = mesh.om.n_vertices();
+    return rep;
+  }
+  Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (size_t v = 0; v < g.nv; ++v) lo.minimize(g.P[v]), hi.maximize(g.P[v]);
+  rep.tolerance = opt.tolerance > 0 ? opt.tolerance : 1e-3 * (hi - lo).norm();
+  std::vector<double> d, spacing;
+  while (true) {
+    vertex_displacements(g, map, opt, d, spacing, nullptr);
+    std::unordered_map<uint64_t, int> marks;
+    if (opt.uniform >= 0) {
+      if (rep.rounds >= opt.uniform) {
+        const Tester t{g, map, opt, d, spacing};
+        std::unordered_map<uint64_t, int> none;
+        rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
+        break;
+      }
+      for (size_t f = 0; f < g.faces(); ++f)
+        for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k)
+          marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < g.offs[f + 1] ? k + 1 : g.offs[f]]), -1);
+    } else {
+      const Tester t{g, map, opt, d, spacing};
+      rep.estimated_error = measure(t, marks, rep.tolerance);
+      if (marks.empty()) break;
+      if (g.faces() >= opt.max_faces || rep.rounds >= 40) {
+        rep.tolerance_reached = false;
+        break;
+      }
+    }
+    g = split(g, marks, true);
+    ++rep.rounds;
+  }
+  vertex_displacements(g, map, opt, d, spacing, &rep.seam_positions);
+  // Move the points; the output mesh keeps its corner UVs.
+  std::vector<Vec3d> before(g.P, g.P + g.nv);
+  g.P_own.assign(g.P, g.P + g.nv);
+  for (size_t v = 0; v < g.nv; ++v) g.P_own[v] += d[v] * g.N[v];
+  g.P = g.P_own.data();
+  const bool had_normals = mesh.attrs.vertex_normals || mesh.attrs.corner_normals;
+  Mesh out = to_mesh(mesh, g, g.old_uv);
+  // Flipped faces: the displaced face's normal against the same face before.
+  for (size_t f = 0; f < g.faces(); ++f) {
+    Vec3d n0(0, 0, 0), n1(0, 0, 0);
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    for (uint32_t k = b + 1; k + 1 < e; ++k) {
+      n0 += cross(before[g.cv[k]] - before[g.cv[b]], before[g.cv[k + 1]] - before[g.cv[b]]);
+      n1 += cross(g.P[g.cv[k]] - g.P[g.cv[b]], g.P[g.cv[k + 1]] - g.P[g.cv[b]]);
+    }
+    rep.flipped_faces += dot(n0, n1) < 0;
+  }
+  if (had_normals) {
+    out.attrs.vertex_normals = true;
+    out.attrs.corner_normals = false;
+    request_attributes(out);
+    const std::vector<Vec3d> vn = vertex_normals(out.om, NormalWeighting::Angle);
+    for (auto v : out.om.vertices()) out.om.set_normal(v, vn[v.idx()]);
+  }
+  mesh = std::move(out);
+  rep.faces_out = mesh.om.n_faces();
+  rep.vertices_out = mesh.om.n_vertices();
+  return rep;
+}
+
+}  // namespace texmap

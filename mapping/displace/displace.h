@@ -1,0 +1,45 @@
+// Displacement baking (seed: O'(u, v) = O(u, v) + B(u, v) N / |N|): d = scale * (B(u, v) - midlevel) along the unit
+// normal, with tessellation only where the displaced surface departs from the facets by more than a tolerance.
+//
+// The criterion, per edge so that both faces of an edge agree (no T-junctions, no cracks): the exact displaced point
+// at the edge's midpoint (the midpoint of the undisplaced edge, on the original face, moved along its interpolated
+// normal by the displacement sampled at its interpolated UV) against the midpoint of the displaced edge's chord; and
+// per face, the same at every fan triangle's centroid, which splits all its edges. It can miss detail narrower than
+// the spacing between those test points: a bump that fits between two midpoints is invisible to it. The filter
+// footprint covers that: every sample is taken with a footprint equal to the local tessellation spacing in UV, so
+// detail finer than the spacing is averaged into what the facets can carry, rather than aliased or missed.
+//
+// Crack-free at UV seams: a position with several corner UVs is displaced once, by the mean of its corners' samples,
+// with the same normal for all of them.
+#pragma once
+
+#include "mapping/texture/texture.h"
+#include "mesh/mesh.h"
+
+namespace texmap {
+
+struct DisplaceOptions {
+  double scale = 1;
+  double midlevel = 0;
+  double tolerance = 0;    // object units; 0 = 1e-3 of the bounding-box diagonal
+  size_t max_faces = 5000000;
+  int uniform = -1;        // >= 0: split every face this many times instead (each edge into 2^LEVEL), the baseline
+  Filter filter = Filter::EWA;
+  int channel = 0;
+};
+
+struct DisplaceReport {
+  size_t faces_in = 0, faces_out = 0, vertices_out = 0;
+  int rounds = 0;
+  double tolerance = 0;          // the one used
+  double estimated_error = 0;    // largest chord error at the test points of the output
+  bool tolerance_reached = true;
+  size_t seam_positions = 0;     // positions whose corners carry different UVs (displaced by their mean sample)
+  size_t flipped_faces = 0;      // faces whose normal turned by more than 90 degrees
+};
+
+// Displaces `mesh` in place (requires corner UVs; MeshError otherwise). Normals are recomputed from the new geometry
+// (angle-weighted per vertex) when the input had normals.
+DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptions& opt);
+
+}  // namespace texmap
