@@ -175,6 +175,27 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
   return o;
 }
 
+Polygons fan_triangulate(const Polygons& g) {
+  Polygons o = g;
+  o.offs.assign(1, 0);
+  o.cv.clear(), o.CN.clear(), o.attr_cn.clear(), o.old_uv.clear();
+  auto put = [&](uint32_t k) {
+    o.cv.push_back(g.cv[k]);
+    if (!g.CN.empty()) o.CN.push_back(g.CN[k]);
+    if (!g.attr_cn.empty()) o.attr_cn.push_back(g.attr_cn[k]);
+    if (!g.old_uv.empty()) o.old_uv.push_back(g.old_uv[k]);
+  };
+  for (size_t f = 0; f < g.faces(); ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    for (uint32_t k = b + 1; k + 1 < e; ++k) {
+      put(b), put(k), put(k + 1);
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+    }
+  }
+  if (!g.P_own.empty()) o.P = o.P_own.data();
+  return o;
+}
+
 Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
   MeshSoup s;
   s.file = in.source;

@@ -48,6 +48,9 @@ struct EdgeKey {
 // pole fans would otherwise keep bisecting their spokes).
 Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure = false);
 
+// Every polygon with more than 3 corners becomes its fan of triangles (corner attributes kept).
+Polygons fan_triangulate(const Polygons& g);
+
 // Builds a mesh from the soup with `uv` as corner UVs (validated through build_mesh), keeping the input's
 // colours and normals.
 Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv);

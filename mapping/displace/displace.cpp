@@ -171,6 +171,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
   for (size_t v = 0; v < g.nv; ++v) lo.minimize(g.P[v]), hi.maximize(g.P[v]);
   rep.tolerance = opt.tolerance > 0 ? opt.tolerance : 1e-3 * (hi - lo).norm();
   std::vector<double> d, spacing;
+  if (opt.uniform > 0) g = fan_triangulate(g);  // so that every round is a clean 1-to-4 split of every triangle
   while (true) {
     vertex_displacements(g, map, opt, d, spacing, nullptr);
     std::unordered_map<uint64_t, int> marks;
