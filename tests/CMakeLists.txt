@@ -43,3 +43,7 @@ add_test(NAME bench_bump_smoke COMMAND texmap_bench_bump --triangles 2000 --size
 add_executable(texmap_bench_envmap bench/bench_envmap.cpp)
 target_link_libraries(texmap_bench_envmap PRIVATE texmap_testsupport texmap_mapping OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 add_test(NAME bench_envmap_smoke COMMAND texmap_bench_envmap --triangles 2000 --lookups 50)
+
+add_executable(texmap_bench_displace bench/bench_displace.cpp)
+target_link_libraries(texmap_bench_displace PRIVATE texmap_testsupport texmap_mapping)
+add_test(NAME bench_displace_smoke COMMAND texmap_bench_displace --quick)

@@ -1,0 +1,153 @@
+// Displacement against an exact reference: cases whose displaced surface is known in closed form, adaptive
+// (--tolerance) against uniform subdivision (--uniform, the Blender "simple subdivision + Displace" baseline).
+// Prints faces out, time, peak memory and the measured largest and RMS distance to the exact surface (dense random
+// sampling of every output triangle; the vertical distance, an upper bound of the true distance).
+// A sphere is not among the cases: new points lie on the input's facets, so against the displaced *sphere* the
+// input's own faceting (0.04 for a 16 x 8 sphere) would dominate every row.
+// Usage: texmap_bench_displace [--quick]
+#include "cli/huge_pages.h"
+#include "mapping/displace/displace.h"
+#include "mapping/project_mesh.h"
+#include "tests/support/shapes.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace texmap;
+
+namespace {
+
+struct Result {
+  size_t faces = 0;
+  double seconds = 0, max_err = 0, rms_err = 0;
+  long peak_kb = 0;
+  int ok = 0;
+};
+
+double bump_h(double x, double y) {
+  auto w = [](double d) { return d - std::nearbyint(d); };
+  const double dx = w(x - 0.5), dy = w(y - 0.5);
+  return std::exp(-(dx * dx + dy * dy) / (2 * 0.08 * 0.08));
+}
+double plane_h(double x, double y) { return bump_h(x, y) + 0.2 * std::sin(2 * M_PI * 3 * x); }
+// On the sphere: smooth in (theta, phi): a function of z and of the azimuth that vanishes at the poles.
+double sphere_h(const Vec3d& d) {
+  const double rho = std::hypot(d[0], d[1]);
+  return 0.5 + 0.3 * d[2] * d[2] + 0.2 * rho * rho * std::cos(3 * std::atan2(d[1], d[0]));
+}
+
+Texture make_map(int w, int h, const std::function<double(double, double)>& f, WrapMode wrap) {
+  Image img;
+  img.width = w, img.height = h, img.channels = 1;
+  img.texels.resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.at(x, y, 0) = static_cast<float>(f((x + 0.5) / w, (y + 0.5) / h));
+  return Texture(img, wrap);
+}
+
+Result run_case(int which, double tol, int level) {
+  const bool sphere = false;
+  auto height = [which](double x, double y) { return which == 0 ? bump_h(x, y) : plane_h(x, y); };
+  int pipefd[2];
+  if (pipe(pipefd) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(pipefd[0]);
+    Result r;
+    const double a = sphere ? 0.1 : 0.05;
+    Mesh m;
+    Texture tex = sphere ? make_map(2048, 1024, [](double u, double v) {
+                             const double th = 2 * M_PI * u, ph = M_PI * (1 - v);
+                             return sphere_h(Vec3d(std::cos(th) * std::sin(ph), std::sin(th) * std::sin(ph), std::cos(ph)));
+                           }, {Wrap::Periodic, Wrap::Clamp})
+                         : make_map(2048, 2048, height, {Wrap::Periodic, Wrap::Periodic});
+    if (sphere) {
+      m = shapes::uv_sphere(16, 8);
+      ProjectOptions po;
+      po.onto = SurfaceKind::Sphere;
+      po.center = Vec3d(0, 0, 0);
+      po.radius = 1;
+      project_mesh(m, po);
+      m.attrs.vertex_normals = true;
+      request_attributes(m);
+      for (auto v : m.om.vertices()) m.om.set_normal(v, m.om.point(v).normalized());
+    } else {
+      m = shapes::grid(2, 2);
+    }
+    DisplaceOptions o;
+    o.scale = a;
+    o.tolerance = tol;
+    o.uniform = level;
+    o.filter = Filter::Bilinear;
+    o.max_faces = 20000000;
+    const auto t0 = std::chrono::steady_clock::now();
+    displace_mesh(m, tex, o);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.faces = m.om.n_faces();
+    // Dense sampling against the closed form.
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> U(0, 1);
+    double sum = 0;
+    size_t n = 0;
+    const int per = std::max(2, static_cast<int>(200000 / std::max<size_t>(1, r.faces)));
+    for (auto f : m.om.faces()) {
+      Vec3d p[3];
+      int k = 0;
+      for (auto v : m.om.fv_range(f))
+        if (k < 3) p[k++] = m.om.point(v);
+      for (int s = 0; s < per; ++s) {
+        double b1 = U(rng), b2 = U(rng);
+        if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+        const Vec3d q = (1 - b1 - b2) * p[0] + b1 * p[1] + b2 * p[2];
+        // Vertical (plane) or radial (sphere) distance to the exact displaced surface.
+        const double e = sphere ? std::abs(q.norm() - (1 + a * sphere_h(q.normalized()))) : std::abs(q[2] - a * height(q[0], q[1]));
+        r.max_err = std::max(r.max_err, e);
+        sum += e * e;
+        ++n;
+      }
+    }
+    r.rms_err = std::sqrt(sum / n);
+    r.ok = 1;
+    if (write(pipefd[1], &r, sizeof r) != sizeof r) _exit(1);
+    _exit(0);
+  }
+  close(pipefd[1]);
+  Result r;
+  if (read(pipefd[0], &r, sizeof r) != sizeof r) r.ok = 0;
+  close(pipefd[0]);
+  int st = 0;
+  struct rusage ru {};
+  wait4(pid, &st, 0, &ru);
+  r.peak_kb = ru.ru_maxrss;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  texmap::reexec_with_huge_pages(argv);
+  const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
+  for (int c = 0; c < 2; ++c) {
+    std::printf("\n## %s\n\n| mode | faces out | seconds | peak MB | largest error | RMS error |\n|---|---|---|---|---|---|\n",
+                c == 0 ? "unit plane (2 x 2 quads), d = 0.05 x a Gaussian bump (sigma 0.08), 2048^2 float map"
+                       : "unit plane (2 x 2 quads), d = 0.05 x (Gaussian bump + 0.2 sin(6 pi x)), 2048^2 float map");
+    for (double T : quick ? std::vector<double>{1e-2} : std::vector<double>{1e-2, 3e-3, 1e-3, 3e-4}) {
+      const Result r = run_case(c, T, -1);
+      std::printf("| tolerance %g | %zu | %.3f | %.0f | %.2e | %.2e |\n", T, r.faces, r.seconds, r.peak_kb / 1024.0, r.max_err, r.rms_err);
+      std::fflush(stdout);
+    }
+    for (int L = 1; L <= (quick ? 2 : 6); ++L) {
+      const Result r = run_case(c, 0, L);
+      std::printf("| uniform %d | %zu | %.3f | %.0f | %.2e | %.2e |\n", L, r.faces, r.seconds, r.peak_kb / 1024.0, r.max_err, r.rms_err);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
