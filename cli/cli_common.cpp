@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <unistd.h>
 
 namespace texmap::cli {
 
@@ -21,6 +22,21 @@ void print_error(const std::string& message) { std::fprintf(stderr, "texmap: err
 
 void print_info(const std::string& message) {
   if (!globals().quiet) std::fprintf(stderr, "texmap: %s\n", message.c_str());
+}
+
+Progress::Progress(std::string what) : what_(std::move(what)), active_(!globals().quiet && isatty(2)) {}
+Progress::~Progress() { finish(); }
+std::function<void(int, size_t)> Progress::callback() {
+  if (!active_) return {};
+  return [this](int round, size_t faces) {
+    std::fprintf(stderr, "\rtexmap: %s: round %d, %zu faces   ", what_.c_str(), round, faces);
+    std::fflush(stderr);
+    shown_ = true;
+  };
+}
+void Progress::finish() {
+  if (shown_) std::fprintf(stderr, "\n");
+  shown_ = false;
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {

@@ -25,6 +25,18 @@ void print_warnings(const Warnings& w);
 void print_error(const std::string& message);
 void print_info(const std::string& message);  // stderr, unless --quiet
 
+// A progress line on stderr for refinement rounds, shown only on a terminal and without --quiet; finish() ends it.
+struct Progress {
+  explicit Progress(std::string what);
+  ~Progress();
+  std::function<void(int, size_t)> callback();
+  void finish();
+
+ private:
+  std::string what_;
+  bool shown_ = false, active_ = false;
+};
+
 // Writes JSON to a file atomically ("-" for stdout).
 void write_json(const nlohmann::json& j, const std::string& path);
 

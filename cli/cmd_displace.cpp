@@ -91,7 +91,10 @@ Runner add_displace_command(CLI::App& app) {
     o.filter = filter;
     o.channel = c->tex.channel < 0 ? 0 : c->tex.channel;
     const auto t1 = std::chrono::steady_clock::now();
+    Progress progress("displace");
+    o.progress = progress.callback();
     const DisplaceReport r = displace_mesh(mesh, map, o);
+    progress.finish();
     const auto t2 = std::chrono::steady_clock::now();
     if (c->uniform < 0) {
       char b[160];

@@ -58,13 +58,16 @@ Runner add_project_command(CLI::App& app) {
       if (!out.empty()) check_output_path(c->input, out, false);
     check_output_path(c->input, c->output, c->in_place);
     format_of(c->output);
-    const ProjectOptions opt = to_options(c->proj);
+    ProjectOptions opt = to_options(c->proj);
+    Progress progress("--max-uv-error");
+    opt.progress = progress.callback();
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);
     print_warnings(w);
     const auto t1 = std::chrono::steady_clock::now();
     const ProjectReport rep = project_mesh(mesh, opt);
+    progress.finish();
     const auto t2 = std::chrono::steady_clock::now();
     print_info(describe_surface(rep.surface));
     if (rep.misses) print_info("warning: " + std::to_string(rep.misses) + " point(s) missed the surface; their UVs were kept");

@@ -417,6 +417,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
         }
         g = split(g, marks);
         ++rep.refine_rounds;
+        if (opt.progress) opt.progress(rep.refine_rounds, g.faces());
         st = AssignStats{};
         assign(cx, g, uv, pole, st);
       }

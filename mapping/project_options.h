@@ -7,6 +7,7 @@
 #include "mapping/surfaces/sphere.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
@@ -36,6 +37,7 @@ struct ProjectOptions {
   double max_uv_error = 0;                     // 0: no refinement
   size_t max_faces = 20000000;                 // refinement stops at this many faces
   int max_rounds = 16;                         // refinement rounds at most
+  std::function<void(int round, size_t faces)> progress;  // called after every refinement round (may be empty)
 };
 
 using Surface = std::variant<PlaneSurface, CylinderSurface, SphereSurface, BoxSurface>;

@@ -196,6 +196,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
     }
     g = split(g, marks, true);
     ++rep.rounds;
+    if (opt.progress) opt.progress(rep.rounds, g.faces());
   }
   vertex_displacements(g, map, opt, d, spacing, &rep.seam_positions);
   // Move the points; the output mesh keeps its corner UVs.

@@ -16,6 +16,8 @@
 #include "mapping/texture/texture.h"
 #include "mesh/mesh.h"
 
+#include <functional>
+
 namespace texmap {
 
 struct DisplaceOptions {
@@ -26,6 +28,7 @@ struct DisplaceOptions {
   int uniform = -1;        // >= 0: split every face this many times instead (each edge into 2^LEVEL), the baseline
   Filter filter = Filter::EWA;
   int channel = 0;
+  std::function<void(int round, size_t faces)> progress;  // called after every refinement round (may be empty)
 };
 
 struct DisplaceReport {
