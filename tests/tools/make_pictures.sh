@@ -15,5 +15,8 @@ for onto in sphere cylinder box plane; do
 done
 "$T" -q project data/torus.off -o "$tmp/torus.obj" --onto cylinder --via centroid --preview "$out/torus_cylinder_centroid.png"
 "$T" -q project data/sphere.obj -o "$tmp/cap.obj" --onto sphere --theta 0:90 --phi 45:90 --preview "$out/sphere_part.png"
+"$T" -q displace data/cube.obj -o "$tmp/cube_disp.obj" --map data/height.png --scale 0.08 --tolerance 0.002 \
+  --preview "$out/cube_displaced.png"
+"$T" -q bump data/cube.obj -o "$tmp/cube_bump.obj" --map data/height.png --scale 0.02 --normal-map "$out/cube_normal_map.png" --size 256
 "$T" -q preview data/cube.obj -o "$out/cube_input.png" --uv-layout "$out/cube_input_uv.png" --checker 16
 ls -1 "$out"

@@ -1,4 +1,5 @@
 // Writes the sample meshes of data/ from closed forms: `texmap_make_samples DATA_DIR`.
+#include "mapping/texture/image.h"
 #include "mesh/mesh_io.h"
 #include "tests/support/shapes.h"
 
@@ -32,6 +33,18 @@ int main(int argc, char** argv) {
     write_mesh(shapes::uv_sphere(32, 16), dir + "/sphere.obj");
     write_mesh(shapes::cylinder(32, 6), dir + "/cylinder.ply", [] { WriteOptions o; o.ply_ascii = true; return o; }());
     write_mesh(shapes::torus(24, 12), dir + "/torus.off");
+    // A height map: round bumps on a grid with soft ripples, 16-bit PNG (data, no colour transform).
+    Image h;
+    h.width = h.height = 128, h.channels = 1;
+    h.texels.resize(128 * 128);
+    for (int y = 0; y < 128; ++y)
+      for (int x = 0; x < 128; ++x) {
+        const double u = (x + 0.5) / 128, v = (y + 0.5) / 128;
+        const double cu = u * 4 - std::floor(u * 4) - 0.5, cv = v * 4 - std::floor(v * 4) - 0.5;
+        const double bump = std::exp(-(cu * cu + cv * cv) / (2 * 0.12 * 0.12));
+        h.at(x, y, 0) = static_cast<float>(0.15 + 0.7 * bump + 0.15 * 0.5 * (1 + std::sin(2 * M_PI * 12 * u)));
+      }
+    write_image(h, dir + "/height.png", true);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "texmap_make_samples: %s\n", e.what());
     return 1;
