@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace texmap {
 namespace {
 
@@ -71,6 +73,46 @@ INSTANTIATE_TEST_SUITE_P(Corpus, Malformed, ::testing::ValuesIn(kCases), [](cons
     if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return n;
 });
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// Seeded mutations of the sample files (bytes changed, cut, inserted, truncated): every one is read or rejected
+// with a MeshError, nothing else escapes and nothing crashes or hangs.
+TEST(Malformed, MutatedSamplesGiveMeshErrorOrAMesh) {
+  std::mt19937 rng(1234);
+  test::TempDir d;
+  const std::vector<std::string> files = {"cube.obj", "sphere.obj", "cylinder.ply", "torus.off"};
+  int rejected = 0, read = 0;
+  for (int it = 0; it < 200; ++it) {
+    const std::string f = files[it % files.size()];
+    std::string data = test::read_text(std::string(TEXMAP_DATA_DIR) + "/" + f);
+    const int edits = 1 + static_cast<int>(rng() % 8);
+    for (int e = 0; e < edits && !data.empty(); ++e) {
+      const size_t i = rng() % data.size();
+      switch (rng() % 4) {
+        case 0: data[i] = static_cast<char>(rng() % 256); break;
+        case 1: data.erase(i, 1 + rng() % 50); break;
+        case 2: data.insert(i, std::string("-1e999nan/ \n").substr(rng() % 6, 1 + rng() % 5)); break;
+        default: data.resize(i); break;
+      }
+    }
+    const std::string path = d.file("m" + f.substr(f.find('.')));
+    test::write_text(path, data);
+    Warnings w;
+    try {
+      read_mesh(path, w);
+      ++read;
+    } catch (const MeshError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 20);
+  EXPECT_GT(read, 0);
+}
 
 }  // namespace
 }  // namespace texmap
