@@ -153,7 +153,6 @@ Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side,
                               " misses the intermediate surface (use --on-miss surface or keep)");
     case OnMiss::Keep: s.miss = true; break;
   }
-  s.uv.theta_defined = s.uv.theta_defined;  // unchanged
   return s;
 }
 

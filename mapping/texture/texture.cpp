@@ -130,10 +130,8 @@ void Texture::ewa_level(int level, double u, double v, double du0, double dv0, d
   const double invF = 1 / (A * C - B * B * 0.25);
   A *= invF, B *= invF, C *= invF;
   const double det = -B * B + 4 * A * C, invDet = 1 / det;
-  const double uSqrt = std::sqrt(det * C), vSqrt = std::sqrt(A * det);
-  const long s0 = static_cast<long>(std::ceil(s - 2 * invDet * uSqrt)), s1 = static_cast<long>(std::floor(s + 2 * invDet * uSqrt));
+  const double vSqrt = std::sqrt(A * det);
   const long t0 = static_cast<long>(std::ceil(t - 2 * invDet * vSqrt)), t1 = static_cast<long>(std::floor(t + 2 * invDet * vSqrt));
-  (void)s0, (void)s1;
   // Gaussian exp(-2 r^2) - exp(-2), truncated at r^2 = 1 (pbrt's choice), from a table: exp() per texel would cost
   // more than the rest of the loop.
   static const std::array<float, 1025> lut = [] {
