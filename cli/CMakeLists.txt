@@ -11,6 +11,7 @@ add_executable(texmap
   preview_options.cpp
   texture_options.cpp
   cmd_project.cpp
+  cmd_solid.cpp
   projection_cli.cpp
   parse_values.cpp
   report_json.cpp

@@ -50,5 +50,6 @@ Runner add_preview_command(CLI::App& app);
 Runner add_bump_command(CLI::App& app);
 Runner add_envmap_command(CLI::App& app);
 Runner add_displace_command(CLI::App& app);
+Runner add_solid_command(CLI::App& app);
 
 }  // namespace texmap::cli

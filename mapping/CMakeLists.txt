@@ -5,6 +5,8 @@ add_library(texmap_mapping STATIC
   bump/surface_derivatives.cpp
   displace/displace.cpp
   envmap/cube_map.cpp
+  procedural/noise.cpp
+  procedural/solid_texture.cpp
   envmap/environment.cpp
   envmap/envmap_bake.cpp
   envmap/latlong.cpp

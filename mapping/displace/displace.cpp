@@ -13,19 +13,17 @@
 namespace texmap {
 namespace {
 
-// Displacement at one UV with an isotropic footprint of `spacing` (UV units).
-double sample(const Texture& map, const DisplaceOptions& opt, const Vec2d& uv, double spacing) {
-  float v[4];
-  map.lookup(opt.filter, uv[0], uv[1], Footprint{spacing, 0, 0, spacing}, v);
-  return opt.scale * (static_cast<double>(v[opt.channel]) - opt.midlevel);
+double displacement(const HeightSource& src, const DisplaceOptions& opt, const Vec3d& p, const Vec2d& uv, double uv_sp,
+                    double obj_sp) {
+  return opt.scale * (src(p, uv, uv_sp, obj_sp) - opt.midlevel);
 }
 
 // Per vertex: the displacement (mean over its corners' samples; seams) and the local UV spacing (mean UV edge length
 // of its corners).
-void vertex_displacements(const Polygons& g, const Texture& map, const DisplaceOptions& opt, std::vector<double>& d,
-                          std::vector<double>& spacing, size_t* seam_positions) {
+void vertex_displacements(const Polygons& g, const HeightSource& src, const DisplaceOptions& opt, std::vector<double>& d,
+                          std::vector<double>& spacing, std::vector<double>& obj_spacing, size_t* seam_positions) {
   const size_t nv = g.nv;
-  std::vector<double> sum(nv, 0), len(nv, 0);
+  std::vector<double> sum(nv, 0), len(nv, 0), len3(nv, 0);
   std::vector<int> cnt(nv, 0);
   std::vector<Vec2d> first(nv, Vec2d(std::numeric_limits<double>::quiet_NaN(), 0));
   std::vector<char> seam(nv, 0);
@@ -36,11 +34,17 @@ void vertex_displacements(const Polygons& g, const Texture& map, const DisplaceO
       const uint32_t k2 = k + 1 < e ? k + 1 : b;
       const double l = (g.old_uv[k2] - g.old_uv[k]).norm();
       len[g.cv[k]] += l, len[g.cv[k2]] += l;
+      const double l3 = (g.P[g.cv[k2]] - g.P[g.cv[k]]).norm();
+      len3[g.cv[k]] += l3, len3[g.cv[k2]] += l3;
       cnt[g.cv[k]] += 2;
     }
   }
   spacing.assign(nv, 0);
-  for (size_t v = 0; v < nv; ++v) spacing[v] = cnt[v] ? len[v] / cnt[v] : 0;
+  obj_spacing.assign(nv, 0);
+  for (size_t v = 0; v < nv; ++v) {
+    spacing[v] = cnt[v] ? len[v] / cnt[v] : 0;
+    obj_spacing[v] = cnt[v] ? len3[v] / cnt[v] : 0;
+  }
   // Distinct corner UVs per vertex, sampled once each.
   std::vector<std::vector<Vec2d>> uvs(nv);
   for (size_t k = 0; k < g.cv.size(); ++k) {
@@ -51,7 +55,7 @@ void vertex_displacements(const Polygons& g, const Texture& map, const DisplaceO
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t v = r.begin(); v < r.end(); ++v) {
       double s = 0;
-      for (const Vec2d& uv : uvs[v]) s += sample(map, opt, uv, spacing[v]);
+      for (const Vec2d& uv : uvs[v]) s += displacement(src, opt, g.P[v], uv, spacing[v], obj_spacing[v]);
       d[v] = uvs[v].empty() ? 0 : s / uvs[v].size();
     }
   });
@@ -65,10 +69,11 @@ void vertex_displacements(const Polygons& g, const Texture& map, const DisplaceO
 // an edge that is a seam): the mean of the samples, as at vertices.
 struct Tester {
   const Polygons& g;
-  const Texture& map;
+  const HeightSource& src;
   const DisplaceOptions& opt;
   const std::vector<double>& d;
   const std::vector<double>& spacing;
+  const std::vector<double>& obj_spacing;
   Vec3d displaced(int v) const { return g.P[v] + d[v] * g.N[v]; }
 };
 
@@ -100,8 +105,9 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
       const Vec3d m = 0.5 * (g.P[es.a] + g.P[es.b]);
       const Vec3d n = unit_or_zero(g.N[es.a] + g.N[es.b]);
       const double sp = 0.5 * (t.spacing[es.a] + t.spacing[es.b]);
+      const double sp3 = 0.5 * (t.obj_spacing[es.a] + t.obj_spacing[es.b]);
       double dm = 0;
-      for (int k = 0; k < es.n; ++k) dm += sample(t.map, t.opt, es.uv[k], 0.5 * sp);
+      for (int k = 0; k < es.n; ++k) dm += displacement(t.src, t.opt, m, es.uv[k], 0.5 * sp, 0.5 * sp3);
       dm /= es.n;
       const Vec3d exact = m + dm * n;
       const Vec3d chord = 0.5 * (t.displaced(es.a) + t.displaced(es.b));
@@ -124,7 +130,8 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
         const Vec3d n = unit_or_zero(g.N[v0] + g.N[v1] + g.N[v2]);
         const Vec2d uv = (g.old_uv[b] + g.old_uv[k] + g.old_uv[k + 1]) / 3.0;
         const double sp = (t.spacing[v0] + t.spacing[v1] + t.spacing[v2]) / 3.0;
-        const Vec3d exact = m + sample(t.map, t.opt, uv, 0.5 * sp) * n;
+        const double sp3 = (t.obj_spacing[v0] + t.obj_spacing[v1] + t.obj_spacing[v2]) / 3.0;
+        const Vec3d exact = m + displacement(t.src, t.opt, m, uv, 0.5 * sp, 0.5 * sp3) * n;
         const Vec3d lin = (t.displaced(v0) + t.displaced(v1) + t.displaced(v2)) / 3.0;
         ferr[f] = std::max(ferr[f], (exact - lin).norm());
       }
@@ -143,12 +150,23 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
 }  // namespace
 
 DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptions& opt) {
-  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
   if (opt.channel < 0 || opt.channel >= map.channels())
     throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+  const HeightSource src = [&map, &opt](const Vec3d&, const Vec2d& uv, double sp, double) {
+    float v[4];
+    map.lookup(opt.filter, uv[0], uv[1], Footprint{sp, 0, 0, sp}, v);
+    return static_cast<double>(v[opt.channel]);
+  };
+  return displace_mesh(mesh, src, true, opt);
+}
+
+DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv, const DisplaceOptions& opt) {
+  if (needs_uv && !mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  const bool had_uv = mesh.attrs.corner_uvs;
   DisplaceReport rep;
   rep.faces_in = mesh.om.n_faces();
   Polygons g = from_mesh(mesh);
+  if (!had_uv) g.old_uv.assign(g.cv.size(), Vec2d(0, 0));  // carried through splits, not written
   // Unit normals per position (corner normals averaged: one normal per position keeps seams closed).
   if (mesh.attrs.vertex_normals) {
     g.N.resize(g.nv);
@@ -170,14 +188,14 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
   Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t v = 0; v < g.nv; ++v) lo.minimize(g.P[v]), hi.maximize(g.P[v]);
   rep.tolerance = opt.tolerance > 0 ? opt.tolerance : 1e-3 * (hi - lo).norm();
-  std::vector<double> d, spacing;
+  std::vector<double> d, spacing, obj_spacing;
   if (opt.uniform > 0) g = fan_triangulate(g);  // so that every round is a clean 1-to-4 split of every triangle
   while (true) {
-    vertex_displacements(g, map, opt, d, spacing, nullptr);
+    vertex_displacements(g, src, opt, d, spacing, obj_spacing, nullptr);
     std::unordered_map<uint64_t, int> marks;
     if (opt.uniform >= 0) {
       if (rep.rounds >= opt.uniform) {
-        const Tester t{g, map, opt, d, spacing};
+        const Tester t{g, src, opt, d, spacing, obj_spacing};
         std::unordered_map<uint64_t, int> none;
         rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
         break;
@@ -186,7 +204,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
         for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k)
           marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < g.offs[f + 1] ? k + 1 : g.offs[f]]), -1);
     } else {
-      const Tester t{g, map, opt, d, spacing};
+      const Tester t{g, src, opt, d, spacing, obj_spacing};
       rep.estimated_error = measure(t, marks, rep.tolerance);
       if (marks.empty()) break;
       if (g.faces() >= opt.max_faces || rep.rounds >= 40) {
@@ -198,7 +216,8 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
     ++rep.rounds;
     if (opt.progress) opt.progress(rep.rounds, g.faces());
   }
-  vertex_displacements(g, map, opt, d, spacing, &rep.seam_positions);
+  vertex_displacements(g, src, opt, d, spacing, obj_spacing, &rep.seam_positions);
+  if (!had_uv) rep.seam_positions = 0;
   // Move the points; the output mesh keeps its corner UVs.
   std::vector<Vec3d> before(g.P, g.P + g.nv);
   g.P_own.assign(g.P, g.P + g.nv);
@@ -206,6 +225,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
   g.P = g.P_own.data();
   const bool had_normals = mesh.attrs.vertex_normals || mesh.attrs.corner_normals;
   Mesh out = to_mesh(mesh, g, g.old_uv);
+  if (!had_uv) out.attrs.corner_uvs = false;  // the zeros were only carried along
   // Flipped faces: the displaced face's normal against the same face before.
   for (size_t f = 0; f < g.faces(); ++f) {
     Vec3d n0(0, 0, 0), n1(0, 0, 0);

@@ -41,8 +41,14 @@ struct DisplaceReport {
   size_t flipped_faces = 0;      // faces whose normal turned by more than 90 degrees
 };
 
-// Displaces `mesh` in place (requires corner UVs; MeshError otherwise). Normals are recomputed from the new geometry
-// (angle-weighted per vertex) when the input had normals.
+// Displaces `mesh` in place by a map (requires corner UVs; MeshError otherwise). Normals are recomputed from the new
+// geometry (angle-weighted per vertex) when the input had normals.
 DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptions& opt);
+
+// What the displacement samples: the height B at an undisplaced surface point, with its UV, filtered over the local
+// spacing (in UV units and in object units). A map source reads (uv, uv_spacing); a solid texture (p, obj_spacing).
+using HeightSource = std::function<double(const Vec3d& p, const Vec2d& uv, double uv_spacing, double obj_spacing)>;
+// The same for any source; UVs are not needed when `needs_uv` is false (they are kept if the mesh has them).
+DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& source, bool needs_uv, const DisplaceOptions& opt);
 
 }  // namespace texmap

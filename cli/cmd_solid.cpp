@@ -1,0 +1,114 @@
+// texmap solid IN -o OUT --noise perlin|fbm|turbulence --as color|displace [--frequency F] [--octaves N]
+//   [--lacunarity L] [--gain G] [--seed S] [--frame TX,TY,TZ,SX,SY,SZ] [--scale S] [--tolerance T] [--report FILE.json]
+#include "cli_common.h"
+#include "parse_values.h"
+#include "preview_options.h"
+#include "write_options.h"
+
+#include "mapping/displace/displace.h"
+#include "mapping/procedural/solid_texture.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+
+namespace texmap::cli {
+namespace {
+
+struct SolidCli {
+  std::string input, output, noise = "fbm", as = "color", frame = "0,0,0,1,1,1", report, preview;
+  double frequency = 4, lacunarity = 2, gain = 0.5, scale = 0.05, midlevel = 0, tolerance = 0;
+  int octaves = 6;
+  unsigned seed = 0;
+  size_t max_faces = 5000000;
+  bool no_band_limit = false, in_place = false;
+  WriteOptions write;
+};
+
+}  // namespace
+
+Runner add_solid_command(CLI::App& app) {
+  auto c = std::make_shared<SolidCli>();
+  CLI::App* sub = app.add_subcommand(
+      "solid",
+      "Apply a procedural solid texture in the object's own space, as vertex colours or as displacement.\n"
+      "The texture point of an object point p is w = (p - T) * S (--frame TX,TY,TZ,SX,SY,SZ), so moving the object\n"
+      "together with its frame never makes the texture swim. Noise: improved Perlin gradient noise (zero at lattice\n"
+      "points, in [-1,1]), fBm = sum gain^i noise(F L^i w), turbulence = sum gain^i |noise(F L^i w)|, seeded and\n"
+      "deterministic. Band-limited: an octave is kept while its frequency times the local spacing (the mean edge\n"
+      "length at a vertex, or the tessellation's spacing when displacing) is at most 1/2; the last one kept fades;\n"
+      "for turbulence each dropped octave adds its mean so the average does not shift. Values are normalized by the\n"
+      "sum of the octaves' amplitudes: [-1,1] (colour 0.5 + 0.5 v) or [0,1] for turbulence (colour v).\n"
+      "--as displace moves points along the normal by --scale x (value - --midlevel) through the adaptive\n"
+      "displacement of texmap displace, with --tolerance deciding where to refine.");
+  sub->add_option("input", c->input, "Mesh to read")->required();
+  sub->add_option("-o,--output", c->output, "Mesh to write")->required();
+  sub->add_option("--noise", c->noise, "Noise")->capture_default_str()->check(CLI::IsMember({"perlin", "fbm", "turbulence"}));
+  sub->add_option("--as", c->as, "What to do with it")->capture_default_str()->check(CLI::IsMember({"color", "displace"}));
+  sub->add_option("--frequency", c->frequency, "Frequency of the first octave, cycles per unit of texture space")->capture_default_str();
+  sub->add_option("--octaves", c->octaves, "Octaves at most")->capture_default_str()->check(CLI::Range(1, 32));
+  sub->add_option("--lacunarity", c->lacunarity, "Frequency ratio between octaves")->capture_default_str();
+  sub->add_option("--gain", c->gain, "Amplitude ratio between octaves")->capture_default_str();
+  sub->add_option("--seed", c->seed, "Seed of the noise")->capture_default_str();
+  sub->add_option("--frame", c->frame, "TX,TY,TZ,SX,SY,SZ: texture space = (object point - T) * S")->capture_default_str();
+  sub->add_flag("--no-band-limit", c->no_band_limit, "Sum every octave whatever the sampling (aliases on coarse meshes)");
+  sub->add_option("--scale", c->scale, "--as displace: displacement of a value of 1, object units")->capture_default_str();
+  sub->add_option("--midlevel", c->midlevel, "--as displace: value that does not move the surface")->capture_default_str();
+  sub->add_option("--tolerance", c->tolerance, "--as displace: largest distance to the exact displaced surface (default 1e-3 of the bounding-box diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-faces", c->max_faces, "--as displace: stop refining at this many faces")->capture_default_str();
+  sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
+  sub->add_option("--preview", c->preview, "Also render the result to this PNG");
+  add_write_options(*sub, c->write, c->in_place);
+  return [c]() {
+    check_output_path(c->input, c->output, c->in_place);
+    format_of(c->output);
+    const auto fr = parse_list(c->frame, 6, ',', "--frame", "TX,TY,TZ,SX,SY,SZ");
+    SolidOptions so;
+    so.kind = noise_from_string(c->noise);
+    so.params = NoiseParams{c->frequency, c->octaves, c->lacunarity, c->gain};
+    so.seed = c->seed;
+    so.offset = Vec3d(fr[0], fr[1], fr[2]);
+    so.scale = Vec3d(fr[3], fr[4], fr[5]);
+    so.band_limit = !c->no_band_limit;
+    const SolidTexture tex(so);
+    Warnings w;
+    Mesh mesh = read_mesh(c->input, w);
+    print_warnings(w);
+    const auto t0 = std::chrono::steady_clock::now();
+    nlohmann::json j = {{"input", c->input}, {"output", c->output}, {"noise", c->noise}, {"as", c->as},
+                        {"frequency", c->frequency}, {"octaves", c->octaves}, {"lacunarity", c->lacunarity},
+                        {"gain", c->gain}, {"seed", c->seed}, {"band_limited", so.band_limit}};
+    if (c->as == "color") {
+      const SolidColorReport r = bake_solid_color(mesh, tex);
+      j["mean_octaves_kept"] = r.mean_octaves;
+      print_info("coloured " + std::to_string(r.vertices) + " vertices (mean octaves kept " + std::to_string(r.mean_octaves) + ")");
+    } else {
+      DisplaceOptions o;
+      o.scale = c->scale;
+      o.midlevel = c->midlevel;
+      o.tolerance = c->tolerance;
+      o.max_faces = c->max_faces;
+      Progress progress("solid displace");
+      o.progress = progress.callback();
+      const HeightSource src = [&tex](const Vec3d& p, const Vec2d&, double, double h) { return tex.value(p, h); };
+      const DisplaceReport r = displace_mesh(mesh, src, false, o);
+      progress.finish();
+      if (!r.tolerance_reached) print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces)");
+      j["displace"] = {{"tolerance", r.tolerance}, {"tolerance_reached", r.tolerance_reached}, {"faces_in", r.faces_in},
+                       {"faces_out", r.faces_out}, {"rounds", r.rounds}, {"estimated_largest_error", r.estimated_error},
+                       {"flipped_faces", r.flipped_faces}};
+    }
+    j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    print_write_report(wr, c->output);
+    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
+    j["write"] = write_report_json(wr);
+    if (!c->report.empty()) write_json(j, c->report);
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli
