@@ -47,3 +47,8 @@ add_test(NAME bench_envmap_smoke COMMAND texmap_bench_envmap --triangles 2000 --
 add_executable(texmap_bench_displace bench/bench_displace.cpp)
 target_link_libraries(texmap_bench_displace PRIVATE texmap_testsupport texmap_mapping)
 add_test(NAME bench_displace_smoke COMMAND texmap_bench_displace --quick)
+
+add_executable(texmap_bench_noise bench/bench_noise.cpp)
+target_link_libraries(texmap_bench_noise PRIVATE texmap_mapping)
+target_include_directories(texmap_bench_noise PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME bench_noise_smoke COMMAND texmap_bench_noise --evals 20000)
