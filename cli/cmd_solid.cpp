@@ -18,6 +18,7 @@ namespace texmap::cli {
 namespace {
 
 struct SolidCli {
+  std::string volume;
   std::string input, output, noise = "fbm", as = "color", frame = "0,0,0,1,1,1", report, preview;
   double frequency = 4, lacunarity = 2, gain = 0.5, scale = 0.05, midlevel = 0, tolerance = 0;
   int octaves = 6;
@@ -41,11 +42,16 @@ Runner add_solid_command(CLI::App& app) {
       "length at a vertex, or the tessellation's spacing when displacing) is at most 1/2; the last one kept fades;\n"
       "for turbulence each dropped octave adds its mean so the average does not shift. Values are normalized by the\n"
       "sum of the octaves' amplitudes: [-1,1] (colour 0.5 + 0.5 v) or [0,1] for turbulence (colour v).\n"
+      "--volume reads a stack of slices instead (CT-like data), trilinear with its own 3-D mip pyramid.\n"
       "--as displace moves points along the normal by --scale x (value - --midlevel) through the adaptive\n"
       "displacement of texmap displace, with --tolerance deciding where to refine.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write")->required();
-  sub->add_option("--noise", c->noise, "Noise")->capture_default_str()->check(CLI::IsMember({"perlin", "fbm", "turbulence"}));
+  CLI::Option* noise = sub->add_option("--noise", c->noise, "Noise")->capture_default_str()->check(CLI::IsMember({"perlin", "fbm", "turbulence"}));
+  sub->add_option("--volume", c->volume,
+                  "Instead of noise, a volume over the unit cube of texture space: numbered slices ('ct_%03d.png', from "
+                  "0 or 1 to the first missing) or a multi-page TIFF; channel 0, trilinear, with its own 3-D mip pyramid")
+      ->excludes(noise);
   sub->add_option("--as", c->as, "What to do with it")->capture_default_str()->check(CLI::IsMember({"color", "displace"}));
   sub->add_option("--frequency", c->frequency, "Frequency of the first octave, cycles per unit of texture space")->capture_default_str();
   sub->add_option("--octaves", c->octaves, "Octaves at most")->capture_default_str()->check(CLI::Range(1, 32));
@@ -73,12 +79,13 @@ Runner add_solid_command(CLI::App& app) {
     so.offset = Vec3d(fr[0], fr[1], fr[2]);
     so.scale = Vec3d(fr[3], fr[4], fr[5]);
     so.band_limit = !c->no_band_limit;
+    if (!c->volume.empty()) so.volume = std::make_shared<const Volume>(read_volume(c->volume));
     const SolidTexture tex(so);
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);
     print_warnings(w);
     const auto t0 = std::chrono::steady_clock::now();
-    nlohmann::json j = {{"input", c->input}, {"output", c->output}, {"noise", c->noise}, {"as", c->as},
+    nlohmann::json j = {{"input", c->input}, {"output", c->output}, {"noise", c->volume.empty() ? c->noise : "volume"}, {"as", c->as},
                         {"frequency", c->frequency}, {"octaves", c->octaves}, {"lacunarity", c->lacunarity},
                         {"gain", c->gain}, {"seed", c->seed}, {"band_limited", so.band_limit}};
     if (c->as == "color") {

@@ -7,6 +7,7 @@ add_library(texmap_mapping STATIC
   envmap/cube_map.cpp
   procedural/noise.cpp
   procedural/solid_texture.cpp
+  procedural/volume.cpp
   envmap/environment.cpp
   envmap/envmap_bake.cpp
   envmap/latlong.cpp

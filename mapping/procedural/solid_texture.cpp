@@ -36,6 +36,7 @@ SolidTexture::SolidTexture(const SolidOptions& o) : opt_(o), noise_(o.seed) {
 double SolidTexture::value(const Vec3d& p, double h) const {
   const Vec3d w((p[0] - opt_.offset[0]) * opt_.scale[0], (p[1] - opt_.offset[1]) * opt_.scale[1], (p[2] - opt_.offset[2]) * opt_.scale[2]);
   const double ht = opt_.band_limit ? h * texture_scale_ : 0;
+  if (opt_.volume) return opt_.volume->sample(w, ht);
   if (opt_.kind == NoiseKind::Turbulence) return turbulence(noise_, w, opt_.params, ht) / amplitude_sum_;
   return fbm(noise_, w, opt_.params, ht) / amplitude_sum_;
 }
@@ -52,7 +53,7 @@ SolidColorReport bake_solid_color(Mesh& mesh, const SolidTexture& tex) {
     for (auto h : om.voh_range(v)) len += om.calc_edge_length(h), ++n;
     const double h = n ? len / n : 0;
     const double x = tex.value(om.point(v), h);
-    const double g = tex.options().kind == NoiseKind::Turbulence ? x : 0.5 + 0.5 * x;
+    const double g = (tex.options().volume || tex.options().kind == NoiseKind::Turbulence) ? x : 0.5 + 0.5 * x;
     const unsigned char c = static_cast<unsigned char>(std::lround(std::clamp(g, 0.0, 1.0) * 255));
     om.set_color(v, Vec4uc(c, c, c, 255));
     oct += octaves_allowed(tex.options().params, tex.options().band_limit ? h * std::max({std::abs(tex.options().scale[0]), std::abs(tex.options().scale[1]), std::abs(tex.options().scale[2])}) : 0);

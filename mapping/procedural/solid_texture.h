@@ -4,8 +4,10 @@
 #pragma once
 
 #include "mapping/procedural/noise.h"
+#include "mapping/procedural/volume.h"
 #include "mesh/mesh.h"
 
+#include <memory>
 #include <string>
 
 namespace texmap {
@@ -21,13 +23,15 @@ struct SolidOptions {
   Vec3d offset{0, 0, 0};  // T
   Vec3d scale{1, 1, 1};   // S
   bool band_limit = true;
+  std::shared_ptr<const Volume> volume;  // instead of noise: the volume over the unit cube of texture space
 };
 
 class SolidTexture {
  public:
   explicit SolidTexture(const SolidOptions& o);
   // The value at object point p for a sampling spacing h in object units (0: no band limit). Perlin and fBm are
-  // normalized to [-1, 1] by the sum of the octaves' amplitudes, turbulence to [0, 1].
+  // normalized to [-1, 1] by the sum of the octaves' amplitudes, turbulence to [0, 1]; a volume gives its own values
+  // (filtered on its mip pyramid at the spacing).
   double value(const Vec3d& p, double h) const;
   const SolidOptions& options() const { return opt_; }
 

@@ -20,6 +20,9 @@ struct Image {
 // for a NaN or Inf texel (naming its x, y and channel).
 Image read_image(const std::string& path);
 
+// Every subimage (page) of a file, e.g. a multi-page TIFF, each as read_image reads one.
+std::vector<Image> read_image_pages(const std::string& path);
+
 // Writes an image (8-bit for .png/.jpg unless `bits16`, float for .exr/.hdr/.pfm), flipped back so row 0 is the
 // top of the file; atomically (temporary file + rename).
 void write_image(const Image& img, const std::string& path, bool bits16 = false);

@@ -14,20 +14,37 @@
 
 namespace texmap {
 
+Image read_subimage(OIIO::ImageInput& in, const std::string& path, int sub, const OIIO::ImageSpec& spec);
+
 Image read_image_oiio(const std::string& path) {
   if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  Image img = read_subimage(*in, path, 0, in->spec());
+  in->close();
+  return img;
+}
+
+std::vector<Image> read_pages_oiio(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
+  std::vector<Image> pages;
+  for (int sub = 0; in->seek_subimage(sub, 0); ++sub) pages.push_back(read_subimage(*in, path, sub, in->spec()));
+  in->close();
+  return pages;
+}
+
+Image read_subimage(OIIO::ImageInput& in_ref, const std::string& path, int sub, const OIIO::ImageSpec& spec) {
+  OIIO::ImageInput* in = &in_ref;
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw MeshError(path, "image has no pixels");
   Image img;
   img.width = spec.width;
   img.height = spec.height;
   img.channels = std::min(spec.nchannels, 4);
   std::vector<float> top_down(static_cast<size_t>(img.width) * img.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, top_down.data()))
-    throw MeshError(path, "cannot read image: " + in->geterror());
-  in->close();
+  if (!in->read_image(sub, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, top_down.data()))
+    throw MeshError(path, "cannot read image (page " + std::to_string(sub) + "): " + in->geterror());
   img.texels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
   for (int y = 0; y < img.height; ++y) {
     const int src_row = img.height - 1 - y;  // the file's top row is v = 1
@@ -70,6 +87,19 @@ extern "C" {
 __attribute__((visibility("default"))) int texmap_module_read_image(const char* path, texmap::Image* out, std::string* error) {
   try {
     *out = texmap::read_image_oiio(path);
+    return 0;
+  } catch (const texmap::MeshError& e) {
+    *error = e.diagnostic().message;
+    return 1;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 2;
+  }
+}
+__attribute__((visibility("default"))) int texmap_module_read_pages(const char* path, std::vector<texmap::Image>* out,
+                                                                     std::string* error) {
+  try {
+    *out = texmap::read_pages_oiio(path);
     return 0;
   } catch (const texmap::MeshError& e) {
     *error = e.diagnostic().message;

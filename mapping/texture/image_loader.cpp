@@ -12,10 +12,12 @@ namespace {
 
 using ReadFn = int (*)(const char*, Image*, std::string*);
 using WriteFn = int (*)(const Image*, const char*, int, std::string*);
+using PagesFn = int (*)(const char*, std::vector<Image>*, std::string*);
 
 struct Module {
   ReadFn read = nullptr;
   WriteFn write = nullptr;
+  PagesFn pages = nullptr;
   std::string error;
 };
 
@@ -43,7 +45,8 @@ const Module& module() {
     }
     m.read = reinterpret_cast<ReadFn>(dlsym(h, "texmap_module_read_image"));
     m.write = reinterpret_cast<WriteFn>(dlsym(h, "texmap_module_write_image"));
-    if (!m.read || !m.write) m.error = "libtexmap_imageio.so lacks its entry points";
+    m.pages = reinterpret_cast<PagesFn>(dlsym(h, "texmap_module_read_pages"));
+    if (!m.read || !m.write || !m.pages) m.error = "libtexmap_imageio.so lacks its entry points";
   });
   return m;
 }
@@ -57,6 +60,15 @@ Image read_image(const std::string& path) {
   std::string err;
   if (m.read(path.c_str(), &img, &err) != 0) throw MeshError(path, err);
   return img;
+}
+
+std::vector<Image> read_image_pages(const std::string& path) {
+  const Module& m = module();
+  if (!m.pages) throw MeshError(path, "cannot read images: " + m.error);
+  std::vector<Image> pages;
+  std::string err;
+  if (m.pages(path.c_str(), &pages, &err) != 0) throw MeshError(path, err);
+  return pages;
 }
 
 void write_image(const Image& img, const std::string& path, bool bits16) {
