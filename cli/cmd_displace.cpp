@@ -70,18 +70,9 @@ Runner add_displace_command(CLI::App& app) {
     Mesh mesh = read_mesh(c->input, w);
     print_warnings(w);
     nlohmann::json j;
-    bool periodic_u = false;
-    if (!c->proj.onto.empty()) {
-      c->proj.max_faces = c->max_faces;
-      const ProjectOptions po = to_options(c->proj);
-      const ProjectReport pr = project_mesh(mesh, po);
-      print_info(describe_surface(pr.surface));
-      j["projection"] = project_report_json(pr, po);
-      periodic_u = po.onto == SurfaceKind::Cylinder || po.onto == SurfaceKind::Sphere;
-    } else if (!mesh.attrs.corner_uvs) {
-      throw UsageError("'" + c->input + "' has no UVs: give --onto plane|cylinder|sphere|box to assign them");
-    }
-    Texture map(read_image(c->map), parse_wrap(c->tex, WrapMode{periodic_u ? Wrap::Periodic : Wrap::Clamp, Wrap::Clamp}));
+    c->proj.max_faces = c->max_faces;
+    const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
+    Texture map(read_image(c->map), parse_wrap(c->tex, default_wrap));
     DisplaceOptions o;
     o.scale = c->scale;
     o.midlevel = c->midlevel;

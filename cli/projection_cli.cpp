@@ -1,7 +1,10 @@
 #include "projection_cli.h"
 
 #include "mesh/diagnostics.h"
+#include "cli_common.h"
+#include "mapping/project_mesh.h"
 #include "parse_values.h"
+#include "report_json.h"
 
 #include <CLI/CLI.hpp>
 
@@ -62,5 +65,19 @@ ProjectOptions to_options(const ProjectionCli& c) {
   return o;
 }
 
+
+WrapMode ensure_uvs(Mesh& mesh, const ProjectionCli& c, const std::string& input, nlohmann::json& report) {
+  if (c.onto.empty()) {
+    if (!mesh.attrs.corner_uvs)
+      throw UsageError("'" + input + "' has no UVs: give --onto plane|cylinder|sphere|box to assign them");
+    return WrapMode{Wrap::Clamp, Wrap::Clamp};
+  }
+  const ProjectOptions po = to_options(c);
+  const ProjectReport pr = project_mesh(mesh, po);
+  print_info(describe_surface(pr.surface));
+  report["projection"] = project_report_json(pr, po);
+  const bool periodic = po.onto == SurfaceKind::Cylinder || po.onto == SurfaceKind::Sphere;
+  return WrapMode{periodic ? Wrap::Periodic : Wrap::Clamp, Wrap::Clamp};
+}
 
 }  // namespace texmap::cli

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "mapping/project_options.h"
+#include "mapping/texture/wrap.h"
+
+#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -25,5 +28,10 @@ struct ProjectionCli {
 void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces = true);
 // Throws UsageError for inconsistent values.
 ProjectOptions to_options(const ProjectionCli& c);
+
+// For commands that need UVs: projects when --onto was given (the report goes to report["projection"]), else
+// requires the input's own UVs (UsageError naming the file). Returns the wrap mode maps should default to:
+// periodic in u after a cylinder or sphere projection, clamp otherwise.
+WrapMode ensure_uvs(Mesh& mesh, const ProjectionCli& c, const std::string& input, nlohmann::json& report);
 
 }  // namespace texmap::cli

@@ -8,6 +8,7 @@
 #include "cli/huge_pages.h"
 #include "mapping/displace/displace.h"
 #include "mapping/project_mesh.h"
+#include "tests/support/child_process.h"
 #include "tests/support/shapes.h"
 
 #include <chrono>
@@ -55,11 +56,7 @@ Texture make_map(int w, int h, const std::function<double(double, double)>& f, W
 Result run_case(int which, double tol, int level) {
   const bool sphere = false;
   auto height = [which](double x, double y) { return which == 0 ? bump_h(x, y) : plane_h(x, y); };
-  int pipefd[2];
-  if (pipe(pipefd) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(pipefd[0]);
+  return test::run_in_child<Result>([&] {
     Result r;
     const double a = sphere ? 0.1 : 0.05;
     Mesh m;
@@ -114,19 +111,8 @@ Result run_case(int which, double tol, int level) {
       }
     }
     r.rms_err = std::sqrt(sum / n);
-    r.ok = 1;
-    if (write(pipefd[1], &r, sizeof r) != sizeof r) _exit(1);
-    _exit(0);
-  }
-  close(pipefd[1]);
-  Result r;
-  if (read(pipefd[0], &r, sizeof r) != sizeof r) r.ok = 0;
-  close(pipefd[0]);
-  int st = 0;
-  struct rusage ru {};
-  wait4(pid, &st, 0, &ru);
-  r.peak_kb = ru.ru_maxrss;
-  return r;
+    return r;
+  });
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // peak RSS is its own.  Usage: texmap_bench_io [--triangles N] [--dir DIR] [--csv FILE]
 #include "mesh/mesh_io.h"
 #include "cli/huge_pages.h"
+#include "tests/support/child_process.h"
 #include "tests/support/shapes.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -33,28 +34,13 @@ struct Row {
 // Runs fn in a forked child; returns its wall time, vertices handled and peak RSS.
 template <class F>
 Row in_child(F fn) {
-  int pipefd[2];
-  if (pipe(pipefd) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(pipefd[0]);
+  return test::run_in_child<Row>([&] {
     Row r;
     const auto t0 = std::chrono::steady_clock::now();
     r.vertices = fn();
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.ok = 1;
-    if (write(pipefd[1], &r, sizeof r) != sizeof r) _exit(1);
-    _exit(0);
-  }
-  close(pipefd[1]);
-  Row r;
-  if (read(pipefd[0], &r, sizeof r) != sizeof r) r.ok = 0;
-  close(pipefd[0]);
-  int st = 0;
-  struct rusage ru {};
-  wait4(pid, &st, 0, &ru);
-  r.peak_kb = ru.ru_maxrss;
-  return r;
+    return r;
+  });
 }
 
 }  // namespace
