@@ -17,9 +17,6 @@
 #include <cstring>
 #include <functional>
 #include <random>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace texmap;
 

@@ -16,9 +16,6 @@
 #include <filesystem>
 #include <malloc.h>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace texmap;
 
