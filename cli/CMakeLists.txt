@@ -3,6 +3,7 @@ add_executable(texmap
   cli_common.cpp
   cmd_bump.cpp
   cmd_convert.cpp
+  cmd_hypertexture.cpp
   cmd_displace.cpp
   cmd_envmap.cpp
   cmd_info.cpp
@@ -17,4 +18,4 @@ add_executable(texmap
   report_json.cpp
   write_options.cpp
 )
-target_link_libraries(texmap PRIVATE texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)

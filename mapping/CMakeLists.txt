@@ -34,3 +34,9 @@ target_link_libraries(texmap_imageio PRIVATE texmap_mesh OpenImageIO::OpenImageI
 set_target_properties(texmap_imageio PROPERTIES POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
 target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_BUILD_PATH="$<TARGET_FILE:texmap_imageio>")
 add_dependencies(texmap_mapping texmap_imageio)
+
+# CGAL in one translation unit of its own library (it adds -frounding-math to every file it touches, and its headers
+# are slow to compile).
+add_library(texmap_hypertexture STATIC hypertexture/hypertexture_cgal.cpp)
+target_include_directories(texmap_hypertexture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(texmap_hypertexture PUBLIC texmap_mapping texmap_mesh PRIVATE CGAL::CGAL)

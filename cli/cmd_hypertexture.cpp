@@ -1,0 +1,97 @@
+// texmap hypertexture -o OUT --base sphere|box|MESH [--radius R] [--noise ...] [--amplitude A] [--bias B] [--gain G]
+//   [--soft W] [--size S] [--distance D] [--report FILE.json]
+#include "cli_common.h"
+#include "preview_options.h"
+#include "write_options.h"
+
+#include "mapping/hypertexture/hypertexture.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <sys/resource.h>
+
+namespace texmap::cli {
+namespace {
+
+struct HyperCli {
+  std::string output, base = "sphere", noise = "fbm", report, preview;
+  double radius = 1, amplitude = 0.3, bias = 0.5, gain = 0.5, soft = 0.2, size = 0.05, distance = 0.005;
+  double frequency = 3, lacunarity = 2, persistence = 0.5;
+  int octaves = 4;
+  unsigned seed = 0;
+  WriteOptions write;
+  bool in_place = false;
+};
+
+}  // namespace
+
+Runner add_hypertexture_command(CLI::App& app) {
+  auto c = std::make_shared<HyperCli>();
+  CLI::App* sub = app.add_subcommand(
+      "hypertexture",
+      "Make a closed surface from a density (Perlin & Hoffert's hypertexture): the texture itself determines the shape.\n"
+      "Density: 1 inside the base shape, 0 outside, linear across a soft region of width --soft around its surface,\n"
+      "plus --amplitude x noise inside that region, then bias and gain; the surface is where it crosses 1/2, meshed with\n"
+      "CGAL Mesh_3 (facet angle 25 degrees, --size, --distance). Seeds come from the surface crossings of a 24^3 grid,\n"
+      "so separate pieces are all found. The report says whether the result is closed and free of self-intersections.");
+  sub->add_option("-o,--output", c->output, "Mesh to write")->required();
+  sub->add_option("--base", c->base, "sphere, box, or a closed mesh file")->capture_default_str();
+  sub->add_option("--radius", c->radius, "Sphere radius or box half size, object units")->capture_default_str();
+  sub->add_option("--noise", c->noise, "Noise")->capture_default_str()->check(CLI::IsMember({"perlin", "fbm", "turbulence"}));
+  sub->add_option("--frequency", c->frequency, "Noise frequency, cycles per object unit")->capture_default_str();
+  sub->add_option("--octaves", c->octaves, "Noise octaves")->capture_default_str()->check(CLI::Range(1, 16));
+  sub->add_option("--lacunarity", c->lacunarity, "Frequency ratio between octaves")->capture_default_str();
+  sub->add_option("--persistence", c->persistence, "Amplitude ratio between octaves")->capture_default_str();
+  sub->add_option("--seed", c->seed, "Noise seed")->capture_default_str();
+  sub->add_option("--amplitude", c->amplitude, "Noise added to the density in the soft region")->capture_default_str();
+  sub->add_option("--bias", c->bias, "Perlin & Hoffert bias, in (0, 1); 0.5 = none")->capture_default_str();
+  sub->add_option("--gain", c->gain, "Perlin & Hoffert gain, in (0, 1); 0.5 = none")->capture_default_str();
+  sub->add_option("--soft", c->soft, "Width of the soft region around the base surface, object units")->capture_default_str();
+  sub->add_option("--size", c->size, "Facet size, object units")->capture_default_str();
+  sub->add_option("--distance", c->distance, "Facet distance to the surface, object units")->capture_default_str();
+  sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
+  sub->add_option("--preview", c->preview, "Also render the result to this PNG");
+  add_write_options(*sub, c->write, c->in_place);
+  return [c]() {
+    format_of(c->output);
+    HyperOptions o;
+    if (c->base == "sphere") o.base = HyperBase::Sphere;
+    else if (c->base == "box") o.base = HyperBase::Box;
+    else {
+      Warnings w;
+      o.base = HyperBase::Mesh;
+      o.mesh = std::make_shared<const Mesh>(read_mesh(c->base, w));
+      print_warnings(w);
+      check_output_path(c->base, c->output, c->in_place);
+    }
+    o.radius = c->radius;
+    o.noise = NoiseParams{c->frequency, c->octaves, c->lacunarity, c->persistence};
+    o.noise_kind = c->noise == "perlin" ? 0 : c->noise == "fbm" ? 1 : 2;
+    o.seed = c->seed;
+    o.amplitude = c->amplitude, o.bias = c->bias, o.gain = c->gain, o.soft = c->soft, o.size = c->size, o.distance = c->distance;
+    const auto t0 = std::chrono::steady_clock::now();
+    HyperReport r;
+    Mesh m = hypertexture(o, r);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    print_info("hypertexture: " + std::to_string(r.faces) + " triangles, " + std::to_string(r.components) + " component(s), " +
+               (r.closed ? "closed" : "NOT closed") + (r.self_intersecting ? ", SELF-INTERSECTING" : ", no self-intersections"));
+    const WriteReport wr = write_mesh(m, c->output, c->write);
+    print_write_report(wr, c->output);
+    if (!c->preview.empty()) write_preview(m, c->preview, PreviewCli{});
+    if (!c->report.empty()) {
+      struct rusage ru {};
+      getrusage(RUSAGE_SELF, &ru);
+      write_json({{"output", c->output}, {"base", c->base}, {"vertices", r.vertices}, {"faces", r.faces},
+                  {"components", r.components}, {"seeds", r.seeds}, {"closed", r.closed},
+                  {"self_intersecting", r.self_intersecting}, {"seconds", secs}, {"peak_memory_mb", ru.ru_maxrss / 1024.0},
+                  {"write", write_report_json(wr)}},
+                 c->report);
+    }
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli
