@@ -19,5 +19,6 @@ done
   --preview "$out/cube_displaced.png"
 "$T" -q bump data/cube.obj -o "$tmp/cube_bump.obj" --map data/height.png --scale 0.02 --normal-map "$out/cube_normal_map.png" --size 256
 "$T" -q solid data/sphere.obj -o "$tmp/rock.obj" --as displace --scale 0.1 --frequency 3 --preview "$out/sphere_solid_displaced.png"
+"$T" -q hypertexture -o "$tmp/hyper.obj" --size 0.05 --distance 0.006 --amplitude 0.35 --preview "$out/hypertexture.png"
 "$T" -q preview data/cube.obj -o "$out/cube_input.png" --uv-layout "$out/cube_input_uv.png" --checker 16
 ls -1 "$out"
