@@ -6,6 +6,7 @@
 #include "mapping/procedural/noise.h"
 #include "mesh/mesh.h"
 
+#include <functional>
 #include <memory>
 
 namespace texmap {
@@ -32,7 +33,7 @@ struct HyperReport {
 };
 
 // The density's signed value: negative inside. Exposed for tests.
-double hyper_density(const HyperOptions& opt, const PerlinNoise& n, const Vec3d& p, double (*base_sd)(const HyperOptions&, const Vec3d&));
+double hyper_density(const HyperOptions& opt, const PerlinNoise& n, const Vec3d& p, const std::function<double(const Vec3d&)>& base_sd);
 
 // Meshes the zero set. Throws MeshError when the base mesh is not closed, UsageError for bad options.
 Mesh hypertexture(const HyperOptions& opt, HyperReport& report);

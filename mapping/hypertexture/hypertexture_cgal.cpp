@@ -55,8 +55,8 @@ struct MeshDistance {
 
 }  // namespace
 
-double hyper_density(const HyperOptions& opt, const PerlinNoise& n, const Vec3d& p, double (*base_sd)(const HyperOptions&, const Vec3d&)) {
-  const double sd = base_sd(opt, p);
+double hyper_density(const HyperOptions& opt, const PerlinNoise& n, const Vec3d& p, const std::function<double(const Vec3d&)>& base_sd) {
+  const double sd = base_sd(p);
   // Base density: 1 inside, 0 outside, linear across the soft region of width W; noise added inside it only.
   const double t = std::clamp(0.5 - sd / (2 * opt.soft), 0.0, 1.0);
   double d = t;
@@ -97,9 +97,8 @@ Mesh hypertexture(const HyperOptions& opt, HyperReport& rep) {
     md.tree->accelerate_distance_queries();
     md.side = std::make_unique<CGAL::Side_of_triangle_mesh<SM, K>>(*md.tree);
   }
-  static thread_local const MeshDistance* current_mesh = nullptr;
-  current_mesh = &md;
-  auto base_sd = [](const HyperOptions& o, const Vec3d& p) -> double {
+  const std::function<double(const Vec3d&)> base_sd = [&opt, &md](const Vec3d& p) -> double {
+    const HyperOptions& o = opt;
     switch (o.base) {
       case HyperBase::Sphere: return p.norm() - o.radius;
       case HyperBase::Box: {
@@ -107,7 +106,7 @@ Mesh hypertexture(const HyperOptions& opt, HyperReport& rep) {
         const Vec3d m(std::max(q[0], 0.0), std::max(q[1], 0.0), std::max(q[2], 0.0));
         return m.norm() + std::min(std::max({q[0], q[1], q[2]}), 0.0);
       }
-      case HyperBase::Mesh: return (*current_mesh)(p);
+      case HyperBase::Mesh: return md(p);
     }
     return 0;
   };
