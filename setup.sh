@@ -38,7 +38,8 @@ case "${1:-run}" in
     mkdir -p "$BUILD_DIR/out"
     set -x
     "$T" info data/sphere.obj
-    "$T" project data/sphere.obj -o "$BUILD_DIR/out/sphere_uv.obj" --onto sphere --report "$BUILD_DIR/out/sphere_uv.json"
+    "$T" project data/sphere.obj -o "$BUILD_DIR/out/sphere_uv.obj" --onto sphere --report "$BUILD_DIR/out/sphere_uv.json" \
+      --preview "$BUILD_DIR/out/sphere_uv.png" --uv-layout "$BUILD_DIR/out/sphere_uv_layout.png"
     "$T" project data/cylinder.ply -o "$BUILD_DIR/out/cylinder_uv.ply" --onto cylinder
     "$T" convert "$BUILD_DIR/out/sphere_uv.obj" "$BUILD_DIR/out/sphere_uv.drc"
     "$T" info "$BUILD_DIR/out/sphere_uv.drc"
