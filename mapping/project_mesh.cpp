@@ -303,10 +303,9 @@ bool exact_near(const Context& cx, const Polygons& g, size_t f, int side, const 
 // and triangles that touch such a corner are not counted: refining there cannot reduce them, and on the surface
 // they are errors of zero length. v errors are counted everywhere.
 double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& uv, const std::vector<char>& pole, double tol,
-               std::vector<char>& face_marked, std::unordered_map<uint64_t, int>& edge_marks) {
+               std::unordered_map<uint64_t, int>& edge_marks) {
   const bool is_box = std::holds_alternative<BoxSurface>(*cx.surface);
   const size_t nf = g.faces();
-  face_marked.assign(nf, 0);
   std::vector<double> face_err(nf, 0);
   std::vector<std::vector<uint64_t>> local_marks(nf);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const auto& r) {
@@ -405,10 +404,9 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   try {
     assign(cx, g, uv, pole, st);
     if (opt.max_uv_error > 0) {
-      std::vector<char> fm;
       while (true) {
         std::unordered_map<uint64_t, int> marks;
-        rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, fm, marks);
+        rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, marks);
         if (marks.empty()) break;
         if (rep.refine_rounds >= opt.max_rounds || g.faces() >= opt.max_faces) {
           rep.refine_capped = true;

@@ -7,7 +7,6 @@
 // Usage: texmap_bench_displace [--quick]
 #include "cli/huge_pages.h"
 #include "mapping/displace/displace.h"
-#include "mapping/project_mesh.h"
 #include "tests/support/child_process.h"
 #include "tests/support/shapes.h"
 
@@ -35,12 +34,6 @@ double bump_h(double x, double y) {
   return std::exp(-(dx * dx + dy * dy) / (2 * 0.08 * 0.08));
 }
 double plane_h(double x, double y) { return bump_h(x, y) + 0.2 * std::sin(2 * M_PI * 3 * x); }
-// On the sphere: smooth in (theta, phi): a function of z and of the azimuth that vanishes at the poles.
-double sphere_h(const Vec3d& d) {
-  const double rho = std::hypot(d[0], d[1]);
-  return 0.5 + 0.3 * d[2] * d[2] + 0.2 * rho * rho * std::cos(3 * std::atan2(d[1], d[0]));
-}
-
 Texture make_map(int w, int h, const std::function<double(double, double)>& f, WrapMode wrap) {
   Image img;
   img.width = w, img.height = h, img.channels = 1;
@@ -51,30 +44,12 @@ Texture make_map(int w, int h, const std::function<double(double, double)>& f, W
 }
 
 Result run_case(int which, double tol, int level) {
-  const bool sphere = false;
   auto height = [which](double x, double y) { return which == 0 ? bump_h(x, y) : plane_h(x, y); };
   return test::run_in_child<Result>([&] {
     Result r;
-    const double a = sphere ? 0.1 : 0.05;
-    Mesh m;
-    Texture tex = sphere ? make_map(2048, 1024, [](double u, double v) {
-                             const double th = 2 * M_PI * u, ph = M_PI * (1 - v);
-                             return sphere_h(Vec3d(std::cos(th) * std::sin(ph), std::sin(th) * std::sin(ph), std::cos(ph)));
-                           }, {Wrap::Periodic, Wrap::Clamp})
-                         : make_map(2048, 2048, height, {Wrap::Periodic, Wrap::Periodic});
-    if (sphere) {
-      m = shapes::uv_sphere(16, 8);
-      ProjectOptions po;
-      po.onto = SurfaceKind::Sphere;
-      po.center = Vec3d(0, 0, 0);
-      po.radius = 1;
-      project_mesh(m, po);
-      m.attrs.vertex_normals = true;
-      request_attributes(m);
-      for (auto v : m.om.vertices()) m.om.set_normal(v, m.om.point(v).normalized());
-    } else {
-      m = shapes::grid(2, 2);
-    }
+    const double a = 0.05;
+    const Texture tex = make_map(2048, 2048, height, {Wrap::Periodic, Wrap::Periodic});
+    Mesh m = shapes::grid(2, 2);
     DisplaceOptions o;
     o.scale = a;
     o.tolerance = tol;
@@ -100,8 +75,8 @@ Result run_case(int which, double tol, int level) {
         double b1 = U(rng), b2 = U(rng);
         if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
         const Vec3d q = (1 - b1 - b2) * p[0] + b1 * p[1] + b2 * p[2];
-        // Vertical (plane) or radial (sphere) distance to the exact displaced surface.
-        const double e = sphere ? std::abs(q.norm() - (1 + a * sphere_h(q.normalized()))) : std::abs(q[2] - a * height(q[0], q[1]));
+        // Vertical distance to the exact displaced surface (an upper bound of the true distance).
+        const double e = std::abs(q[2] - a * height(q[0], q[1]));
         r.max_err = std::max(r.max_err, e);
         sum += e * e;
         ++n;
