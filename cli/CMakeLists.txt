@@ -18,4 +18,4 @@ add_executable(texmap
   report_json.cpp
   write_options.cpp
 )
-target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_patch texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)

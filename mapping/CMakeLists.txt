@@ -40,3 +40,17 @@ add_dependencies(texmap_mapping texmap_imageio)
 add_library(texmap_hypertexture STATIC hypertexture/hypertexture_cgal.cpp)
 target_include_directories(texmap_hypertexture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(texmap_hypertexture PUBLIC texmap_mapping texmap_mesh PRIVATE CGAL::CGAL)
+
+# Bicubic patches: OpenSubdiv (Far topology, Bfr surfaces and tessellation) and Bezier patch sets; OpenSubdiv types
+# stay inside these files.
+add_library(texmap_patch STATIC
+  patch/bezier_patches.cpp
+  patch/far_reference.cpp
+  patch/far_topology.cpp
+  patch/patch_atlas.cpp
+  patch/patch_set.cpp
+  patch/subdiv_patches.cpp
+  patch/tessellate_patches.cpp
+)
+target_include_directories(texmap_patch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(texmap_patch PUBLIC texmap_mapping texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)

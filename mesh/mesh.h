@@ -7,6 +7,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <string>
+#include <vector>
 
 namespace texmap {
 
@@ -29,12 +30,16 @@ struct AttributeSet {
   bool corner_normals = false;  // halfedge normals (normals that differ per corner)
   bool vertex_colors = false;   // per-vertex RGB(A)
   bool color_alpha = false;     // the colours had an alpha channel
+  bool corner_derivatives = false;  // Du, Dv per corner (patch tessellations): written where the format allows
 };
 
 struct Mesh {
   PolyMesh om;           // the geometry and attributes (properties requested as `attrs` says)
   AttributeSet attrs;    // what is present
   std::string source;    // file it was read from, for messages ("" if built in memory)
+  // Per halfedge (corner), when attrs.corner_derivatives: the derivatives Du, Dv of the patch the corner lies on,
+  // with respect to its parameters (s, t). Any change of topology must clear them.
+  std::vector<Vec3d> corner_du, corner_dv;
 };
 
 // Requests the OpenMesh properties that `attrs` names (idempotent).

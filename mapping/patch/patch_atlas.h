@@ -1,0 +1,28 @@
+// The atlas of `--uv patch`: every face's unit parameter square gets its own tile of an N x N texture, tiles on a
+// grid aligned to texel boundaries and separated by at least G texels (G/2 from the texture's border), so no two
+// tiles overlap and a mip-mapped lookup near one tile's edge does not reach its neighbour at the finest G/2 levels.
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace texmap {
+
+struct AtlasTile {
+  double u0, v0, u1, v1;  // the rectangle [0,1]^2 of the face's domain maps to (u = u0 + s (u1 - u0), ...)
+  Vec2d map(double s, double t) const { return Vec2d(u0 + s * (u1 - u0), v0 + t * (v1 - v0)); }
+};
+
+struct PatchAtlas {
+  int size = 0, gutter = 0;
+  int columns = 0, rows = 0;
+  int cell_texels = 0, tile_texels = 0;  // grid pitch and tile side, in texels
+  std::vector<AtlasTile> tiles;          // one per face
+};
+
+// Throws UsageError naming the smallest --atlas-size that fits when `faces` tiles of at least one texel do not.
+PatchAtlas layout_atlas(size_t faces, int size, int gutter);
+
+}  // namespace texmap
