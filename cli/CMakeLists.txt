@@ -8,6 +8,8 @@ add_executable(texmap
   cmd_envmap.cpp
   cmd_info.cpp
   cmd_lookup.cpp
+  cmd_patch.cpp
+  patch_options.cpp
   cmd_preview.cpp
   preview_options.cpp
   texture_options.cpp

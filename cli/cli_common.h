@@ -52,5 +52,6 @@ Runner add_envmap_command(CLI::App& app);
 Runner add_displace_command(CLI::App& app);
 Runner add_solid_command(CLI::App& app);
 Runner add_hypertexture_command(CLI::App& app);
+Runner add_patch_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -1,6 +1,7 @@
 // texmap bump IN -o OUT --map FILE [--scale S] [--filter F] [--normal-map FILE --size N [--gutter G] [--green up|down]]
 //   [--report FILE.json], with the projection options of texmap project when the input has no UVs.
 #include "cli_common.h"
+#include "patch_options.h"
 #include "preview_options.h"
 #include "projection_cli.h"
 #include "report_json.h"
@@ -23,7 +24,8 @@ struct BumpCli {
   std::string input, output, map, report, normal_map, green = "up", preview;
   double scale = 1;
   int size = 1024, gutter = 4, bits = 8;
-  bool in_place = false;
+  bool in_place = false, limit = false;
+  PatchCli patch;
   TextureCli tex;
   ProjectionCli proj;
   WriteOptions write;
@@ -44,7 +46,10 @@ Runner add_bump_command(CLI::App& app) {
       "Faces with no UV area keep their normal and are counted. Normals are written per vertex where all corners of\n"
       "a vertex agree, else per corner. If the input has no UVs, give --onto (and any option of texmap project).\n"
       "Normal map: MikkTSpace conventions (angle-weighted per-corner tangents, bitangent sign, per-pixel bitangent\n"
-      "from the interpolated N and T), --green up = OpenGL (default), down = DirectX.");
+      "from the interpolated N and T), --green up = OpenGL (default), down = DirectX.\n"
+      "--limit: the input is a subdivision cage or a .bpt patch set (as texmap patch): its limit surface is tessellated\n"
+      "(--rate / --tolerance) and mapped (--uv patch atlas or face-varying), and the bump uses the surface's exact\n"
+      "frame: N = Du x Dv normalized, O_u and O_v from Du, Dv through the UV mapping's Jacobian.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write with the bumped normals")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
@@ -58,6 +63,8 @@ Runner add_bump_command(CLI::App& app) {
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_projection_options(*sub, c->proj, false);
+  sub->add_flag("--limit", c->limit, "Bump the limit surface of the input's patches (the patch options below apply)");
+  add_patch_options(*sub, c->patch, true, "--atlas-gutter");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
     check_output_path(c->input, c->output, c->in_place);
@@ -65,11 +72,35 @@ Runner add_bump_command(CLI::App& app) {
     format_of(c->output);
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
-    Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
-    print_warnings(w);
     nlohmann::json j;
-    const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
+    Mesh mesh;
+    std::vector<CornerFrame> limit_frames;
+    WrapMode default_wrap;  // clamp
+    if (c->limit) {
+      if (!c->proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
+      const LoadedPatches lp = load_patches(c->input, c->patch);
+      PatchAtlas atlas;
+      PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input);
+      print_patch_summary(lp, t.report);
+      j["patch"] = patch_report_json(lp, c->patch, atlas, t.report);
+      mesh = std::move(t.mesh);
+      const PolyMesh& om = mesh.om;
+      limit_frames.resize(om.n_halfedges());
+      for (auto h : om.halfedges()) {
+        if (om.is_boundary(h)) continue;
+        CornerFrame& f = limit_frames[h.idx()];
+        f.N = om.normal(om.to_vertex_handle(h));
+        f.Ou = t.corner_Ou[h.idx()];
+        f.Ov = t.corner_Ov[h.idx()];
+        f.valid = cross(f.Ou, f.Ov).norm() > 0 && f.N.norm() > 0;
+      }
+    } else {
+      if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
+      Warnings w;
+      mesh = read_mesh(c->input, w);
+      print_warnings(w);
+      default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
+    }
     const WrapMode wrap = parse_wrap(c->tex, default_wrap);
     Texture map(read_image(c->map), wrap);
     BumpOptions bo;
@@ -86,7 +117,7 @@ Runner add_bump_command(CLI::App& app) {
       no.green_up = c->green == "up";
       nm = bake_normal_map(mesh, map, bo, no, nr);  // from the input's own normals, before they are replaced
     }
-    const BumpReport br = bump_normals(mesh, map, bo);
+    const BumpReport br = c->limit ? bump_normals(mesh, limit_frames, map, bo) : bump_normals(mesh, map, bo);
     const auto t2 = std::chrono::steady_clock::now();
     if (br.faces_without_uv_area)
       print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
@@ -103,6 +134,7 @@ Runner add_bump_command(CLI::App& app) {
       j["bump"] = {{"scale", c->scale},
                    {"filter", to_string(filter)},
                    {"derivative", "central differences at footprint scale"},
+                   {"frame", c->limit ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
                    {"corners", br.corners},
                    {"faces_without_uv_area", br.faces_without_uv_area},
                    {"corners_unperturbed", br.corners_unperturbed},

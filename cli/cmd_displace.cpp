@@ -1,6 +1,7 @@
 // texmap displace IN -o OUT --map FILE [--scale S] [--midlevel M] [--tolerance T] [--max-faces N] [--filter F]
 //   [--uniform LEVEL] [--report FILE.json], with the projection options of texmap project.
 #include "cli_common.h"
+#include "patch_options.h"
 #include "preview_options.h"
 #include "projection_cli.h"
 #include "report_json.h"
@@ -26,11 +27,70 @@ struct DisplaceCli {
   double scale = 1, midlevel = 0, tolerance = 0;
   size_t max_faces = 5000000;
   int uniform = -1;
-  bool in_place = false;
+  bool in_place = false, limit = false;
+  PatchCli patch;
   TextureCli tex;
   ProjectionCli proj;
   WriteOptions write;
 };
+
+// --limit: tessellate the displaced limit surface directly.
+ExitCode run_limit(const DisplaceCli& c, Filter filter) {
+  if (!c.proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
+  if (c.uniform >= 0) throw UsageError("--limit: use --rate N for a uniform tessellation (--uniform splits facets)");
+  const auto t0 = std::chrono::steady_clock::now();
+  const LoadedPatches lp = load_patches(c.input, c.patch);
+  Texture map(read_image(c.map), parse_wrap(c.tex, WrapMode{}));
+  const int channel = c.tex.channel < 0 ? 0 : c.tex.channel;
+  if (channel >= map.channels())
+    throw UsageError("--channel " + std::to_string(channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+  double tolerance = 0;
+  if (!c.patch.rate) {
+    // Default tolerance: 1e-3 of the bounding box of the patches' corners.
+    Vec3d lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    for (size_t f = 0; f < lp.set->num_faces(); ++f)
+      for (int k = 0; k < lp.set->face_size(f); ++k) {
+        double st[2];
+        domain_corner(lp.set->scheme(), lp.set->face_size(f), k, st);
+        LimitSample s;
+        lp.set->evaluate(f, st, s);
+        lo.minimize(s.P), hi.maximize(s.P);
+      }
+    tolerance = c.tolerance > 0 ? c.tolerance : 1e-3 * (hi - lo).norm();
+  }
+  const double scale = c.scale, mid = c.midlevel;
+  auto displacement = [&map, filter, channel, scale, mid](const Vec2d& uv, double spacing, const LimitSample&) {
+    float v[4];
+    map.lookup(filter, uv[0], uv[1], Footprint{spacing, 0, 0, spacing}, v);
+    return scale * (static_cast<double>(v[channel]) - mid);
+  };
+  const auto t1 = std::chrono::steady_clock::now();
+  PatchAtlas atlas;
+  PatchTessellation t = tessellate(lp, c.patch, tolerance, atlas, c.input, displacement);
+  const auto t2 = std::chrono::steady_clock::now();
+  print_patch_summary(lp, t.report);
+  const WriteReport wr = write_mesh(t.mesh, c.output, c.write);
+  print_write_report(wr, c.output);
+  if (!c.preview.empty()) write_preview(t.mesh, c.preview, PreviewCli{});
+  if (!c.report.empty()) {
+    struct rusage ru {};
+    getrusage(RUSAGE_SELF, &ru);
+    nlohmann::json j;
+    j["input"] = c.input;
+    j["output"] = c.output;
+    j["patch"] = patch_report_json(lp, c.patch, atlas, t.report);
+    j["displace"] = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)}, {"surface", "limit"},
+                     {"mode", c.patch.rate ? "rate" : "tolerance"}, {"tolerance", tolerance},
+                     {"tolerance_reached", t.report.tolerance_reached}, {"estimated_largest_error", t.report.max_error},
+                     {"faces_in", t.report.faces_in}, {"faces_out", t.report.triangles_out}, {"vertices_out", t.report.vertices_out}};
+    auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    j["seconds"] = {{"read_and_setup", sec(t0, t1)}, {"displace", sec(t1, t2)}};
+    j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;
+    j["write"] = write_report_json(wr);
+    write_json(j, c.report);
+  }
+  return kOk;
+}
 
 }  // namespace
 
@@ -46,7 +106,12 @@ Runner add_displace_command(CLI::App& app) {
       "filtered over the local tessellation spacing, so it is averaged in rather than aliased. New points lie on the\n"
       "original faces with interpolated UVs and normals; a position on a UV seam is displaced once (the mean of its\n"
       "corners' samples). --uniform LEVEL instead splits every edge into 2^LEVEL (the baseline). Normals are\n"
-      "recomputed from the new geometry. If the input has no UVs, give --onto (and any option of texmap project).");
+      "recomputed from the new geometry. If the input has no UVs, give --onto (and any option of texmap project).\n"
+      "--limit: the input is a subdivision cage or a .bpt patch set (as texmap patch), and what is displaced is its\n"
+      "limit surface along its exact normal Du x Dv: the patches are tessellated with rates per edge chosen so the\n"
+      "output is within --tolerance of the displaced limit surface at its test points (or --rate N uniformly), the\n"
+      "map sampled at each point's --uv (patch atlas or face-varying) over the local spacing. Points shared by\n"
+      "several faces take the mean of their faces' displaced points.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
@@ -60,12 +125,16 @@ Runner add_displace_command(CLI::App& app) {
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_projection_options(*sub, c->proj, false, false);
+  sub->add_flag("--limit", c->limit, "Displace the limit surface of the input's patches (the patch options below apply)");
+  add_patch_options(*sub, c->patch, false, "--atlas-gutter");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
     check_output_path(c->input, c->output, c->in_place);
     format_of(c->output);
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
+    if (c->limit) return run_limit(*c, filter);
+    if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);
     print_warnings(w);

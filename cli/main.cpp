@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   reg(add_displace_command);
   reg(add_solid_command);
   reg(add_hypertexture_command);
+  reg(add_patch_command);
   reg(add_envmap_command);
   // The top-level list shows each command's first line; the rest of its description is the footer of its own --help.
   for (CLI::App* sub : app.get_subcommands({})) {

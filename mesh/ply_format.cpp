@@ -333,6 +333,7 @@ struct SplitVertices {
 SplitVertices split_for_per_vertex(const Mesh& mesh) {
   const PolyMesh& om = mesh.om;
   const bool uv = mesh.attrs.corner_uvs, cn = mesh.attrs.corner_normals;
+  const bool dd = mesh.attrs.corner_derivatives && mesh.corner_du.size() == om.n_halfedges();
   SplitVertices sv;
   sv.out_of_corner.assign(om.n_halfedges(), -1);
   sv.source_of_output.resize(om.n_vertices());
@@ -345,7 +346,8 @@ SplitVertices split_for_per_vertex(const Mesh& mesh) {
       int found = -1;
       for (size_t j = 0; j < reps.size(); ++j) {
         const auto r = reps[j];
-        if ((!uv || om.texcoord2D(r) == om.texcoord2D(h)) && (!cn || om.normal(r) == om.normal(h))) {
+        if ((!uv || om.texcoord2D(r) == om.texcoord2D(h)) && (!cn || om.normal(r) == om.normal(h)) &&
+            (!dd || (mesh.corner_du[r.idx()] == mesh.corner_du[h.idx()] && mesh.corner_dv[r.idx()] == mesh.corner_dv[h.idx()]))) {
           found = sv.out_of_corner[r.idx()];
           break;
         }
@@ -375,9 +377,12 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // Attribute values per output vertex: taken from any one of its corners (they agree by construction).
   std::vector<Vec2d> uv(a.corner_uvs ? nout : 0);
   std::vector<Vec3d> nrm((a.corner_normals || a.vertex_normals) ? nout : 0);
+  const bool dd = a.corner_derivatives && mesh.corner_du.size() == om.n_halfedges();
+  std::vector<Vec3d> du(dd ? nout : 0), dv(dd ? nout : 0);
   for (auto h : om.halfedges()) {
     const int o = sv.out_of_corner[h.idx()];
     if (o < 0) continue;
+    if (dd) du[o] = mesh.corner_du[h.idx()], dv[o] = mesh.corner_dv[h.idx()];
     if (a.corner_uvs) uv[o] = om.texcoord2D(h);
     if (a.corner_normals) nrm[o] = om.normal(h);
   }
@@ -392,11 +397,15 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
   std::string h = "ply\nformat ";
   h += opt.ply_ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
   h += "comment written by texmap\n";
+  if (dd) h += "comment du_*, dv_*: the patch's derivatives in its parameters s, t at the corner\n";
   if (report.vertices_split) h += "comment " + std::to_string(report.vertices_split) + " vertices split at UV/normal seams\n";
   h += "element vertex " + std::to_string(nout) + "\n";
   h += "property double x\nproperty double y\nproperty double z\n";
   if (!nrm.empty()) h += "property double nx\nproperty double ny\nproperty double nz\n";
   if (!uv.empty()) h += "property double u\nproperty double v\n";
+  if (dd) {
+    for (const char* n : {"du_x", "du_y", "du_z", "dv_x", "dv_y", "dv_z"}) h += std::string("property double ") + n + "\n";
+  }
   if (a.vertex_colors) {
     h += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
     if (a.color_alpha) h += "property uchar alpha\n";
@@ -422,6 +431,7 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
     num(p[0]), num(p[1]), num(p[2]);
     if (!nrm.empty()) num(nrm[o][0]), num(nrm[o][1]), num(nrm[o][2]);
     if (!uv.empty()) num(uv[o][0]), num(uv[o][1]);
+    if (dd) num(du[o][0]), num(du[o][1]), num(du[o][2]), num(dv[o][0]), num(dv[o][1]), num(dv[o][2]);
     if (a.vertex_colors) {
       const Vec4uc c = om.color(v);
       const int nc = a.color_alpha ? 4 : 3;

@@ -37,11 +37,18 @@ BumpReport bump_normals(Mesh& mesh, const Texture& map, const BumpOptions& opt) 
   if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
   if (opt.channel < 0 || opt.channel >= map.channels())
     throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+  const FaceDerivatives fd = face_derivatives(mesh.om);
+  BumpReport rep = bump_normals(mesh, corner_frames(mesh, fd), map, opt);
+  rep.faces_without_uv_area = fd.invalid;
+  return rep;
+}
+
+BumpReport bump_normals(Mesh& mesh, const std::vector<CornerFrame>& frames, const Texture& map, const BumpOptions& opt) {
+  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  if (opt.channel < 0 || opt.channel >= map.channels())
+    throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
   PolyMesh& om = mesh.om;
   BumpReport rep;
-  const FaceDerivatives fd = face_derivatives(om);
-  rep.faces_without_uv_area = fd.invalid;
-  const std::vector<CornerFrame> frames = corner_frames(mesh, fd);
   const size_t nh = om.n_halfedges();
   std::vector<Vec3d> result(nh, Vec3d(0, 0, 0));
   std::vector<char> perturbed(nh, 0);

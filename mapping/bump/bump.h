@@ -38,4 +38,8 @@ Vec3d perturbed_normal(const Vec3d& N, const Vec3d& Ou, const Vec3d& Ov, double 
 // Requires corner UVs (MeshError otherwise).
 BumpReport bump_normals(Mesh& mesh, const Texture& map, const BumpOptions& opt);
 
+// The same with the surface's own frames per corner (indexed by halfedge): the exact N, O_u, O_v of a limit surface
+// (texmap bump --limit) instead of the ones estimated from the facets.
+BumpReport bump_normals(Mesh& mesh, const std::vector<CornerFrame>& frames, const Texture& map, const BumpOptions& opt);
+
 }  // namespace texmap

@@ -1,0 +1,165 @@
+#include "patch_options.h"
+
+#include "cli_common.h"
+
+#include "mapping/patch/bezier_patches.h"
+#include "mapping/patch/subdiv_patches.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+namespace texmap::cli {
+
+void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name) {
+  sub.add_option("--scheme", p.scheme,
+                 "Subdivision scheme of a mesh cage: catmark (Catmull-Clark), loop (triangles only), bilinear, or auto "
+                 "(loop when every face is a triangle, else catmark)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "catmark", "loop", "bilinear"}));
+  sub.add_option("--boundary", p.boundary, "Boundary interpolation (OpenSubdiv's VTX_BOUNDARY_*): edge-and-corner or edge-only")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"edge-only", "edge-and-corner"}));
+  sub.add_option("--fvar-linear", p.fvar,
+                 "Face-varying UV interpolation for --uv face-varying (OpenSubdiv's FVAR_LINEAR_*): none (smooth everywhere), "
+                 "corners-only, corners-plus1, corners-plus2, boundaries, all (bilinear)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all"}));
+  sub.add_option("--uv", p.uv,
+                 "patch: u = s, v = t of each face, placed into its own atlas tile; face-varying: the cage's own UVs "
+                 "through OpenSubdiv's face-varying interpolation")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"patch", "face-varying"}));
+  CLI::Option* rate = sub.add_option("--rate", p.rate, "Uniform tessellation rate: segments per edge (default 4 without --tolerance)")
+                          ->check(CLI::Range(1, 4096));
+  if (own_tolerance) {
+    CLI::Option* tol = sub.add_option("--tolerance", p.tolerance,
+                                      "Rates per edge from this largest distance between the tessellation and the surface, "
+                                      "object units (flat regions stay coarse)")
+                           ->check(CLI::PositiveNumber);
+    rate->excludes(tol);
+  }
+  sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
+  sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
+  sub.add_option("--atlas-size", p.atlas_size, "--uv patch: the atlas texture's size N (N x N texels) the tiles are laid out for")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
+  sub.add_option(gutter_name, p.gutter, "--uv patch: texels between atlas tiles (half of it at the border)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
+  sub.add_option("--approx-level", p.approx_level,
+                 "Bfr's approximation level of irregular faces (extraordinary vertices): higher is closer to the exact "
+                 "limit surface (measured in the README) and slower to set up")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10));
+  sub.add_option("--approx-level-sharp", p.approx_level_sharp, "The same for faces with semi-sharp creases")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10));
+}
+
+static bool is_bpt(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".bpt";
+}
+
+LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
+  LoadedPatches lp;
+  if (is_bpt(input)) {
+    if (p.uv == "face-varying") throw UsageError("--uv face-varying: " + input + " is a Bezier patch set and has no UVs (use --uv patch)");
+    if (p.scheme != "auto") print_info("note: --scheme does not apply to Bezier patches (" + input + ")");
+    auto b = std::make_unique<BezierPatches>(read_bpt(input));
+    lp.collapsed_edges = b->collapsed_edges();
+    lp.set = std::move(b);
+    lp.bezier = true;
+    lp.kind = "bezier";
+    return lp;
+  }
+  Warnings w;
+  Mesh cage = read_mesh(input, w);
+  print_warnings(w);
+  if (cage.attrs.vertex_colors) print_info("note: the cage's vertex colours are not carried to the limit surface");
+  SubdivOptions o;
+  o.scheme = parse_scheme(p.scheme);
+  o.boundary = parse_boundary(p.boundary);
+  o.fvar = parse_fvar_linear(p.fvar);
+  o.approx_level_smooth = p.approx_level;
+  o.approx_level_sharp = std::max(p.approx_level_sharp, p.approx_level);
+  auto s = std::make_unique<SubdivPatches>(cage, o, p.uv == "face-varying");
+  lp.irregular_faces = s->irregular_faces();
+  lp.kind = to_string(s->scheme());
+  lp.set = std::move(s);
+  return lp;
+}
+
+PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double tolerance, PatchAtlas& atlas,
+                             const std::string& input, std::function<double(const Vec2d&, double, const LimitSample&)> displacement) {
+  TessellateOptions o;
+  o.tolerance = tolerance;
+  o.rate = p.rate > 0 ? p.rate : 4;
+  o.min_rate = p.min_rate;
+  o.max_rate = p.max_rate;
+  if (tolerance > 0 && p.min_rate > p.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
+  o.face_varying_uv = p.uv == "face-varying";
+  if (!o.face_varying_uv) {
+    atlas = layout_atlas(lp.set->num_faces(), p.atlas_size, p.gutter);
+    o.atlas = &atlas;
+  }
+  o.displacement = std::move(displacement);
+  Progress progress("tessellate");
+  o.progress = progress.callback();
+  PatchTessellation t = tessellate_patches(*lp.set, o, input);
+  progress.finish();
+  return t;
+}
+
+nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, const PatchAtlas& atlas, const TessellateReport& r) {
+  nlohmann::json j = {{"kind", lp.kind},
+                      {"faces_in", r.faces_in},
+                      {"triangles_out", r.triangles_out},
+                      {"vertices_out", r.vertices_out},
+                      {"mode", r.tolerance > 0 ? "tolerance" : "rate"},
+                      {"rate", r.tolerance > 0 ? nlohmann::json() : nlohmann::json(p.rate > 0 ? p.rate : 4)},
+                      {"tolerance", r.tolerance > 0 ? nlohmann::json(r.tolerance) : nlohmann::json()},
+                      {"tolerance_reached", r.tolerance_reached},
+                      {"largest_error_at_test_points", r.max_error},
+                      {"rounds", r.rounds},
+                      {"edge_rate", {{"min", r.min_edge_rate}, {"max", r.max_edge_rate}, {"mean", r.mean_edge_rate}}},
+                      {"evaluations", r.evaluations},
+                      {"degenerate_normals", r.degenerate_normals},
+                      {"collapsed_facets_dropped", r.collapsed_facets},
+                      {"uv", p.uv}};
+  if (lp.bezier) {
+    j["collapsed_edges"] = lp.collapsed_edges;
+  } else {
+    j["boundary"] = p.boundary;
+    j["irregular_faces"] = lp.irregular_faces;
+    j["approx_level"] = p.approx_level;
+    if (p.uv == "face-varying") j["fvar_linear"] = p.fvar;
+  }
+  if (p.uv == "patch") {
+    nlohmann::json tiles = nlohmann::json::array();
+    for (size_t f = 0; f < atlas.tiles.size(); ++f) {
+      const AtlasTile& t = atlas.tiles[f];
+      tiles.push_back({{"face", f}, {"u0", t.u0}, {"v0", t.v0}, {"u1", t.u1}, {"v1", t.v1}});
+    }
+    j["atlas"] = {{"size", atlas.size}, {"gutter", atlas.gutter}, {"columns", atlas.columns}, {"rows", atlas.rows},
+                  {"tile_texels", atlas.tile_texels}, {"tiles", tiles}};
+  }
+  return j;
+}
+
+void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r) {
+  char b[256];
+  std::snprintf(b, sizeof b, "%s: %zu faces -> %zu triangles, %zu vertices; edge rates %d..%d (mean %.1f); largest error at test points %.3g%s",
+                lp.kind.c_str(), r.faces_in, r.triangles_out, r.vertices_out, r.min_edge_rate, r.max_edge_rate, r.mean_edge_rate,
+                r.max_error, r.tolerance > 0 ? (r.tolerance_reached ? " (tolerance reached)" : " (tolerance NOT reached: raise --max-rate)") : "");
+  print_info(b);
+  if (r.degenerate_normals) print_info("warning: " + std::to_string(r.degenerate_normals) + " vertex normal(s) undefined (degenerate derivatives)");
+}
+
+}  // namespace texmap::cli

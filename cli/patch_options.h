@@ -1,0 +1,55 @@
+// The options of bicubic patch work, shared by `texmap patch` and the --limit mode of displace and bump: how the
+// input becomes a PatchSet (a subdivision cage through OpenSubdiv, or a .bpt Bezier patch set), how it is
+// tessellated (--rate or --tolerance), and where its UVs come from (--uv patch with the atlas, or face-varying).
+#pragma once
+
+#include "mapping/patch/patch_atlas.h"
+#include "mapping/patch/tessellate_patches.h"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace texmap::cli {
+
+struct PatchCli {
+  std::string scheme = "auto", boundary = "edge-and-corner", fvar = "corners-plus1", uv = "patch";
+  int rate = 0;            // 0: not given
+  double tolerance = 0;    // 0: not given
+  int min_rate = 1, max_rate = 256;
+  int atlas_size = 4096, gutter = 4;
+  int approx_level = 2, approx_level_sharp = 6;
+};
+
+// For `texmap patch` (own_tolerance = true: --tolerance is a patch option; gutter_name "--gutter") and for
+// --limit in displace (which has its own --tolerance) and bump (gutter_name "--atlas-gutter": bump's --gutter
+// is the normal map's).
+void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name);
+
+// The input as patches: a .bpt file as Bezier patches, any mesh as a subdivision cage.
+struct LoadedPatches {
+  std::unique_ptr<PatchSet> set;
+  bool bezier = false;
+  std::string kind;          // "catmark", "loop", "bilinear" or "bezier"
+  size_t irregular_faces = 0; // subdivision: faces that are not a single regular patch
+  size_t collapsed_edges = 0; // Bezier: edges collapsed to a point
+};
+LoadedPatches load_patches(const std::string& input, const PatchCli& p);
+
+// Tessellates with the options (tolerance: the given one, for displace its own). `atlas` is filled for --uv patch.
+PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double tolerance, PatchAtlas& atlas,
+                             const std::string& input,
+                             std::function<double(const Vec2d&, double, const LimitSample&)> displacement = {});
+
+// The report's "patch" section (with every tile when --uv patch).
+nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, const PatchAtlas& atlas,
+                                 const TessellateReport& r);
+// One line on stderr: faces in, triangles out, rates, largest error.
+void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r);
+
+}  // namespace texmap::cli
