@@ -80,7 +80,10 @@ Runner add_bump_command(CLI::App& app) {
       if (!c->proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
       const LoadedPatches lp = load_patches(c->input, c->patch);
       PatchAtlas atlas;
-      PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input);
+      KeepPerCorner keep;
+      keep.derivatives = format_of(c->output) == MeshFormat::PLY;
+      keep.frames = true;
+      PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
       print_patch_summary(lp, t.report);
       j["patch"] = patch_report_json(lp, c->patch, atlas, t.report);
       mesh = std::move(t.mesh);

@@ -66,7 +66,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   };
   const auto t1 = std::chrono::steady_clock::now();
   PatchAtlas atlas;
-  PatchTessellation t = tessellate(lp, c.patch, tolerance, atlas, c.input, displacement);
+  PatchTessellation t = tessellate(lp, c.patch, tolerance, atlas, c.input, KeepPerCorner{}, displacement);
   const auto t2 = std::chrono::steady_clock::now();
   print_patch_summary(lp, t.report);
   const WriteReport wr = write_mesh(t.mesh, c.output, c.write);

@@ -54,12 +54,13 @@ Runner add_patch_command(CLI::App& app) {
     check_output_path(c->input, c->output, c->in_place);
     for (const std::string& out : {c->preview, c->uv_layout})
       if (!out.empty()) check_output_path(c->input, out, false);
-    format_of(c->output);
     const auto t0 = std::chrono::steady_clock::now();
     const LoadedPatches lp = load_patches(c->input, c->patch);
     const auto t1 = std::chrono::steady_clock::now();
     PatchAtlas atlas;
-    PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input);
+    KeepPerCorner keep;
+    keep.derivatives = format_of(c->output) == MeshFormat::PLY;
+    PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
     const auto t2 = std::chrono::steady_clock::now();
     print_patch_summary(lp, t.report);
     const WriteReport wr = write_mesh(t.mesh, c->output, c->write);

@@ -97,7 +97,8 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
 }
 
 PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double tolerance, PatchAtlas& atlas,
-                             const std::string& input, std::function<double(const Vec2d&, double, const LimitSample&)> displacement) {
+                             const std::string& input, KeepPerCorner keep,
+                             std::function<double(const Vec2d&, double, const LimitSample&)> displacement) {
   TessellateOptions o;
   o.tolerance = tolerance;
   o.rate = p.rate > 0 ? p.rate : 4;
@@ -105,6 +106,8 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   o.max_rate = p.max_rate;
   if (tolerance > 0 && p.min_rate > p.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
   o.face_varying_uv = p.uv == "face-varying";
+  o.derivatives = keep.derivatives;
+  o.frames = keep.frames;
   if (!o.face_varying_uv) {
     atlas = layout_atlas(lp.set->num_faces(), p.atlas_size, p.gutter);
     o.atlas = &atlas;

@@ -41,9 +41,14 @@ struct LoadedPatches {
 };
 LoadedPatches load_patches(const std::string& input, const PatchCli& p);
 
+// What a tessellation keeps per corner besides UVs (each costs 48 bytes per halfedge).
+struct KeepPerCorner {
+  bool derivatives = false;  // Du, Dv (written to PLY)
+  bool frames = false;       // O_u, O_v (bump --limit)
+};
 // Tessellates with the options (tolerance: the given one, for displace its own). `atlas` is filled for --uv patch.
 PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double tolerance, PatchAtlas& atlas,
-                             const std::string& input,
+                             const std::string& input, KeepPerCorner keep,
                              std::function<double(const Vec2d&, double, const LimitSample&)> displacement = {});
 
 // The report's "patch" section (with every tile when --uv patch).

@@ -47,6 +47,7 @@ add_library(texmap_patch STATIC
   patch/bezier_patches.cpp
   patch/far_reference.cpp
   patch/far_topology.cpp
+  patch/ngon_layout.cpp
   patch/patch_atlas.cpp
   patch/patch_set.cpp
   patch/subdiv_patches.cpp

@@ -52,3 +52,8 @@ add_executable(texmap_bench_noise bench/bench_noise.cpp)
 target_link_libraries(texmap_bench_noise PRIVATE texmap_mapping)
 target_include_directories(texmap_bench_noise PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_noise_smoke COMMAND texmap_bench_noise --evals 20000)
+
+add_executable(texmap_bench_patch bench/bench_patch.cpp)
+target_link_libraries(texmap_bench_patch PRIVATE texmap_testsupport texmap_patch texmap_mapping TBB::tbb)
+target_include_directories(texmap_bench_patch PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME bench_patch_smoke COMMAND texmap_bench_patch --quick)

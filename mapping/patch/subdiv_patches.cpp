@@ -8,6 +8,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 namespace texmap {
 
 namespace Bfr = OpenSubdiv::Bfr;
@@ -56,7 +58,7 @@ SubdivPatches::SubdivPatches(const Mesh& cage, const SubdivOptions& opt, bool fa
   Bfr::SurfaceFactory::Options fo;
   fo.EnableCaching(false);
   fo.SetApproxLevelSmooth(opt.approx_level_smooth);
-  fo.SetApproxLevelSharp(opt.approx_level_sharp);
+  fo.SetApproxLevelSharp(std::max(opt.approx_level_sharp, opt.approx_level_smooth));  // Bfr caps smooth at sharp
   if (face_varying_uv) fo.SetDefaultFVarID(0);
   const Bfr::RefinerSurfaceFactory<> factory(refiner, fo);
   const size_t nf = cage.om.n_faces();

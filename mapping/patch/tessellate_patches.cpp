@@ -1,5 +1,6 @@
 #include "tessellate_patches.h"
 
+#include "mapping/patch/ngon_layout.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_soup.h"
 #include "mesh/normals.h"
@@ -13,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace texmap {
 
@@ -36,7 +38,7 @@ struct Rates {
 // One face's tessellation pattern with the current rates.
 struct Pattern {
   int n = 0, nb = 0;
-  int outer[8];  // faces here have 3 or 4 edges (n-gons are rejected before)
+  std::vector<int> outer;  // rate of each edge
   std::vector<double> st;  // 2 per coordinate
   std::vector<int> facets; // 3 per facet
   int start(int k) const {
@@ -48,19 +50,26 @@ struct Pattern {
 
 class Tessellator {
  public:
-  Tessellator(const PatchSet& set, const TessellateOptions& opt) : set_(set), opt_(opt) {}
+  Tessellator(const PatchSet& set, const TessellateOptions& opt) : set_(set), opt_(opt) {
+    int nmax = 0;
+    for (size_t f = 0; f < set.num_faces(); ++f) nmax = std::max(nmax, set.face_size(f));
+    for (int n = 0; n <= nmax; ++n) layouts_.emplace_back(set.scheme(), std::max(n, 3));
+  }
+
+  const NGonLayout& layout(size_t f) const { return layouts_[set_.face_size(f)]; }
 
   Pattern pattern(size_t f, const Rates& r) const {
     Pattern p;
     p.n = set_.face_size(f);
-    int rates[6];
+    p.outer.resize(p.n);
+    std::vector<int> rates(p.n + 2);
     for (int k = 0; k < p.n; ++k) rates[k] = p.outer[k] = r.edge[set_.face_edge(f, k)];
     int nr = p.n;
     rates[nr++] = r.inner[f][0];
     if (p.n == 4) rates[nr++] = r.inner[f][1];
     Bfr::Tessellation::Options o;
     o.SetFacetSize(3);
-    const Bfr::Tessellation tess(parameterization(set_.scheme(), p.n), nr, rates, o);
+    const Bfr::Tessellation tess(parameterization(set_.scheme(), p.n), nr, rates.data(), o);
     p.nb = tess.GetNumBoundaryCoords();
     p.st.resize(2 * tess.GetNumCoords());
     tess.GetCoords(p.st.data());
@@ -73,17 +82,33 @@ class Tessellator {
   Vec2d uv_at(size_t f, const double st[2], Vec2d& J0, Vec2d& J1) const {
     if (opt_.face_varying_uv) return set_.face_varying_uv(f, st, &J0, &J1);
     const AtlasTile& t = opt_.atlas->tiles[f];
-    const double ext = domain_extent(set_.scheme(), set_.face_size(f));
-    J0 = Vec2d((t.u1 - t.u0) / ext, 0);
-    J1 = Vec2d(0, (t.v1 - t.v0) / ext);
-    return t.map(st[0] / ext, st[1] / ext);
+    Vec2d xs, xt;
+    const Vec2d x = layout(f).to_layout(st, &xs, &xt);
+    const double w = t.u1 - t.u0, h = t.v1 - t.v0;
+    J0 = Vec2d(w * xs[0], h * xs[1]);
+    J1 = Vec2d(w * xt[0], h * xt[1]);
+    return t.map(x[0], x[1]);
+  }
+
+  // The point between domain points (weights w), through the n-gon layout where (s, t) is discontinuous.
+  void between(size_t f, const double* const pts[], const double w[], int n, double out[2]) const {
+    const NGonLayout& L = layout(f);
+    if (L.identity()) {
+      out[0] = out[1] = 0;
+      for (int i = 0; i < n; ++i) out[0] += w[i] * pts[i][0], out[1] += w[i] * pts[i][1];
+      return;
+    }
+    Vec2d x(0, 0);
+    for (int i = 0; i < n; ++i) x += w[i] * L.to_layout(pts[i]);
+    L.to_domain(x, out);
   }
 
   // Local UV spacing of face f's tessellation: its UV extent over its largest rate.
   double uv_spacing(size_t f, const Pattern& p, const Rates& r) const {
     int rmax = std::max(r.inner[f][0], r.inner[f][1]);
     for (int k = 0; k < p.n; ++k) rmax = std::max(rmax, p.outer[k]);
-    const double c[2] = {0.5, 0.5};
+    double c[2];
+    parameterization(set_.scheme(), p.n).GetCenterCoord(c);
     Vec2d J0(0, 0), J1(0, 0);
     uv_at(f, c, J0, J1);
     return std::max(J0.norm(), J1.norm()) / std::max(rmax, 1);
@@ -99,7 +124,7 @@ class Tessellator {
   }
 
   struct FaceError {
-    double edge[4] = {0, 0, 0, 0};
+    std::vector<double> edge;  // per face edge
     double inner[2] = {0, 0};
     double max = 0;
     size_t evaluations = 0;
@@ -108,6 +133,7 @@ class Tessellator {
   FaceError measure(size_t f, const Rates& r) const {
     const Pattern p = pattern(f, r);
     FaceError e;
+    e.edge.assign(p.n, 0);
     const size_t nc = p.st.size() / 2;
     const double spacing = opt_.displacement ? uv_spacing(f, p, r) : 0;
     std::vector<Vec3d> T(nc);
@@ -149,7 +175,10 @@ class Tessellator {
         const int a = c[k], b = c[(k + 1) % 3];
         const int seg = boundary_segment(a, b);
         if (a > b && seg < 0) continue;  // interior edges are shared by two facets: test once
-        const double m[2] = {0.5 * (p.st[2 * a] + p.st[2 * b]), 0.5 * (p.st[2 * a + 1] + p.st[2 * b + 1])};
+        const double* ends[2] = {&p.st[2 * a], &p.st[2 * b]};
+        const double half[2] = {0.5, 0.5};
+        double m[2];
+        between(f, ends, half, 2, m);
         const double err = (target(f, m, spacing, s) - 0.5 * (T[a] + T[b])).norm();
         ++e.evaluations;
         e.max = std::max(e.max, err);
@@ -164,8 +193,10 @@ class Tessellator {
         charge_edges(a, err);
         charge_edges(b, err);
       }
-      const double m[2] = {(p.st[2 * c[0]] + p.st[2 * c[1]] + p.st[2 * c[2]]) / 3,
-                           (p.st[2 * c[0] + 1] + p.st[2 * c[1] + 1] + p.st[2 * c[2] + 1]) / 3};
+      const double* corners[3] = {&p.st[2 * c[0]], &p.st[2 * c[1]], &p.st[2 * c[2]]};
+      const double third[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+      double m[2];
+      between(f, corners, third, 3, m);
       const double err = (target(f, m, spacing, s) - (T[c[0]] + T[c[1]] + T[c[2]]) / 3).norm();
       ++e.evaluations;
       e.max = std::max(e.max, err);
@@ -178,6 +209,7 @@ class Tessellator {
  private:
   const PatchSet& set_;
   const TessellateOptions& opt_;
+  std::vector<NGonLayout> layouts_;  // by face size
 };
 
 int grown(int r, double err, double tol, int max_rate) {
@@ -195,15 +227,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   if (opt.tolerance <= 0 && opt.rate < 1) throw UsageError("--rate must be at least 1");
   if (opt.tolerance > 0 && (opt.min_rate < 1 || opt.max_rate < opt.min_rate))
     throw UsageError("--min-rate must be at least 1 and at most --max-rate");
-  for (size_t f = 0; f < nf; ++f) {
-    const int n = set.face_size(f);
-    if (n != 4 && !(n == 3 && set.scheme() == PatchScheme::Loop))
-      throw MeshError(source, "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices: texmap patch maps quads (" +
-                                  to_string(set.scheme()) +
-                                  ") and triangles (loop); n-gons have no unit square to map (quadrangulate the cage first)");
-  }
-  PatchTessellation out;
-  TessellateReport& rep = out.report;
+  TessellateReport rep;
+  std::vector<int> out_base_face;
   rep.faces_in = nf;
   rep.tolerance = opt.tolerance;
   const Tessellator tz(set, opt);
@@ -266,6 +291,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   }
   rep.evaluations = evals;
   for (size_t f = 0; f < nf; ++f) rep.max_error = std::max(rep.max_error, err[f].max);
+  err.clear();
+  err.shrink_to_fit();
 
   // ---- The output: shared ids for cage vertices and edge points, then each face's interior points. ----
   const size_t nv = set.num_vertices(), ne = set.num_edges();
@@ -277,19 +304,22 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   for (int x : r.edge) rate_sum += x;
   rep.mean_edge_rate = ne ? rate_sum / ne : 0;
 
+  // Pass 1 (per face): the pattern, the id of every coordinate, and how many facets survive (a collapsed edge makes
+  // some degenerate).
   struct FaceOut {
     Pattern p;
-    std::vector<size_t> id;        // per coordinate
-    std::vector<LimitSample> s;    // per coordinate
-    std::vector<Vec3d> T;          // target per coordinate
-    std::vector<Vec2d> uv, J0, J1; // per coordinate
+    std::vector<size_t> id;  // per coordinate
+    size_t facets = 0;       // kept
   };
   std::vector<FaceOut> fo(nf);
-  std::vector<size_t> face_base(nf + 1, 0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
     for (size_t f = b.begin(); f < b.end(); ++f) fo[f].p = tz.pattern(f, r);
   });
-  for (size_t f = 0; f < nf; ++f) face_base[f + 1] = face_base[f] + (fo[f].p.st.size() / 2 - fo[f].p.nb);
+  std::vector<size_t> face_base(nf + 1, 0), coord_base(nf + 1, 0), facet_base(nf + 1, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    face_base[f + 1] = face_base[f] + (fo[f].p.st.size() / 2 - fo[f].p.nb);
+    coord_base[f + 1] = coord_base[f] + fo[f].p.st.size() / 2;
+  }
   const size_t interior0 = nv + edge_base[ne];
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
     for (size_t f = b.begin(); f < b.end(); ++f) {
@@ -297,9 +327,6 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       const Pattern& p = o.p;
       const size_t nc = p.st.size() / 2;
       o.id.resize(nc);
-      o.s.resize(nc);
-      o.T.resize(nc);
-      o.uv.resize(nc), o.J0.resize(nc), o.J1.resize(nc);
       int i = 0;
       for (int k = 0; k < p.n; ++k) {
         const int e = set.face_edge(f, k);
@@ -310,94 +337,120 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
                           : nv + edge_base[e] + static_cast<size_t>(rev ? p.outer[k] - 2 - j : j);
       }
       for (size_t c = p.nb; c < nc; ++c) o.id[c] = interior0 + face_base[f] + (c - p.nb);
-      const double spacing = opt.displacement ? tz.uv_spacing(f, p, r) : 0;
-      for (size_t c = 0; c < nc; ++c) {
-        o.T[c] = tz.target(f, &p.st[2 * c], spacing, o.s[c]);
-        o.uv[c] = tz.uv_at(f, &p.st[2 * c], o.J0[c], o.J1[c]);
+      for (size_t q = 0; q < p.facets.size(); q += 3) {
+        const size_t x = o.id[p.facets[q]], y = o.id[p.facets[q + 1]], z = o.id[p.facets[q + 2]];
+        o.facets += !(x == y || y == z || x == z);
       }
     }
   });
-  const size_t nout = interior0 + face_base[nf];
+  for (size_t f = 0; f < nf; ++f) facet_base[f + 1] = facet_base[f] + fo[f].facets;
+  rep.collapsed_facets = 0;
+  for (size_t f = 0; f < nf; ++f) rep.collapsed_facets += fo[f].p.facets.size() / 3 - fo[f].facets;
+  const size_t nout = interior0 + face_base[nf], ncoords = coord_base[nf], nfacets = facet_base[nf];
+  // The owner of a point is the first face that has it: it alone writes the point (no race), unless a
+  // displacement is averaged over the faces (below).
+  std::vector<uint32_t> owner(nout, std::numeric_limits<uint32_t>::max());
+  for (size_t f = nf; f-- > 0;)
+    for (size_t id : fo[f].id) owner[id] = static_cast<uint32_t>(f);
+
   MeshSoup soup;
   soup.file = source;
-  soup.positions.assign(nout, Vec3d(0, 0, 0));
-  soup.vertex_normals.assign(nout, Vec3d(0, 0, 0));
-  std::vector<int> count(nout, 0);
-  std::vector<Vec3d> du, dv, ou, ov;
-  for (size_t f = 0; f < nf; ++f) {
-    const FaceOut& o = fo[f];
-    for (size_t c = 0; c < o.id.size(); ++c) {
-      const size_t id = o.id[c];
-      if (count[id] == 0) soup.vertex_normals[id] = o.s[c].unit_normal();
-      if (count[id] == 0 || opt.displacement) soup.positions[id] += o.T[c];
-      ++count[id];
-    }
-    for (size_t q = 0; q < o.p.facets.size(); q += 3) {
-      const int* c = &o.p.facets[q];
-      const size_t a = o.id[c[0]], b = o.id[c[1]], d = o.id[c[2]];
-      if (a == b || b == d || a == d) {
-        ++rep.collapsed_facets;
-        continue;
+  soup.positions.resize(nout);
+  soup.vertex_normals.resize(nout);
+  soup.uv_pool.resize(ncoords);  // one UV per face coordinate: corners index them
+  soup.corner_vertex.resize(3 * nfacets);
+  soup.corner_uv.resize(3 * nfacets);
+  soup.face_offsets.resize(nfacets + 1);
+  std::vector<Vec3d> du(opt.derivatives ? ncoords : 0), dv(du.size());
+  std::vector<Vec3d> ou(opt.frames ? ncoords : 0), ov(ou.size());
+  out_base_face.resize(nfacets);
+  // Displaced points shared by several faces: each face's own target, summed afterwards.
+  std::vector<Vec3d> shared_sum(opt.displacement ? nout : 0, Vec3d(0, 0, 0));
+  std::vector<std::vector<std::pair<size_t, Vec3d>>> shared_parts(opt.displacement ? nf : 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
+    for (size_t f = b.begin(); f < b.end(); ++f) {
+      const FaceOut& o = fo[f];
+      const Pattern& p = o.p;
+      const size_t nc = p.st.size() / 2;
+      const double spacing = opt.displacement ? tz.uv_spacing(f, p, r) : 0;
+      for (size_t c = 0; c < nc; ++c) {
+        LimitSample s;
+        const Vec3d T = tz.target(f, &p.st[2 * c], spacing, s);
+        Vec2d J0(0, 0), J1(0, 0);
+        const size_t k = coord_base[f] + c;
+        soup.uv_pool[k] = tz.uv_at(f, &p.st[2 * c], J0, J1);
+        if (opt.derivatives) du[k] = s.Du, dv[k] = s.Dv;
+        if (opt.frames) {
+          // [Du Dv] = [O_u O_v] J, J = [J0 J1]: O_u = (Du J1.v - Dv J0.v) / det, O_v = (Dv J0.u - Du J1.u) / det.
+          const double det = J0[0] * J1[1] - J1[0] * J0[1];
+          if (det != 0 && std::isfinite(det)) {
+            ou[k] = (s.Du * J1[1] - s.Dv * J0[1]) / det;
+            ov[k] = (s.Dv * J0[0] - s.Du * J1[0]) / det;
+          } else {
+            ou[k] = ov[k] = Vec3d(0, 0, 0);
+          }
+        }
+        const size_t id = o.id[c];
+        if (owner[id] == f) {
+          soup.positions[id] = T;
+          soup.vertex_normals[id] = s.unit_normal();
+        }
+        if (opt.displacement && c < static_cast<size_t>(p.nb)) shared_parts[f].emplace_back(id, T);
       }
-      for (int k = 0; k < 3; ++k) {
-        const int ci = c[k];
-        soup.corner_vertex.push_back(static_cast<int64_t>(o.id[ci]));
-        soup.uv_pool.push_back(o.uv[ci]);
-        const LimitSample& s = o.s[ci];
-        du.push_back(s.Du);
-        dv.push_back(s.Dv);
-        // [Du Dv] = [O_u O_v] J, J = [J0 J1]: O_u = (Du J1.v - Dv J0.v) / det, O_v = (Dv J0.u - Du J1.u) / det.
-        const Vec2d& j0 = o.J0[ci];
-        const Vec2d& j1 = o.J1[ci];
-        const double det = j0[0] * j1[1] - j1[0] * j0[1];
-        if (det != 0 && std::isfinite(det)) {
-          ou.push_back((s.Du * j1[1] - s.Dv * j0[1]) / det);
-          ov.push_back((s.Dv * j0[0] - s.Du * j1[0]) / det);
-        } else {
-          ou.push_back(Vec3d(0, 0, 0));
-          ov.push_back(Vec3d(0, 0, 0));
+      size_t q3 = 3 * facet_base[f];
+      for (size_t q = 0; q < p.facets.size(); q += 3) {
+        const int* c = &p.facets[q];
+        const size_t x = o.id[c[0]], y = o.id[c[1]], z = o.id[c[2]];
+        if (x == y || y == z || x == z) continue;
+        out_base_face[q3 / 3] = static_cast<int>(f);
+        for (int k = 0; k < 3; ++k) {
+          soup.corner_vertex[q3] = static_cast<int64_t>(o.id[c[k]]);
+          soup.corner_uv[q3] = static_cast<int64_t>(coord_base[f] + c[k]);
+          ++q3;
         }
       }
-      soup.face_offsets.push_back(static_cast<uint32_t>(soup.corner_vertex.size()));
-      out.base_face.push_back(static_cast<int>(f));
     }
+  });
+  for (size_t q = 0; q <= nfacets; ++q) soup.face_offsets[q] = static_cast<uint32_t>(3 * q);
+  if (opt.displacement) {  // points on shared edges and vertices: the mean of their faces' displaced points
+    std::vector<int> count(nout, 0);
+    for (const auto& parts : shared_parts)
+      for (const auto& [id, T] : parts) shared_sum[id] += T, ++count[id];
+    for (size_t id = 0; id < nout; ++id)
+      if (count[id] > 1) soup.positions[id] = shared_sum[id] / count[id];
   }
-  for (size_t id = 0; id < nout; ++id) {
-    if (count[id] > 1 && opt.displacement) soup.positions[id] /= count[id];
-    rep.degenerate_normals += soup.vertex_normals[id] == Vec3d(0, 0, 0) && count[id] > 0;
-  }
+  for (size_t id = 0; id < nout; ++id) rep.degenerate_normals += soup.vertex_normals[id] == Vec3d(0, 0, 0);
   fo.clear();
-  soup.corner_uv.resize(soup.uv_pool.size());
-  for (size_t k = 0; k < soup.corner_uv.size(); ++k) soup.corner_uv[k] = static_cast<int64_t>(k);
-  const std::vector<uint32_t> offs = soup.face_offsets;
-  const std::vector<int64_t> cv = soup.corner_vertex;
-  const std::vector<Vec3d> positions = soup.positions;
+  fo.shrink_to_fit();
+  // Corner attributes per halfedge afterwards: keep each corner's face coordinate and position to match them.
+  std::vector<int64_t> corner_coord;
+  if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
+  const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
+  const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
   Warnings w;
-  out.mesh = build_mesh(std::move(soup), w);
+  PatchTessellation out{build_mesh(std::move(soup), w)};  // constructed in place: OpenMesh meshes copy, not move
   out.mesh.source = source;
+  out.base_face = std::move(out_base_face);
   PolyMesh& om = out.mesh.om;
-  if (om.n_faces() != offs.size() - 1)
-    throw MeshError(source, "internal: the tessellation lost faces while building the mesh");
-  // Soup corner -> halfedge (faces keep their order; a face's corners are distinct vertices).
-  const size_t nh = om.n_halfedges();
-  out.mesh.corner_du.assign(nh, Vec3d(0, 0, 0));
-  out.mesh.corner_dv.assign(nh, Vec3d(0, 0, 0));
-  out.corner_Ou.assign(nh, Vec3d(0, 0, 0));
-  out.corner_Ov.assign(nh, Vec3d(0, 0, 0));
-  // Matched by position: build_mesh may give faces on non-manifold edges their own vertex copies.
-  for (auto f : om.faces()) {
-    const uint32_t b = offs[f.idx()], e = offs[f.idx() + 1];
-    for (auto h : om.fh_range(f)) {
-      const Vec3d& P = om.point(om.to_vertex_handle(h));
-      uint32_t m = b;
-      while (m + 1 < e && !(positions[cv[m]] == P)) ++m;
-      out.mesh.corner_du[h.idx()] = du[m];
-      out.mesh.corner_dv[h.idx()] = dv[m];
-      out.corner_Ou[h.idx()] = ou[m];
-      out.corner_Ov[h.idx()] = ov[m];
+  if (om.n_faces() != nfacets) throw MeshError(source, "internal: the tessellation lost faces while building the mesh");
+  if (opt.derivatives || opt.frames) {
+    const size_t nh = om.n_halfedges();
+    if (opt.derivatives) out.mesh.corner_du.assign(nh, Vec3d(0, 0, 0)), out.mesh.corner_dv.assign(nh, Vec3d(0, 0, 0));
+    if (opt.frames) out.corner_Ou.assign(nh, Vec3d(0, 0, 0)), out.corner_Ov.assign(nh, Vec3d(0, 0, 0));
+    // Matched by position: build_mesh may give faces on non-manifold edges their own vertex copies.
+    for (auto f : om.faces()) {
+      const size_t b = 3 * static_cast<size_t>(f.idx());
+      for (auto h : om.fh_range(f)) {
+        const Vec3d& P = om.point(om.to_vertex_handle(h));
+        size_t m = b;
+        while (m + 1 < b + 3 && !(positions[cv[m]] == P)) ++m;
+        const size_t k = static_cast<size_t>(corner_coord[m]);
+        if (opt.derivatives) out.mesh.corner_du[h.idx()] = du[k], out.mesh.corner_dv[h.idx()] = dv[k];
+        if (opt.frames) out.corner_Ou[h.idx()] = ou[k], out.corner_Ov[h.idx()] = ov[k];
+      }
     }
   }
-  out.mesh.attrs.corner_derivatives = !opt.displacement;
+  out.mesh.attrs.corner_derivatives = opt.derivatives && !opt.displacement;
   if (opt.displacement) {  // the limit's normals and derivatives describe the undisplaced surface: recompute normals
     out.mesh.corner_du.clear();
     out.mesh.corner_dv.clear();
@@ -406,6 +459,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   }
   rep.triangles_out = om.n_faces();
   rep.vertices_out = om.n_vertices();
+  out.report = rep;
   return out;
 }
 

@@ -31,6 +31,8 @@ struct TessellateOptions {
   int min_rate = 1;          // tolerance mode: the rate every edge starts from
   int max_rate = 256;        // tolerance mode: no edge or interior goes beyond this
   bool face_varying_uv = false;       // UVs from the set's face-varying channel
+  bool derivatives = true;            // fill mesh.corner_du / corner_dv (48 bytes per halfedge)
+  bool frames = true;                 // fill corner_Ou / corner_Ov (bump --limit; 48 bytes per halfedge)
   const PatchAtlas* atlas = nullptr;  // --uv patch: one tile per face (required unless face_varying_uv)
   // Optional: the surface tessellated is P + d N^ with d = displacement(uv, uv_spacing, sample), where uv_spacing
   // is the local spacing of the tessellation in UV units (a filter footprint).
@@ -53,7 +55,7 @@ struct TessellateReport {
 
 struct PatchTessellation {
   Mesh mesh;                              // triangles, corner UVs, vertex normals, corner Du/Dv
-  std::vector<Vec3d> corner_Ou, corner_Ov;  // per halfedge
+  std::vector<Vec3d> corner_Ou, corner_Ov;  // per halfedge (when TessellateOptions::frames)
   std::vector<int> base_face;             // per output face
   TessellateReport report;
 };

@@ -49,8 +49,6 @@ TEST(CliPatch, CubeAtUniformRateIsClosedAndItsTilesAreInTheReport) {
     ASSERT_EQ(in, 1);
   }
   EXPECT_NEAR((tiles[1]["u0"].get<double>() - tiles[0]["u1"].get<double>()) * 1024, 8, 1e-9);
-  // OBJ has no place for Du, Dv: said in the write report.
-  EXPECT_NE(r.err.find("Du, Dv are not written"), std::string::npos) << r.err;
 }
 
 TEST(CliPatch, PlyCarriesDerivativesAndToleranceIsMet) {
@@ -90,9 +88,9 @@ TEST(CliPatch, FaceVaryingUVsStayWithinTheCagesUVs) {
 
 TEST(CliPatch, BadInputIsNamedAndNothingIsWritten) {
   test::TempDir d;
-  // A pentagon: n-gons are refused with the face named.
+  // A pentagon under --scheme loop: refused with the face named.
   test::write_text(d.file("penta.obj"), "v 0 0 0\nv 1 0 0\nv 1.3 1 0\nv 0.5 1.6 0\nv -0.3 1 0\nf 1 2 3 4 5\n");
-  auto r = test::run(TEXMAP_BINARY, "patch " + d.file("penta.obj") + " -o " + d.file("o.obj"));
+  auto r = test::run(TEXMAP_BINARY, "patch " + d.file("penta.obj") + " -o " + d.file("o.obj") + " --scheme loop");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("penta.obj"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("face 0 has 5 vertices"), std::string::npos) << r.err;

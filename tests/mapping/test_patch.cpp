@@ -2,6 +2,7 @@
 // tessellation and its atlas, face-varying UVs, and Bezier patch sets.
 #include "mapping/patch/bezier_patches.h"
 #include "mapping/patch/far_reference.h"
+#include "mapping/patch/ngon_layout.h"
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
 #include "mesh/diagnostics.h"
@@ -363,7 +364,7 @@ TEST(Patch, FaceVaryingUVsReproduceAnAffineLayoutOnRegularFaces) {
   EXPECT_THROW(SubdivPatches(bumpy_grid(3, false), o, true), MeshError);
 }
 
-TEST(Patch, LoopTrianglesAndNGonRejection) {
+TEST(Patch, LoopTriangles) {
   const Mesh tri = shapes::uv_sphere(8, 5, 1.0, Vec3d(0, 0, 0), true);
   const SubdivPatches sp(tri, SubdivOptions{}, false);  // auto: all triangles -> Loop
   EXPECT_EQ(sp.scheme(), PatchScheme::Loop);
@@ -378,18 +379,66 @@ TEST(Patch, LoopTrianglesAndNGonRejection) {
   EXPECT_EQ(t.mesh.om.n_faces(), sp.num_faces() * 16);
   // Loop's limit of a sphere-like cage stays near the unit sphere, inside it (subdivision shrinks).
   for (auto v : t.mesh.om.vertices()) EXPECT_LT(t.mesh.om.point(v).norm(), 1.0 + 1e-9);
-  // A quad sphere has triangles at the poles: catmark over a mesh with triangles is refused with the face named.
-  const Mesh mixed = shapes::uv_sphere(8, 5);
-  const SubdivPatches sm(mixed, SubdivOptions{}, false);
-  const PatchAtlas am = layout_atlas(sm.num_faces(), 2048, 2);
-  TessellateOptions om;
-  om.atlas = &am;
-  try {
-    tessellate_patches(sm, om, "mixed.obj");
-    FAIL() << "no error";
-  } catch (const MeshError& e) {
-    EXPECT_NE(std::string(e.what()).find("mixed.obj"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find(" has 3 vertices"), std::string::npos) << e.what();
+}
+
+// Bfr's sub-face convention that the n-gon layout relies on: sub-face k's normalized (1, x) is sub-face k+1's (x, 1)
+// (the spoke from edge k's midpoint to the centre), and (0, 0) is corner k.
+TEST(Patch, NGonSubFacesMeetAsTheLayoutAssumes) {
+  // A non-planar pentagon and a triangle (both irregular under Catmull-Clark) sharing an edge.
+  std::vector<Vec3d> pts{Vec3d(0, 0, 0), Vec3d(1, 0, 0.2), Vec3d(1.3, 1, 0), Vec3d(0.5, 1.6, 0.3), Vec3d(-0.3, 1, 0), Vec3d(0.5, -1, 0.1)};
+  const Mesh cage = mesh_of(pts, {{0, 1, 2, 3, 4}, {0, 5, 1}});
+  const SubdivPatches sp(cage, SubdivOptions{}, false);
+  ASSERT_EQ(sp.scheme(), PatchScheme::Catmark);
+  for (size_t f = 0; f < 2; ++f) {
+    const int n = sp.face_size(f);
+    const NGonLayout L(PatchScheme::Catmark, n);
+    ASSERT_FALSE(L.identity());
+    for (int k = 0; k < n; ++k)
+      for (double x : {0.0, 0.3, 1.0}) {
+        double a[2], b[2];
+        const double pa[2] = {1, x}, pb[2] = {x, 1};
+        L.subface_point(k, pa, a);
+        L.subface_point((k + 1) % n, pb, b);
+        LimitSample A, B;
+        sp.evaluate(f, a, A);
+        sp.evaluate(f, b, B);
+        EXPECT_LT((A.P - B.P).norm(), 1e-12) << "face " << f << " sub-face " << k << " x " << x;
+        // The layout is continuous there too, and inverts.
+        EXPECT_LT((L.to_layout(a) - L.to_layout(b)).norm(), 1e-12);
+        double back[2];
+        L.to_domain(L.to_layout(a), back);
+        LimitSample C;
+        sp.evaluate(f, back, C);
+        EXPECT_LT((C.P - A.P).norm(), 1e-9);
+      }
+  }
+  // Tessellated: watertight, and no UV triangle flipped (the layout keeps the face's winding).
+  const PatchAtlas atlas = layout_atlas(2, 1024, 4);
+  for (double tol : {0.0, 0.002}) {
+    TessellateOptions o;
+    o.rate = 5;
+    o.tolerance = tol;
+    o.atlas = &atlas;
+    const PatchTessellation t = tessellate_patches(sp, o, "ngon");
+    const PolyMesh& om = t.mesh.om;
+    size_t boundary = 0;
+    for (auto e : om.edges()) boundary += om.is_boundary(e);
+    size_t flipped = 0;
+    for (auto fh : om.faces()) {
+      Vec2d uv[3];
+      int k = 0;
+      for (auto h : om.fh_range(fh)) uv[k++] = om.texcoord2D(h);
+      const Vec2d e1 = uv[1] - uv[0], e2 = uv[2] - uv[0];
+      flipped += e1[0] * e2[1] - e1[1] * e2[0] <= 0;
+    }
+    EXPECT_EQ(flipped, 0u) << "tolerance " << tol;
+    // The boundary: the 6 outer cage edges at 5 segments each; the shared edge is interior.
+    if (tol > 0) {
+      EXPECT_TRUE(t.report.tolerance_reached);
+      EXPECT_LE(t.report.max_error, tol);
+    } else {
+      EXPECT_EQ(boundary, 6u * 5);
+    }
   }
 }
 
