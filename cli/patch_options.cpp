@@ -89,6 +89,12 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
   o.fvar = parse_fvar_linear(p.fvar);
   o.approx_level_smooth = p.approx_level;
   o.approx_level_sharp = std::max(p.approx_level_sharp, p.approx_level);
+  o.crease_edges = cage.sharpness.crease_edges;
+  o.crease_sharpness = cage.sharpness.crease_sharpness;
+  o.corner_vertices = cage.sharpness.corner_vertices;
+  o.corner_sharpness = cage.sharpness.corner_sharpness;
+  lp.creases = cage.sharpness.crease_edges.size();
+  lp.corners = cage.sharpness.corner_vertices.size();
   auto s = std::make_unique<SubdivPatches>(cage, o, p.uv == "face-varying");
   lp.irregular_faces = s->irregular_faces();
   lp.kind = to_string(s->scheme());
@@ -141,6 +147,8 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
   } else {
     j["boundary"] = p.boundary;
     j["irregular_faces"] = lp.irregular_faces;
+    j["crease_edges"] = lp.creases;
+    j["sharp_corners"] = lp.corners;
     j["approx_level"] = p.approx_level;
     if (p.uv == "face-varying") j["fvar_linear"] = p.fvar;
   }

@@ -38,6 +38,7 @@ struct LoadedPatches {
   std::string kind;          // "catmark", "loop", "bilinear" or "bezier"
   size_t irregular_faces = 0; // subdivision: faces that are not a single regular patch
   size_t collapsed_edges = 0; // Bezier: edges collapsed to a point
+  size_t creases = 0, corners = 0;  // subdivision: the cage's crease edges and sharp corners
 };
 LoadedPatches load_patches(const std::string& input, const PatchCli& p);
 

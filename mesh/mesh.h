@@ -7,6 +7,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace texmap {
@@ -33,6 +34,16 @@ struct AttributeSet {
   bool corner_derivatives = false;  // Du, Dv per corner (patch tessellations): written where the format allows
 };
 
+// Subdivision sharpness the input carried (OBJ `t crease 2/1/0 a b s` and `t corner 1/1/0 v s` tags, OpenSubdiv's
+// shape format; 0-based vertex indices), used by `texmap patch` and written back to OBJ.
+struct SharpnessTags {
+  std::vector<std::pair<int, int>> crease_edges;
+  std::vector<double> crease_sharpness;
+  std::vector<int> corner_vertices;
+  std::vector<double> corner_sharpness;
+  bool empty() const { return crease_edges.empty() && corner_vertices.empty(); }
+};
+
 struct Mesh {
   PolyMesh om;           // the geometry and attributes (properties requested as `attrs` says)
   AttributeSet attrs;    // what is present
@@ -40,6 +51,7 @@ struct Mesh {
   // Per halfedge (corner), when attrs.corner_derivatives: the derivatives Du, Dv of the patch the corner lies on,
   // with respect to its parameters (s, t). Any change of topology must clear them.
   std::vector<Vec3d> corner_du, corner_dv;
+  SharpnessTags sharpness;
 };
 
 // Requests the OpenMesh properties that `attrs` names (idempotent).

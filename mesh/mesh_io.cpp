@@ -52,6 +52,9 @@ WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOpt
     case MeshFormat::STL: write_off_stl(mesh, path, opt, r); break;
     case MeshFormat::DRC: write_drc(mesh, path, opt, r); break;
   }
+  if (!mesh.sharpness.empty() && f != MeshFormat::OBJ)
+    r.notes.push_back(std::string("the subdivision crease/corner tags are not written: ") + format_name(f) +
+                      " has no place for them (OBJ does: t crease, t corner)");
   if (mesh.attrs.corner_derivatives && f != MeshFormat::PLY)
     r.notes.push_back(std::string("the patch derivatives Du, Dv are not written: ") + format_name(f) +
                       " has no place for them (PLY does: du_x..dv_z per vertex)");

@@ -247,6 +247,17 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
   size_t isolated = 0;
   for (auto v : om.vertices()) isolated += om.is_isolated(v);
   if (isolated > 0) warnings.add(s.file, std::to_string(isolated) + " isolated vertex(es) (used by no face) kept");
+  for (size_t k = 0; k < s.sharpness.crease_edges.size(); ++k) {
+    const auto [a, b] = s.sharpness.crease_edges[k];
+    if (a < 0 || b < 0 || static_cast<size_t>(a) >= s.positions.size() || static_cast<size_t>(b) >= s.positions.size() || a == b)
+      throw MeshError(s.file, "crease " + std::to_string(k) + ": vertices " + std::to_string(a) + ", " + std::to_string(b) +
+                                  " are not an edge of " + std::to_string(s.positions.size()) + " vertices (0-based)");
+  }
+  for (int v : s.sharpness.corner_vertices)
+    if (v < 0 || static_cast<size_t>(v) >= s.positions.size())
+      throw MeshError(s.file, "corner tag: vertex " + std::to_string(v) + " out of range (0-based, " +
+                                  std::to_string(s.positions.size()) + " vertices)");
+  mesh.sharpness = std::move(s.sharpness);
   return mesh;
 }
 

@@ -31,6 +31,7 @@ struct MeshSoup {
   std::vector<int64_t> corner_normal;     // index into normal_pool, -1 for none; empty if no face has any
   std::vector<long> face_line;            // source line per face (text formats), else empty
   int index_base = 0;                     // how the file numbers vertices in messages (OBJ: 1)
+  SharpnessTags sharpness;                // OBJ crease / corner tags (indices into positions)
 
   // For text readers that keep no per-element lines (OBJ): finds the line of element `index` of kind 'v' or 'f'
   // by rescanning the file, only when a message needs it.

@@ -194,6 +194,41 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       ++ignored_statements;
     } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'p') {
       ++ignored_statements;
+    } else if (kwlen == 1 && kw[0] == 't') {
+      // OpenSubdiv's tags: t NAME nint/nfloat/nstring ints... floats...
+      while (q < le && is_space(*q)) ++q;
+      const char* name = q;
+      while (q < le && !is_space(*q)) ++q;
+      const std::string tag(name, q);
+      double cnt[3] = {0, 0, 0};
+      for (int i = 0; i < 3; ++i) {
+        while (q < le && (is_space(*q) || (i > 0 && *q == '/'))) ++q;
+        const char* st = q;
+        while (q < le && *q >= '0' && *q <= '9') ++q;
+        if (q == st) fail("tag '" + tag + "': expected the argument counts 'ints/floats/strings'");
+        cnt[i] = std::stod(std::string(st, q));
+      }
+      std::vector<double> ints(static_cast<size_t>(cnt[0])), floats(static_cast<size_t>(cnt[1]));
+      for (double& x : ints)
+        if (!parse_number(q, le, x) || x != std::floor(x)) fail("tag '" + tag + "': expected " + std::to_string(ints.size()) + " integer argument(s)");
+      for (double& x : floats)
+        if (!parse_number(q, le, x) || !std::isfinite(x) || x < 0) fail("tag '" + tag + "': expected " + std::to_string(floats.size()) + " sharpness value(s) >= 0");
+      if (tag == "crease") {
+        if (ints.size() < 2 || (floats.size() != 1 && floats.size() != ints.size() - 1))
+          fail("tag 'crease': expected at least 2 vertices and 1 sharpness (or one per edge)");
+        for (size_t i = 0; i + 1 < ints.size(); ++i) {
+          s.sharpness.crease_edges.emplace_back(static_cast<int>(ints[i]), static_cast<int>(ints[i + 1]));
+          s.sharpness.crease_sharpness.push_back(floats.size() == 1 ? floats[0] : floats[i]);
+        }
+      } else if (tag == "corner") {
+        if (ints.empty() || (floats.size() != 1 && floats.size() != ints.size())) fail("tag 'corner': expected vertices and sharpness");
+        for (size_t i = 0; i < ints.size(); ++i) {
+          s.sharpness.corner_vertices.push_back(static_cast<int>(ints[i]));
+          s.sharpness.corner_sharpness.push_back(floats.size() == 1 ? floats[0] : floats[i]);
+        }
+      } else {
+        ++ignored_statements;
+      }
     } else if (!warned_unknown) {
       warnings.add(path, line, "unknown statement '" + std::string(kw, kwlen) + "' ignored");
       warned_unknown = true;
@@ -312,6 +347,24 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     }
     buf += '\n';
     flush(false);
+  }
+  // Subdivision sharpness as OpenSubdiv's tags (0-based vertex indices).
+  const SharpnessTags& sh = mesh.sharpness;
+  for (size_t i = 0; i < sh.crease_edges.size(); ++i) {
+    buf += "t crease 2/1/0 ";
+    append_number(buf, static_cast<long long>(sh.crease_edges[i].first));
+    buf += ' ';
+    append_number(buf, static_cast<long long>(sh.crease_edges[i].second));
+    buf += ' ';
+    append_number(buf, sh.crease_sharpness[i]);
+    buf += '\n';
+  }
+  for (size_t i = 0; i < sh.corner_vertices.size(); ++i) {
+    buf += "t corner 1/1/0 ";
+    append_number(buf, static_cast<long long>(sh.corner_vertices[i]));
+    buf += ' ';
+    append_number(buf, sh.corner_sharpness[i]);
+    buf += '\n';
   }
   flush(true);
   out.close();

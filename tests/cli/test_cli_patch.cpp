@@ -211,3 +211,42 @@ TEST(CliPatch, BumpLimitTiltsNormalsAsTheRampsSlope) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// OpenSubdiv's crease tags in OBJ: an infinitely sharp crease loop around a cube's top face makes the limit along it
+// the uniform cubic B-spline of the loop's four vertices, so a top corner's limit is (P_prev + 4 P + P_next) / 6.
+TEST(CliPatch, CreaseTagsFromObjShapeTheLimitAndRoundTrip) {
+  test::TempDir d;
+  const std::string cube =
+      "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+      "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  test::write_text(d.file("c.obj"), cube + "t crease 2/1/0 4 5 10\nt crease 2/1/0 5 6 10\nt crease 2/1/0 6 7 10\nt crease 2/1/0 7 4 10\n");
+  auto r = test::run(TEXMAP_BINARY, "patch " + d.file("c.obj") + " -o " + d.file("out.obj") + " --rate 2 --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["patch"]["crease_edges"], 4);
+  const Mesh m = read(d.file("out.obj"));
+  double best = 1e9;
+  for (auto v : m.om.vertices()) best = std::min(best, (m.om.point(v) - Vec3d(1.0 / 3, 1.0 / 3, 0.5)).norm());
+  EXPECT_LT(best, 1e-12);
+  // Without the tags the corner is pulled inside further (the smooth limit).
+  test::write_text(d.file("s.obj"), cube);
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "patch " + d.file("s.obj") + " -o " + d.file("smooth.obj") + " --rate 2").exit_code, 0);
+  const Mesh sm = read(d.file("smooth.obj"));
+  best = 1e9;
+  for (auto v : sm.om.vertices()) best = std::min(best, (sm.om.point(v) - Vec3d(1.0 / 3, 1.0 / 3, 0.5)).norm());
+  EXPECT_GT(best, 0.05);
+  // convert keeps the tags in OBJ; a bad index is an error naming the file.
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "convert " + d.file("c.obj") + " " + d.file("back.obj")).exit_code, 0);
+  EXPECT_EQ(read(d.file("back.obj")).sharpness.crease_edges.size(), 4u);
+  test::write_text(d.file("bad.obj"), cube + "t crease 2/1/0 4 99 10\n");
+  r = test::run(TEXMAP_BINARY, "patch " + d.file("bad.obj") + " -o " + d.file("x.obj"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.obj"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("crease 0"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace texmap
