@@ -139,6 +139,7 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
                       {"rounds", r.rounds},
                       {"edge_rate", {{"min", r.min_edge_rate}, {"max", r.max_edge_rate}, {"mean", r.mean_edge_rate}}},
                       {"evaluations", r.evaluations},
+                      {"seconds", {{"rates_and_error", r.seconds_rates}, {"points", r.seconds_points}, {"mesh", r.seconds_mesh}}},
                       {"degenerate_normals", r.degenerate_normals},
                       {"collapsed_facets_dropped", r.collapsed_facets},
                       {"uv", p.uv}};

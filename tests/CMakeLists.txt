@@ -7,7 +7,7 @@ target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_testsupport PUBLIC texmap_mesh)
 
 add_executable(texmap_make_samples tools/make_samples.cpp)
-target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_mapping)
+target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)
 
 file(GLOB TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

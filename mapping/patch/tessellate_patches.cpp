@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -250,6 +251,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       evals += local;
     });
   };
+  const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();
   if (opt.tolerance > 0) {
     const double tol = opt.tolerance;
@@ -294,6 +296,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   err.clear();
   err.shrink_to_fit();
 
+  const auto t_rates = std::chrono::steady_clock::now();
   // ---- The output: shared ids for cage vertices and edge points, then each face's interior points. ----
   const size_t nv = set.num_vertices(), ne = set.num_edges();
   std::vector<size_t> edge_base(ne + 1, 0);
@@ -427,6 +430,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
   const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
   const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
+  const auto t_points = std::chrono::steady_clock::now();
   Warnings w;
   PatchTessellation out{build_mesh(std::move(soup), w)};  // constructed in place: OpenMesh meshes copy, not move
   out.mesh.source = source;
@@ -459,6 +463,11 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   }
   rep.triangles_out = om.n_faces();
   rep.vertices_out = om.n_vertices();
+  const auto t_end = std::chrono::steady_clock::now();
+  auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  rep.seconds_rates = sec(t_start, t_rates);
+  rep.seconds_points = sec(t_rates, t_points);
+  rep.seconds_mesh = sec(t_points, t_end);
   out.report = rep;
   return out;
 }

@@ -51,6 +51,9 @@ struct TessellateReport {
   size_t evaluations = 0;        // surface evaluations, tests included
   size_t degenerate_normals = 0; // output vertices where Du x Dv vanished (normal left zero)
   size_t collapsed_facets = 0;   // facets dropped because a collapsed edge made them degenerate
+  // Where the time went: choosing rates and measuring the error (evaluations at the test points), evaluating the
+  // output points, building and validating the OpenMesh mesh.
+  double seconds_rates = 0, seconds_points = 0, seconds_mesh = 0;
 };
 
 struct PatchTessellation {

@@ -134,28 +134,30 @@ int main(int argc, char** argv) {
   }
 
   // ---- Rate and tolerance against Far's uniform refinement ----
-  std::printf("| method | triangles out | seconds | M triangles/s | largest distance to the limit |\n|---|---|---|---|---|\n");
+  std::printf("| method | triangles out | seconds | M triangles/s | largest distance to the limit | texmap: rates+error / points / mesh s |\n|---|---|---|---|---|---|\n");
   const PatchAtlas atlas = layout_atlas(sp.num_faces(), 8192, 2);
   for (int level = 1; level <= (quick ? 2 : 5); ++level) {
     const int rate = 1 << level;
     TessellateOptions to;
     to.rate = rate;
     to.atlas = &atlas;
+    to.derivatives = to.frames = false;  // as `texmap patch -o X.obj`
     double t0 = now();
     const PatchTessellation t = tessellate_patches(sp, to, "cube");
     double t1 = now();
-    std::printf("| texmap --rate %d | %zu | %.3f | %.2f | %.2e |\n", rate, t.report.triangles_out, t1 - t0,
-                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas));
+    std::printf("| texmap --rate %d | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate, t.report.triangles_out, t1 - t0,
+                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
+                t.report.seconds_points, t.report.seconds_mesh);
     t0 = now();
     const UniformRefinement u = far_uniform(cage, SubdivOptions{}, level, false);
     t1 = now();
     const size_t tris = 2 * (u.offs.size() - 1);
-    std::printf("| Far uniform level %d (control points) | %zu | %.3f | %.2f | %.2e |\n", level, tris, t1 - t0, tris / (t1 - t0) / 1e6,
+    std::printf("| Far uniform level %d (control points) | %zu | %.3f | %.2f | %.2e | |\n", level, tris, t1 - t0, tris / (t1 - t0) / 1e6,
                 far_distance(ref, u));
     t0 = now();
     const UniformRefinement ul = far_uniform(cage, SubdivOptions{}, level, true);
     t1 = now();
-    std::printf("| Far uniform level %d + limit positions | %zu | %.3f | %.2f | %.2e |\n", level, tris, t1 - t0, tris / (t1 - t0) / 1e6,
+    std::printf("| Far uniform level %d + limit positions | %zu | %.3f | %.2f | %.2e | |\n", level, tris, t1 - t0, tris / (t1 - t0) / 1e6,
                 far_distance(ref, ul));
   }
   for (double tol : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4}) {
@@ -163,12 +165,14 @@ int main(int argc, char** argv) {
     TessellateOptions to;
     to.tolerance = tol;
     to.atlas = &atlas;
+    to.derivatives = to.frames = false;
     const double t0 = now();
     const PatchTessellation t = tessellate_patches(sp, to, "cube");
     const double t1 = now();
-    std::printf("| texmap --tolerance %g (%d rounds, rates %d..%d) | %zu | %.3f | %.2f | %.2e |\n", tol, t.report.rounds,
-                t.report.min_edge_rate, t.report.max_edge_rate, t.report.triangles_out, t1 - t0,
-                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas));
+    std::printf("| texmap --tolerance %g (%d rounds, rates %d..%d) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", tol,
+                t.report.rounds, t.report.min_edge_rate, t.report.max_edge_rate, t.report.triangles_out, t1 - t0,
+                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
+                t.report.seconds_points, t.report.seconds_mesh);
   }
 
   // ---- --approx-level: setup time and distance of the surface itself from the level-8 limit ----

@@ -21,4 +21,9 @@ done
 "$T" -q solid data/sphere.obj -o "$tmp/rock.obj" --as displace --scale 0.1 --frequency 3 --preview "$out/sphere_solid_displaced.png"
 "$T" -q hypertexture -o "$tmp/hyper.obj" --size 0.05 --distance 0.006 --amplitude 0.35 --preview "$out/hypertexture.png"
 "$T" -q preview data/cube.obj -o "$out/cube_input.png" --uv-layout "$out/cube_input_uv.png" --checker 16
+"$T" -q patch data/vase.bpt -o "$tmp/vase.obj" --tolerance 0.002 --preview "$out/vase_patches.png" --uv-layout "$out/vase_patches_uv.png"
+"$T" -q patch data/creased_cube.obj -o "$tmp/creased.obj" --tolerance 0.005 --max-rate 64 --preview "$out/creased_cube_limit.png" \
+  --uv-layout "$out/creased_cube_limit_uv.png"
+"$T" -q displace --limit data/cube.obj --uv face-varying -o "$tmp/cube_ld.obj" --map data/height.png --scale 0.06 \
+  --tolerance 0.002 --preview "$out/cube_limit_displaced.png"
 ls -1 "$out"
