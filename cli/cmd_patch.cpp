@@ -41,8 +41,10 @@ Runner add_patch_command(CLI::App& app) {
       "apart (--gutter); the report lists every tile (u0, v0, u1, v1), so a map painted per patch can be found.\n"
       "--uv face-varying: the cage's UVs through OpenSubdiv's face-varying interpolation (--fvar-linear).\n"
       "Output: triangles with per-vertex limit normals (Du x Dv, normalized) and, in PLY, the derivatives Du, Dv per\n"
-      "corner (du_x..dv_z). Quads (catmark, bilinear) and triangles (loop) are mapped; n-gon faces are refused.\n"
-      "Creases: the cage's own; .bpt patches that share an edge's four control points are welded.");
+      "corner (du_x..dv_z). An n-gon (or a triangle under catmark) is Bfr's n quad sub-faces: its tile holds the\n"
+      "regular n-gon, sub-face k mapped onto the kite at corner k (continuous across sub-faces).\n"
+      "Creases and corners: OBJ's 't crease 2/1/0 a b s' and 't corner 1/1/0 v s' tags (OpenSubdiv's shape format).\n"
+      ".bpt patches that share an edge's four control points are welded; an edge collapsed to a point is one vertex.");
   sub->add_option("input", c->input, "Cage mesh (.obj .ply .off .stl .drc) or Bezier patches (.bpt)")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .off .stl .drc)")->required();
   add_patch_options(*sub, c->patch, true, "--gutter");

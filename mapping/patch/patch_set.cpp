@@ -31,19 +31,6 @@ static Bfr::Parameterization parameterization(PatchScheme scheme, int n) {
   return Bfr::Parameterization(t, n);
 }
 
-double domain_extent(PatchScheme scheme, int face_size) {
-  const Bfr::Parameterization p = parameterization(scheme, face_size);
-  if (!p.HasSubFaces()) return 1.0;
-  // Quad sub-faces are half-unit squares whose corners are the face's vertex coordinates.
-  double ext = 0;
-  for (int k = 0; k < face_size; ++k) {
-    double uv[2];
-    p.GetVertexCoord(k, uv);
-    ext = std::max(ext, std::max(uv[0], uv[1]) + 0.5);
-  }
-  return ext;
-}
-
 void domain_corner(PatchScheme scheme, int face_size, int k, double st[2]) {
   parameterization(scheme, face_size).GetVertexCoord(k, st);
 }

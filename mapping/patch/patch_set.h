@@ -50,8 +50,6 @@ class PatchSet {
   }
 };
 
-// Extent of a face's domain: quads and triangles [0,1]^2; an n-gon's quad sub-faces lie in [0,ext]^2, ext > 1.
-double domain_extent(PatchScheme scheme, int face_size);
 // Domain coordinates of corner k of a face (Bfr's parameterization).
 void domain_corner(PatchScheme scheme, int face_size, int k, double st[2]);
 

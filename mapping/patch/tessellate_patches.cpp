@@ -432,7 +432,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
   const auto t_points = std::chrono::steady_clock::now();
   Warnings w;
-  PatchTessellation out{build_mesh(std::move(soup), w)};  // constructed in place: OpenMesh meshes copy, not move
+  // Constructed in place: OpenMesh meshes copy rather than move.
+  PatchTessellation out{build_mesh(std::move(soup), w), {}, {}, {}, {}};
   out.mesh.source = source;
   out.base_face = std::move(out_base_face);
   PolyMesh& om = out.mesh.om;

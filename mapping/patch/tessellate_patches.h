@@ -11,8 +11,9 @@
 // test points; detail narrower than the spacing of the test points can be missed (the benchmark measures the
 // distance densely).
 //
-// UVs: --uv patch puts each face's domain [0,1]^2 (s -> u, t -> v) into its atlas tile; --uv face-varying takes the
-// set's own face-varying UV. Per output corner it also gives Du, Dv (the patch's derivatives in s, t) and O_u, O_v
+// UVs: --uv patch puts each face's domain [0,1]^2 (s -> u, t -> v) into its atlas tile (an n-gon's sub-faces
+// through the continuous kite layout of ngon_layout.h, which also gives the test points between sub-faces);
+// --uv face-varying takes the set's own face-varying UV. Per output corner it also gives Du, Dv (the patch's derivatives in s, t) and O_u, O_v
 // (the derivatives of position with respect to the output u, v: [Du Dv] times the inverse of the UV Jacobian), the
 // frame bump mapping needs.
 #pragma once
