@@ -82,7 +82,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
     j["displace"] = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)}, {"surface", "limit"},
                      {"mode", c.patch.rate ? "rate" : "tolerance"}, {"tolerance", tolerance},
                      {"tolerance_reached", t.report.tolerance_reached}, {"estimated_largest_error", t.report.max_error},
-                     {"faces_in", t.report.faces_in}, {"faces_out", t.report.triangles_out}, {"vertices_out", t.report.vertices_out}};
+                     {"faces_in", t.report.faces_in}, {"faces_out", t.report.faces_out}, {"vertices_out", t.report.vertices_out}};
     auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     j["seconds"] = {{"read_and_setup", sec(t0, t1)}, {"displace", sec(t1, t2)}};
     j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;

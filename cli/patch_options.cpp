@@ -42,6 +42,9 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
                            ->check(CLI::PositiveNumber);
     rate->excludes(tol);
   }
+  sub.add_flag("--quads", p.quads,
+               "Write Bfr's quads (a rate-r quad face gives r x r quads; transitions between rates stay triangles) "
+               "instead of triangles");
   sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--atlas-size", p.atlas_size, "--uv patch: the atlas texture's size N (N x N texels) the tiles are laid out for")
@@ -112,6 +115,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   o.max_rate = p.max_rate;
   if (tolerance > 0 && p.min_rate > p.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
   o.face_varying_uv = p.uv == "face-varying";
+  o.quads = p.quads;
   o.derivatives = keep.derivatives;
   o.frames = keep.frames;
   if (!o.face_varying_uv) {
@@ -129,7 +133,8 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
 nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, const PatchAtlas& atlas, const TessellateReport& r) {
   nlohmann::json j = {{"kind", lp.kind},
                       {"faces_in", r.faces_in},
-                      {"triangles_out", r.triangles_out},
+                      {"faces_out", r.faces_out},
+                      {"facets", p.quads ? "quads" : "triangles"},
                       {"vertices_out", r.vertices_out},
                       {"mode", r.tolerance > 0 ? "tolerance" : "rate"},
                       {"rate", r.tolerance > 0 ? nlohmann::json() : nlohmann::json(p.rate > 0 ? p.rate : 4)},
@@ -167,8 +172,8 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
 
 void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r) {
   char b[256];
-  std::snprintf(b, sizeof b, "%s: %zu faces -> %zu triangles, %zu vertices; edge rates %d..%d (mean %.1f); largest error at test points %.3g%s",
-                lp.kind.c_str(), r.faces_in, r.triangles_out, r.vertices_out, r.min_edge_rate, r.max_edge_rate, r.mean_edge_rate,
+  std::snprintf(b, sizeof b, "%s: %zu faces -> %zu faces, %zu vertices; edge rates %d..%d (mean %.1f); largest error at test points %.3g%s",
+                lp.kind.c_str(), r.faces_in, r.faces_out, r.vertices_out, r.min_edge_rate, r.max_edge_rate, r.mean_edge_rate,
                 r.max_error, r.tolerance > 0 ? (r.tolerance_reached ? " (tolerance reached)" : " (tolerance NOT reached: raise --max-rate)") : "");
   print_info(b);
   if (r.degenerate_normals) print_info("warning: " + std::to_string(r.degenerate_normals) + " vertex normal(s) undefined (degenerate derivatives)");

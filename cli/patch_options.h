@@ -24,6 +24,7 @@ struct PatchCli {
   int min_rate = 1, max_rate = 256;
   int atlas_size = 4096, gutter = 4;
   int approx_level = 2, approx_level_sharp = 6;
+  bool quads = false;
 };
 
 // For `texmap patch` (own_tolerance = true: --tolerance is a patch option; gutter_name "--gutter") and for

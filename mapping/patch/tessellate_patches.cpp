@@ -41,7 +41,9 @@ struct Pattern {
   int n = 0, nb = 0;
   std::vector<int> outer;  // rate of each edge
   std::vector<double> st;  // 2 per coordinate
-  std::vector<int> facets; // 3 per facet
+  std::vector<int> facets; // corner lists: facet q is [foff[q], foff[q+1])
+  std::vector<int> foff{0};
+  size_t num_facets() const { return foff.size() - 1; }
   int start(int k) const {
     int s = 0;
     for (int j = 0; j < k; ++j) s += outer[j];
@@ -69,13 +71,22 @@ class Tessellator {
     rates[nr++] = r.inner[f][0];
     if (p.n == 4) rates[nr++] = r.inner[f][1];
     Bfr::Tessellation::Options o;
-    o.SetFacetSize(3);
+    o.SetFacetSize(opt_.quads ? 4 : 3);
+    o.PreserveQuads(opt_.quads);
     const Bfr::Tessellation tess(parameterization(set_.scheme(), p.n), nr, rates.data(), o);
     p.nb = tess.GetNumBoundaryCoords();
     p.st.resize(2 * tess.GetNumCoords());
     tess.GetCoords(p.st.data());
-    p.facets.resize(3 * tess.GetNumFacets());
-    tess.GetFacets(p.facets.data());
+    const int fs = tess.GetFacetSize();
+    std::vector<int> raw(static_cast<size_t>(fs) * tess.GetNumFacets());
+    tess.GetFacets(raw.data());
+    p.facets.reserve(raw.size());
+    p.foff.reserve(tess.GetNumFacets() + 1);
+    for (size_t q = 0; q < raw.size(); q += fs) {
+      for (int k = 0; k < fs; ++k)
+        if (raw[q + k] >= 0) p.facets.push_back(raw[q + k]);  // a triangle among quads has -1 last
+      p.foff.push_back(static_cast<int>(p.facets.size()));
+    }
     return p;
   }
 
@@ -170,10 +181,11 @@ class Tessellator {
         e.inner[0] = std::max(e.inner[0], err);
       }
     };
-    for (size_t q = 0; q < p.facets.size(); q += 3) {
-      const int* c = &p.facets[q];
-      for (int k = 0; k < 3; ++k) {
-        const int a = c[k], b = c[(k + 1) % 3];
+    for (size_t q = 0; q < p.num_facets(); ++q) {
+      const int* c = &p.facets[p.foff[q]];
+      const int m_c = p.foff[q + 1] - p.foff[q];
+      for (int k = 0; k < m_c; ++k) {
+        const int a = c[k], b = c[(k + 1) % m_c];
         const int seg = boundary_segment(a, b);
         if (a > b && seg < 0) continue;  // interior edges are shared by two facets: test once
         const double* ends[2] = {&p.st[2 * a], &p.st[2 * b]};
@@ -194,15 +206,18 @@ class Tessellator {
         charge_edges(a, err);
         charge_edges(b, err);
       }
-      const double* corners[3] = {&p.st[2 * c[0]], &p.st[2 * c[1]], &p.st[2 * c[2]]};
-      const double third[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+      // The centroid (a quad's bilinear centre) against the mean of the corners.
+      const double* corners[4];
+      double w[4];
+      Vec3d mean(0, 0, 0);
+      for (int k = 0; k < m_c; ++k) corners[k] = &p.st[2 * c[k]], w[k] = 1.0 / m_c, mean += T[c[k]] / m_c;
       double m[2];
-      between(f, corners, third, 3, m);
-      const double err = (target(f, m, spacing, s) - (T[c[0]] + T[c[1]] + T[c[2]]) / 3).norm();
+      between(f, corners, w, m_c, m);
+      const double err = (target(f, m, spacing, s) - mean).norm();
       ++e.evaluations;
       e.max = std::max(e.max, err);
       charge_inner(-1, err);
-      for (int k = 0; k < 3; ++k) charge_edges(c[k], err);
+      for (int k = 0; k < m_c; ++k) charge_edges(c[k], err);
     }
     return e;
   }
@@ -212,6 +227,23 @@ class Tessellator {
   const TessellateOptions& opt_;
   std::vector<NGonLayout> layouts_;  // by face size
 };
+
+// Facet q's corners with repeats of one output point removed (a collapsed edge maps several coordinates to one
+// vertex): their number, and the coordinates kept in `out` (when given).
+int distinct_corners(const std::vector<size_t>& id, const Pattern& p, size_t q, int* out) {
+  int n = 0;
+  size_t seen[8];
+  for (int k = p.foff[q]; k < p.foff[q + 1]; ++k) {
+    const size_t v = id[p.facets[k]];
+    bool dup = false;
+    for (int j = 0; j < n; ++j) dup = dup || seen[j] == v;
+    if (dup) continue;
+    seen[n] = v;
+    if (out) out[n] = p.facets[k];
+    ++n;
+  }
+  return n;
+}
 
 int grown(int r, double err, double tol, int max_rate) {
   const double want = std::ceil(r * std::sqrt(err / tol) * 1.1);
@@ -312,13 +344,13 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   struct FaceOut {
     Pattern p;
     std::vector<size_t> id;  // per coordinate
-    size_t facets = 0;       // kept
+    size_t facets = 0, corners = 0;  // kept (corners repeated by a collapsed edge removed)
   };
   std::vector<FaceOut> fo(nf);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
     for (size_t f = b.begin(); f < b.end(); ++f) fo[f].p = tz.pattern(f, r);
   });
-  std::vector<size_t> face_base(nf + 1, 0), coord_base(nf + 1, 0), facet_base(nf + 1, 0);
+  std::vector<size_t> face_base(nf + 1, 0), coord_base(nf + 1, 0), facet_base(nf + 1, 0), corner_base(nf + 1, 0);
   for (size_t f = 0; f < nf; ++f) {
     face_base[f + 1] = face_base[f] + (fo[f].p.st.size() / 2 - fo[f].p.nb);
     coord_base[f + 1] = coord_base[f] + fo[f].p.st.size() / 2;
@@ -340,16 +372,20 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
                           : nv + edge_base[e] + static_cast<size_t>(rev ? p.outer[k] - 2 - j : j);
       }
       for (size_t c = p.nb; c < nc; ++c) o.id[c] = interior0 + face_base[f] + (c - p.nb);
-      for (size_t q = 0; q < p.facets.size(); q += 3) {
-        const size_t x = o.id[p.facets[q]], y = o.id[p.facets[q + 1]], z = o.id[p.facets[q + 2]];
-        o.facets += !(x == y || y == z || x == z);
+      for (size_t q = 0; q < p.num_facets(); ++q) {
+        const int kept = distinct_corners(o.id, p, q, nullptr);
+        if (kept >= 3) ++o.facets, o.corners += kept;
       }
     }
   });
-  for (size_t f = 0; f < nf; ++f) facet_base[f + 1] = facet_base[f] + fo[f].facets;
+  for (size_t f = 0; f < nf; ++f) {
+    facet_base[f + 1] = facet_base[f] + fo[f].facets;
+    corner_base[f + 1] = corner_base[f] + fo[f].corners;
+  }
   rep.collapsed_facets = 0;
-  for (size_t f = 0; f < nf; ++f) rep.collapsed_facets += fo[f].p.facets.size() / 3 - fo[f].facets;
+  for (size_t f = 0; f < nf; ++f) rep.collapsed_facets += fo[f].p.num_facets() - fo[f].facets;
   const size_t nout = interior0 + face_base[nf], ncoords = coord_base[nf], nfacets = facet_base[nf];
+  const size_t ncorners = corner_base[nf];
   // The owner of a point is the first face that has it: it alone writes the point (no race), unless a
   // displacement is averaged over the faces (below).
   std::vector<uint32_t> owner(nout, std::numeric_limits<uint32_t>::max());
@@ -361,8 +397,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   soup.positions.resize(nout);
   soup.vertex_normals.resize(nout);
   soup.uv_pool.resize(ncoords);  // one UV per face coordinate: corners index them
-  soup.corner_vertex.resize(3 * nfacets);
-  soup.corner_uv.resize(3 * nfacets);
+  soup.corner_vertex.resize(ncorners);
+  soup.corner_uv.resize(ncorners);
   soup.face_offsets.resize(nfacets + 1);
   std::vector<Vec3d> du(opt.derivatives ? ncoords : 0), dv(du.size());
   std::vector<Vec3d> ou(opt.frames ? ncoords : 0), ov(ou.size());
@@ -400,21 +436,23 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
         }
         if (opt.displacement && c < static_cast<size_t>(p.nb)) shared_parts[f].emplace_back(id, T);
       }
-      size_t q3 = 3 * facet_base[f];
-      for (size_t q = 0; q < p.facets.size(); q += 3) {
-        const int* c = &p.facets[q];
-        const size_t x = o.id[c[0]], y = o.id[c[1]], z = o.id[c[2]];
-        if (x == y || y == z || x == z) continue;
-        out_base_face[q3 / 3] = static_cast<int>(f);
-        for (int k = 0; k < 3; ++k) {
-          soup.corner_vertex[q3] = static_cast<int64_t>(o.id[c[k]]);
-          soup.corner_uv[q3] = static_cast<int64_t>(coord_base[f] + c[k]);
-          ++q3;
+      size_t qi = facet_base[f], ci = corner_base[f];
+      int kept_c[8];
+      for (size_t q = 0; q < p.num_facets(); ++q) {
+        const int kept = distinct_corners(o.id, p, q, kept_c);
+        if (kept < 3) continue;
+        out_base_face[qi] = static_cast<int>(f);
+        soup.face_offsets[qi + 1] = static_cast<uint32_t>(ci + kept);
+        ++qi;
+        for (int k = 0; k < kept; ++k) {
+          soup.corner_vertex[ci] = static_cast<int64_t>(o.id[kept_c[k]]);
+          soup.corner_uv[ci] = static_cast<int64_t>(coord_base[f] + kept_c[k]);
+          ++ci;
         }
       }
     }
   });
-  for (size_t q = 0; q <= nfacets; ++q) soup.face_offsets[q] = static_cast<uint32_t>(3 * q);
+  soup.face_offsets[0] = 0;
   if (opt.displacement) {  // points on shared edges and vertices: the mean of their faces' displaced points
     std::vector<int> count(nout, 0);
     for (const auto& parts : shared_parts)
@@ -430,6 +468,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
   const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
   const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
+  const std::vector<uint32_t> offs = (opt.derivatives || opt.frames) ? soup.face_offsets : std::vector<uint32_t>();
   const auto t_points = std::chrono::steady_clock::now();
   Warnings w;
   // Constructed in place: OpenMesh meshes copy rather than move.
@@ -444,11 +483,11 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
     if (opt.frames) out.corner_Ou.assign(nh, Vec3d(0, 0, 0)), out.corner_Ov.assign(nh, Vec3d(0, 0, 0));
     // Matched by position: build_mesh may give faces on non-manifold edges their own vertex copies.
     for (auto f : om.faces()) {
-      const size_t b = 3 * static_cast<size_t>(f.idx());
+      const size_t b = offs[f.idx()], e = offs[f.idx() + 1];
       for (auto h : om.fh_range(f)) {
         const Vec3d& P = om.point(om.to_vertex_handle(h));
         size_t m = b;
-        while (m + 1 < b + 3 && !(positions[cv[m]] == P)) ++m;
+        while (m + 1 < e && !(positions[cv[m]] == P)) ++m;
         const size_t k = static_cast<size_t>(corner_coord[m]);
         if (opt.derivatives) out.mesh.corner_du[h.idx()] = du[k], out.mesh.corner_dv[h.idx()] = dv[k];
         if (opt.frames) out.corner_Ou[h.idx()] = ou[k], out.corner_Ov[h.idx()] = ov[k];
@@ -462,7 +501,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
     const std::vector<Vec3d> vn = vertex_normals(om, NormalWeighting::Angle);
     for (auto v : om.vertices()) om.set_normal(v, vn[v.idx()]);
   }
-  rep.triangles_out = om.n_faces();
+  rep.faces_out = om.n_faces();
   rep.vertices_out = om.n_vertices();
   const auto t_end = std::chrono::steady_clock::now();
   auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };

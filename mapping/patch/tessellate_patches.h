@@ -32,6 +32,7 @@ struct TessellateOptions {
   int min_rate = 1;          // tolerance mode: the rate every edge starts from
   int max_rate = 256;        // tolerance mode: no edge or interior goes beyond this
   bool face_varying_uv = false;       // UVs from the set's face-varying channel
+  bool quads = false;                 // keep Bfr's quads (a rate-r quad face: r x r quads) instead of triangles
   bool derivatives = true;            // fill mesh.corner_du / corner_dv (48 bytes per halfedge)
   bool frames = true;                 // fill corner_Ou / corner_Ov (bump --limit; 48 bytes per halfedge)
   const PatchAtlas* atlas = nullptr;  // --uv patch: one tile per face (required unless face_varying_uv)
@@ -42,7 +43,7 @@ struct TessellateOptions {
 };
 
 struct TessellateReport {
-  size_t faces_in = 0, triangles_out = 0, vertices_out = 0;
+  size_t faces_in = 0, faces_out = 0, vertices_out = 0;  // faces out: triangles, or quads (and triangles) with quads
   int rounds = 0;
   double tolerance = 0;
   double max_error = 0;          // largest distance at the test points (object units)
@@ -51,14 +52,15 @@ struct TessellateReport {
   double mean_edge_rate = 0;
   size_t evaluations = 0;        // surface evaluations, tests included
   size_t degenerate_normals = 0; // output vertices where Du x Dv vanished (normal left zero)
-  size_t collapsed_facets = 0;   // facets dropped because a collapsed edge made them degenerate
+  size_t collapsed_facets = 0;   // facets dropped because a collapsed edge made them degenerate (quads whose collapsed
+                                 // edge leaves three corners become triangles and are kept)
   // Where the time went: choosing rates and measuring the error (evaluations at the test points), evaluating the
   // output points, building and validating the OpenMesh mesh.
   double seconds_rates = 0, seconds_points = 0, seconds_mesh = 0;
 };
 
 struct PatchTessellation {
-  Mesh mesh;                              // triangles, corner UVs, vertex normals, corner Du/Dv
+  Mesh mesh;                              // triangles (or quads), corner UVs, vertex normals, corner Du/Dv
   std::vector<Vec3d> corner_Ou, corner_Ov;  // per halfedge (when TessellateOptions::frames)
   std::vector<int> base_face;             // per output face
   TessellateReport report;

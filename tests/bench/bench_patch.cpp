@@ -43,6 +43,7 @@ double tess_distance(const SubdivPatches& ref, const PatchTessellation& t, const
   const PolyMesh& om = t.mesh.om;
   double worst = 0;
   for (auto f : om.faces()) {
+    if (om.valence(f) != 3) continue;  // quads: quad_distance
     const int bf = t.base_face[f.idx()];
     const AtlasTile& T = atlas.tiles[bf];
     Vec3d P[3];
@@ -61,6 +62,37 @@ double tess_distance(const SubdivPatches& ref, const PatchTessellation& t, const
         LimitSample s;
         ref.evaluate(bf, x, s);
         worst = std::max(worst, (s.P - (w0 * P[0] + w1 * P[1] + w2 * P[2])).norm());
+      }
+  }
+  return worst;
+}
+
+// texmap's quads: 9 bilinear points of each (domain coordinates from the UVs, as above).
+double quad_distance(const SubdivPatches& ref, const PatchTessellation& t, const PatchAtlas& atlas) {
+  const PolyMesh& om = t.mesh.om;
+  double worst = 0;
+  for (auto f : om.faces()) {
+    if (om.valence(f) != 4) continue;
+    const AtlasTile& T = atlas.tiles[t.base_face[f.idx()]];
+    Vec3d P[4];
+    Vec2d st[4];
+    int k = 0;
+    for (auto h : om.fh_range(f)) {
+      P[k] = om.point(om.to_vertex_handle(h));
+      const Vec2d uv = om.texcoord2D(h);
+      st[k++] = Vec2d((uv[0] - T.u0) / (T.u1 - T.u0), (uv[1] - T.v0) / (T.v1 - T.v0));
+    }
+    for (int i = 0; i <= 2; ++i)
+      for (int j = 0; j <= 2; ++j) {
+        const double x = i / 2.0, y = j / 2.0;
+        const double w[4] = {(1 - x) * (1 - y), x * (1 - y), x * y, (1 - x) * y};
+        Vec3d Q(0, 0, 0);
+        Vec2d q(0, 0);
+        for (int c = 0; c < 4; ++c) Q += w[c] * P[c], q += w[c] * st[c];
+        const double xx[2] = {q[0], q[1]};
+        LimitSample s;
+        ref.evaluate(t.base_face[f.idx()], xx, s);
+        worst = std::max(worst, (s.P - Q).norm());
       }
   }
   return worst;
@@ -134,7 +166,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- Rate and tolerance against Far's uniform refinement ----
-  std::printf("| method | triangles out | seconds | M triangles/s | largest distance to the limit | texmap: rates+error / points / mesh s |\n|---|---|---|---|---|---|\n");
+  std::printf("| method | triangles out (a quad counts 2) | seconds | M triangles/s | largest distance to the limit | texmap: rates+error / points / mesh s |\n|---|---|---|---|---|---|\n");
   const PatchAtlas atlas = layout_atlas(sp.num_faces(), 8192, 2);
   for (int level = 1; level <= (quick ? 2 : 5); ++level) {
     const int rate = 1 << level;
@@ -145,9 +177,16 @@ int main(int argc, char** argv) {
     double t0 = now();
     const PatchTessellation t = tessellate_patches(sp, to, "cube");
     double t1 = now();
-    std::printf("| texmap --rate %d | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate, t.report.triangles_out, t1 - t0,
-                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
+    std::printf("| texmap --rate %d | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate, t.report.faces_out, t1 - t0,
+                t.report.faces_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
                 t.report.seconds_points, t.report.seconds_mesh);
+    to.quads = true;
+    t0 = now();
+    const PatchTessellation tq = tessellate_patches(sp, to, "cube");
+    t1 = now();
+    std::printf("| texmap --rate %d --quads (x2 = triangles' worth) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate,
+                2 * tq.report.faces_out, t1 - t0, 2 * tq.report.faces_out / (t1 - t0) / 1e6, quad_distance(ref, tq, atlas),
+                tq.report.seconds_rates, tq.report.seconds_points, tq.report.seconds_mesh);
     t0 = now();
     const UniformRefinement u = far_uniform(cage, SubdivOptions{}, level, false);
     t1 = now();
@@ -160,20 +199,24 @@ int main(int argc, char** argv) {
     std::printf("| Far uniform level %d + limit positions | %zu | %.3f | %.2f | %.2e | |\n", level, tris, t1 - t0, tris / (t1 - t0) / 1e6,
                 far_distance(ref, ul));
   }
-  for (double tol : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4}) {
-    if (quick && tol < 1e-3) break;
-    TessellateOptions to;
-    to.tolerance = tol;
-    to.atlas = &atlas;
-    to.derivatives = to.frames = false;
-    const double t0 = now();
-    const PatchTessellation t = tessellate_patches(sp, to, "cube");
-    const double t1 = now();
-    std::printf("| texmap --tolerance %g (%d rounds, rates %d..%d) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", tol,
-                t.report.rounds, t.report.min_edge_rate, t.report.max_edge_rate, t.report.triangles_out, t1 - t0,
-                t.report.triangles_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
-                t.report.seconds_points, t.report.seconds_mesh);
-  }
+  for (bool quads : {false, true})
+    for (double tol : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4}) {
+      if (quick && tol < 1e-3) break;
+      TessellateOptions to;
+      to.tolerance = tol;
+      to.atlas = &atlas;
+      to.quads = quads;
+      to.derivatives = to.frames = false;
+      const double t0 = now();
+      const PatchTessellation t = tessellate_patches(sp, to, "cube");
+      const double t1 = now();
+      size_t tris = 0;  // triangles' worth: a quad counts 2
+      for (auto f : t.mesh.om.faces()) tris += t.mesh.om.valence(f) - 2;
+      std::printf("| texmap --tolerance %g%s (%d rounds, rates %d..%d) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", tol,
+                  quads ? " --quads" : "", t.report.rounds, t.report.min_edge_rate, t.report.max_edge_rate, tris, t1 - t0,
+                  tris / (t1 - t0) / 1e6, std::max(tess_distance(ref, t, atlas), quad_distance(ref, t, atlas)),
+                  t.report.seconds_rates, t.report.seconds_points, t.report.seconds_mesh);
+    }
 
   // ---- --approx-level: setup time and distance of the surface itself from the level-8 limit ----
   {

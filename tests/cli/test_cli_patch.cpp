@@ -28,7 +28,7 @@ TEST(CliPatch, CubeAtUniformRateIsClosedAndItsTilesAreInTheReport) {
   const auto& p = j["patch"];
   EXPECT_EQ(p["kind"], "catmark");
   EXPECT_EQ(p["faces_in"], 6);
-  EXPECT_EQ(p["triangles_out"], 6 * 2 * 16);
+  EXPECT_EQ(p["faces_out"], 6 * 2 * 16);
   EXPECT_EQ(p["irregular_faces"], 6);  // every face of a cube touches a valence-3 vertex
   const auto& tiles = p["atlas"]["tiles"];
   ASSERT_EQ(tiles.size(), 6u);

@@ -233,6 +233,32 @@ TEST(Patch, TessellationOfAClosedCageIsClosedAndSharesEveryEdgePoint) {
   }
 }
 
+TEST(Patch, QuadsKeepBfrsQuadsAndTheSamePoints) {
+  const Mesh cage = shapes::torus(8, 6);
+  const SubdivPatches sp(cage, SubdivOptions{}, false);
+  const PatchAtlas atlas = layout_atlas(sp.num_faces(), 1024, 4);
+  TessellateOptions o;
+  o.rate = 3;
+  o.quads = true;
+  o.atlas = &atlas;
+  const PatchTessellation t = tessellate_patches(sp, o, "torus");
+  const PolyMesh& om = t.mesh.om;
+  EXPECT_EQ(om.n_faces(), sp.num_faces() * 9);
+  for (auto f : om.faces()) ASSERT_EQ(om.valence(f), 4u);
+  EXPECT_EQ(om.n_vertices(), sp.num_vertices() + sp.num_edges() * 2 + sp.num_faces() * 4);
+  for (auto e : om.edges()) ASSERT_FALSE(om.is_boundary(e));
+  // With a tolerance: mixed rates leave triangles in the transitions, still closed, tolerance met at the quads'
+  // centres and edge midpoints.
+  o.tolerance = 0.002;
+  const PatchTessellation u = tessellate_patches(sp, o, "torus");
+  size_t quads = 0;
+  for (auto f : u.mesh.om.faces()) quads += u.mesh.om.valence(f) == 4;
+  EXPECT_GT(quads, u.mesh.om.n_faces() / 2);
+  for (auto e : u.mesh.om.edges()) ASSERT_FALSE(u.mesh.om.is_boundary(e));
+  EXPECT_TRUE(u.report.tolerance_reached);
+  EXPECT_LE(u.report.max_error, 0.002);
+}
+
 TEST(Patch, AtlasTilesAreDisjointInsideTheUnitSquareAndHoldTheirFacesCorners) {
   const Mesh cage = shapes::torus(7, 5);  // 35 faces: a 6 x 6 grid with one row partly empty
   const SubdivPatches sp(cage, SubdivOptions{}, false);
@@ -326,7 +352,7 @@ TEST(Patch, ToleranceModeMeetsItsToleranceAndKeepsFlatRegionsCoarse) {
     for (int bf : t.base_face) ++per_face[bf];
     EXPECT_EQ(per_face[0], 2);
     EXPECT_GT(per_face[n - 1], 8);
-    std::printf("tolerance %g: %zu triangles, reported %.3g, dense %.3g\n", tol, t.report.triangles_out, t.report.max_error, dense);
+    std::printf("tolerance %g: %zu triangles, reported %.3g, dense %.3g\n", tol, t.report.faces_out, t.report.max_error, dense);
   }
 }
 
