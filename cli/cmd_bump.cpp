@@ -64,7 +64,7 @@ Runner add_bump_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_projection_options(*sub, c->proj, false);
   sub->add_flag("--limit", c->limit, "Bump the limit surface of the input's patches (the patch options below apply)");
-  add_patch_options(*sub, c->patch, true, "--atlas-gutter");
+  add_patch_options(*sub, c->patch, true, "--atlas-gutter", "--limit-max-faces");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
     check_output_path(c->input, c->output, c->in_place);

@@ -39,7 +39,9 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   if (!c.proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
   if (c.uniform >= 0) throw UsageError("--limit: use --rate N for a uniform tessellation (--uniform splits facets)");
   const auto t0 = std::chrono::steady_clock::now();
-  const LoadedPatches lp = load_patches(c.input, c.patch);
+  PatchCli pc = c.patch;
+  pc.max_faces = c.max_faces;  // displace's own --max-faces bounds the limit surface's tessellation too
+  const LoadedPatches lp = load_patches(c.input, pc);
   Texture map(read_image(c.map), parse_wrap(c.tex, WrapMode{}));
   const int channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   if (channel >= map.channels())
@@ -66,7 +68,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   };
   const auto t1 = std::chrono::steady_clock::now();
   PatchAtlas atlas;
-  PatchTessellation t = tessellate(lp, c.patch, tolerance, atlas, c.input, KeepPerCorner{}, displacement);
+  PatchTessellation t = tessellate(lp, pc, tolerance, atlas, c.input, KeepPerCorner{}, displacement);
   const auto t2 = std::chrono::steady_clock::now();
   print_patch_summary(lp, t.report);
   const WriteReport wr = write_mesh(t.mesh, c.output, c.write);
@@ -78,7 +80,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
     nlohmann::json j;
     j["input"] = c.input;
     j["output"] = c.output;
-    j["patch"] = patch_report_json(lp, c.patch, atlas, t.report);
+    j["patch"] = patch_report_json(lp, pc, atlas, t.report);
     j["displace"] = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)}, {"surface", "limit"},
                      {"mode", c.patch.rate ? "rate" : "tolerance"}, {"tolerance", tolerance},
                      {"tolerance_reached", t.report.tolerance_reached}, {"estimated_largest_error", t.report.max_error},
@@ -126,7 +128,7 @@ Runner add_displace_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_projection_options(*sub, c->proj, false, false);
   sub->add_flag("--limit", c->limit, "Displace the limit surface of the input's patches (the patch options below apply)");
-  add_patch_options(*sub, c->patch, false, "--atlas-gutter");
+  add_patch_options(*sub, c->patch, false, "--atlas-gutter", "");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
     check_output_path(c->input, c->output, c->in_place);

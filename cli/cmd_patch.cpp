@@ -47,7 +47,7 @@ Runner add_patch_command(CLI::App& app) {
       ".bpt patches that share an edge's four control points are welded; an edge collapsed to a point is one vertex.");
   sub->add_option("input", c->input, "Cage mesh (.obj .ply .off .stl .drc) or Bezier patches (.bpt)")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .off .stl .drc)")->required();
-  add_patch_options(*sub, c->patch, true, "--gutter");
+  add_patch_options(*sub, c->patch, true, "--gutter", "--max-faces");
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout), with every atlas tile");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG (checker in UV)");
   sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout (the atlas) to this PNG");

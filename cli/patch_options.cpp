@@ -14,7 +14,8 @@
 
 namespace texmap::cli {
 
-void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name) {
+void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name,
+                       const std::string& max_faces_name) {
   sub.add_option("--scheme", p.scheme,
                  "Subdivision scheme of a mesh cage: catmark (Catmull-Clark), loop (triangles only), bilinear, or auto "
                  "(loop when every face is a triangle, else catmark)")
@@ -45,6 +46,10 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
   sub.add_flag("--quads", p.quads,
                "Write Bfr's quads (a rate-r quad face gives r x r quads; transitions between rates stay triangles) "
                "instead of triangles");
+  if (!max_faces_name.empty())
+    sub.add_option(max_faces_name, p.max_faces,
+                   "Refuse a --rate, or stop raising rates for a tolerance (with a warning), beyond about this many output faces")
+        ->capture_default_str();
   sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--atlas-size", p.atlas_size, "--uv patch: the atlas texture's size N (N x N texels) the tiles are laid out for")
@@ -116,6 +121,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   if (tolerance > 0 && p.min_rate > p.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
   o.face_varying_uv = p.uv == "face-varying";
   o.quads = p.quads;
+  o.max_faces = p.max_faces;
   o.derivatives = keep.derivatives;
   o.frames = keep.frames;
   if (!o.face_varying_uv) {
@@ -140,6 +146,7 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
                       {"rate", r.tolerance > 0 ? nlohmann::json() : nlohmann::json(p.rate > 0 ? p.rate : 4)},
                       {"tolerance", r.tolerance > 0 ? nlohmann::json(r.tolerance) : nlohmann::json()},
                       {"tolerance_reached", r.tolerance_reached},
+                      {"stopped_at_max_faces", r.stopped_at_max_faces},
                       {"largest_error_at_test_points", r.max_error},
                       {"rounds", r.rounds},
                       {"edge_rate", {{"min", r.min_edge_rate}, {"max", r.max_edge_rate}, {"mean", r.mean_edge_rate}}},
@@ -174,7 +181,10 @@ void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r) {
   char b[256];
   std::snprintf(b, sizeof b, "%s: %zu faces -> %zu faces, %zu vertices; edge rates %d..%d (mean %.1f); largest error at test points %.3g%s",
                 lp.kind.c_str(), r.faces_in, r.faces_out, r.vertices_out, r.min_edge_rate, r.max_edge_rate, r.mean_edge_rate,
-                r.max_error, r.tolerance > 0 ? (r.tolerance_reached ? " (tolerance reached)" : " (tolerance NOT reached: raise --max-rate)") : "");
+                r.max_error, r.tolerance > 0 ? (r.tolerance_reached ? " (tolerance reached)"
+                                 : r.stopped_at_max_faces ? " (tolerance NOT reached: stopped at the face limit)"
+                                                          : " (tolerance NOT reached: raise --max-rate)")
+                                : "");
   print_info(b);
   if (r.degenerate_normals) print_info("warning: " + std::to_string(r.degenerate_normals) + " vertex normal(s) undefined (degenerate derivatives)");
 }

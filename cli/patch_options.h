@@ -25,12 +25,15 @@ struct PatchCli {
   int atlas_size = 4096, gutter = 4;
   int approx_level = 2, approx_level_sharp = 6;
   bool quads = false;
+  size_t max_faces = 20000000;
 };
 
 // For `texmap patch` (own_tolerance = true: --tolerance is a patch option; gutter_name "--gutter") and for
 // --limit in displace (which has its own --tolerance) and bump (gutter_name "--atlas-gutter": bump's --gutter
 // is the normal map's).
-void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name);
+// max_faces_name: the option bounding the output ("" when the command has its own, e.g. displace's --max-faces).
+void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name,
+                       const std::string& max_faces_name);
 
 // The input as patches: a .bpt file as Bezier patches, any mesh as a subdivision cage.
 struct LoadedPatches {

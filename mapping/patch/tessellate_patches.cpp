@@ -245,6 +245,20 @@ int distinct_corners(const std::vector<size_t>& id, const Pattern& p, size_t q, 
   return n;
 }
 
+// About how many triangles the rates make (each face: its interior grid, two triangles per cell; the transitions add
+// about the same again at most), to refuse or stop before running out of memory.
+double estimated_faces(const PatchSet& set, const std::vector<int>& edge, const std::vector<std::array<int, 2>>& inner) {
+  double n = 0;
+  for (size_t f = 0; f < set.num_faces(); ++f) {
+    const int k = set.face_size(f);
+    double outer = 0;
+    for (int j = 0; j < k; ++j) outer += edge[set.face_edge(f, j)];
+    const double in = k == 4 ? 2.0 * inner[f][0] * inner[f][1] : (k == 3 ? 1.0 : 2.0 * k / 4) * inner[f][0] * inner[f][0];
+    n += in + outer;
+  }
+  return n;
+}
+
 int grown(int r, double err, double tol, int max_rate) {
   const double want = std::ceil(r * std::sqrt(err / tol) * 1.1);
   return static_cast<int>(std::min<double>(max_rate, std::max<double>(r + 1, want)));
@@ -283,6 +297,10 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       evals += local;
     });
   };
+  if (opt.tolerance <= 0 && estimated_faces(set, r.edge, r.inner) > static_cast<double>(opt.max_faces))
+    throw UsageError("--rate " + std::to_string(opt.rate) + " would make about " +
+                     std::to_string(static_cast<long long>(estimated_faces(set, r.edge, r.inner))) + " faces, more than --max-faces " +
+                     std::to_string(opt.max_faces) + " (raise it if you mean it)");
   const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();
   if (opt.tolerance > 0) {
@@ -314,6 +332,11 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       }
       if (!changed || rep.rounds >= 40) {  // every failing rate is at --max-rate
         rep.tolerance_reached = false;
+        break;
+      }
+      if (estimated_faces(set, edge_new, inner_new) > static_cast<double>(opt.max_faces)) {
+        rep.tolerance_reached = false;
+        rep.stopped_at_max_faces = true;
         break;
       }
       r.edge.swap(edge_new);

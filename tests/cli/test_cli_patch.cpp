@@ -250,3 +250,32 @@ TEST(CliPatch, CreaseTagsFromObjShapeTheLimitAndRoundTrip) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(CliPatch, QuadsAndTheFaceLimit) {
+  test::TempDir d;
+  auto r = test::run(TEXMAP_BINARY, "patch " + kData + "/torus.off -o " + d.file("q.obj") + " --rate 3 --quads --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["patch"]["facets"], "quads");
+  const Mesh m = read(d.file("q.obj"));
+  EXPECT_EQ(m.om.n_faces(), 288u * 9);
+  for (auto f : m.om.faces()) ASSERT_EQ(m.om.valence(f), 4u);
+  // A rate that would make far too many faces is refused before any work (exit 2, nothing written).
+  r = test::run(TEXMAP_BINARY, "patch " + kData + "/torus.off -o " + d.file("big.obj") + " --rate 4000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-faces"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::file_exists(d.file("big.obj")));
+  // A tolerance that cannot be met within the limit stops with a warning and says so in the report.
+  r = test::run(TEXMAP_BINARY, "patch " + kData + "/torus.off -o " + d.file("t.obj") + " --tolerance 1e-9 --max-faces 20000 --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["patch"]["tolerance_reached"], false);
+  EXPECT_EQ(j["patch"]["stopped_at_max_faces"], true);
+  EXPECT_LE(j["patch"]["faces_out"].get<size_t>(), 40000u);
+  EXPECT_NE(r.err.find("NOT reached"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace texmap
