@@ -2,9 +2,9 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp)
+add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/patch_distance.cpp)
 target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(texmap_testsupport PUBLIC texmap_mesh)
+target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh)
 
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)

@@ -1,4 +1,5 @@
 #include "far_topology.h"
+#include "mapping/patch/bfr_types.h"
 
 #include "mesh/diagnostics.h"
 
@@ -105,9 +106,7 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
       Sdc::Options::FVAR_LINEAR_NONE,          Sdc::Options::FVAR_LINEAR_CORNERS_ONLY, Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1,
       Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2, Sdc::Options::FVAR_LINEAR_BOUNDARIES,   Sdc::Options::FVAR_LINEAR_ALL};
   sdc.SetFVarLinearInterpolation(fvar == FVarContent::DomainCorners ? Sdc::Options::FVAR_LINEAR_ALL : fv[static_cast<int>(opt.fvar)]);
-  const Sdc::SchemeType type = t.scheme == PatchScheme::Loop       ? Sdc::SCHEME_LOOP
-                               : t.scheme == PatchScheme::Bilinear ? Sdc::SCHEME_BILINEAR
-                                                                   : Sdc::SCHEME_CATMARK;
+  const Sdc::SchemeType type = sdc_scheme(t.scheme);
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   Factory::Options fo(type, sdc);
   fo.validateFullTopology = true;

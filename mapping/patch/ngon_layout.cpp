@@ -1,6 +1,6 @@
 #include "ngon_layout.h"
 
-#include <opensubdiv/bfr/parameterization.h>
+#include "mapping/patch/bfr_types.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,19 +8,10 @@
 namespace texmap {
 
 namespace Bfr = OpenSubdiv::Bfr;
-namespace Sdc = OpenSubdiv::Sdc;
 
-namespace {
-Bfr::Parameterization param(PatchScheme scheme, int n) {
-  return Bfr::Parameterization(scheme == PatchScheme::Loop       ? Sdc::SCHEME_LOOP
-                               : scheme == PatchScheme::Bilinear ? Sdc::SCHEME_BILINEAR
-                                                                 : Sdc::SCHEME_CATMARK,
-                               n);
-}
-}  // namespace
 
 NGonLayout::NGonLayout(PatchScheme scheme, int face_size) : scheme_(scheme), n_(face_size) {
-  subfaces_ = param(scheme, face_size).HasSubFaces();
+  subfaces_ = parameterization(scheme, face_size).HasSubFaces();
   if (!subfaces_) return;
   // Corner 0 at the lower left, corners counter-clockwise (the face's winding), inscribed in the unit square.
   theta0_ = -M_PI / 2 - M_PI / n_;
@@ -47,7 +38,7 @@ Vec2d NGonLayout::to_layout(const double st[2], Vec2d* d_ds, Vec2d* d_dt) const 
     if (d_dt) *d_dt = Vec2d(0, 1);
     return Vec2d(st[0], st[1]);
   }
-  const Bfr::Parameterization p = param(scheme_, n_);
+  const Bfr::Parameterization p = parameterization(scheme_, n_);
   double ab[2];
   const int k = p.ConvertCoordToNormalizedSubFace(st, ab);
   // Normalized sub-face coordinates are an affine image of (s, t): their scale from two points of the sub-face.
@@ -87,11 +78,11 @@ void NGonLayout::to_domain(const Vec2d& x, double st[2]) const {
   a = std::min(1.0, std::max(0.0, a));
   b = std::min(1.0, std::max(0.0, b));
   const double ab[2] = {a, b};
-  param(scheme_, n_).ConvertNormalizedSubFaceToCoord(k, ab, st);
+  parameterization(scheme_, n_).ConvertNormalizedSubFaceToCoord(k, ab, st);
 }
 
 void NGonLayout::subface_point(int k, const double ab[2], double st[2]) const {
-  param(scheme_, n_).ConvertNormalizedSubFaceToCoord(k, ab, st);
+  parameterization(scheme_, n_).ConvertNormalizedSubFaceToCoord(k, ab, st);
 }
 
 }  // namespace texmap

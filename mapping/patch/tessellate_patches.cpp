@@ -5,7 +5,7 @@
 #include "mesh/mesh_soup.h"
 #include "mesh/normals.h"
 
-#include <opensubdiv/bfr/parameterization.h>
+#include "mapping/patch/bfr_types.h"
 #include <opensubdiv/bfr/tessellation.h>
 
 #include <tbb/parallel_for.h>
@@ -20,16 +20,9 @@
 namespace texmap {
 
 namespace Bfr = OpenSubdiv::Bfr;
-namespace Sdc = OpenSubdiv::Sdc;
 
 namespace {
 
-Bfr::Parameterization parameterization(PatchScheme scheme, int n) {
-  const Sdc::SchemeType t = scheme == PatchScheme::Loop       ? Sdc::SCHEME_LOOP
-                            : scheme == PatchScheme::Bilinear ? Sdc::SCHEME_BILINEAR
-                                                              : Sdc::SCHEME_CATMARK;
-  return Bfr::Parameterization(t, n);
-}
 
 struct Rates {
   std::vector<int> edge;                  // per edge of the set

@@ -9,6 +9,7 @@
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
 #include "mesh/mesh_soup.h"
+#include "tests/support/patch_distance.h"
 #include "tests/support/shapes.h"
 
 #include <tbb/global_control.h>
@@ -38,67 +39,7 @@ Mesh rounded_cube_cage(int level) {
   return build_mesh(std::move(s), w);
 }
 
-// Largest distance of the tessellation from the limit, at 10 barycentric points of every triangle.
-double tess_distance(const SubdivPatches& ref, const PatchTessellation& t, const PatchAtlas& atlas) {
-  const PolyMesh& om = t.mesh.om;
-  double worst = 0;
-  for (auto f : om.faces()) {
-    if (om.valence(f) != 3) continue;  // quads: quad_distance
-    const int bf = t.base_face[f.idx()];
-    const AtlasTile& T = atlas.tiles[bf];
-    Vec3d P[3];
-    Vec2d st[3];
-    int k = 0;
-    for (auto h : om.fh_range(f)) {
-      P[k] = om.point(om.to_vertex_handle(h));
-      const Vec2d uv = om.texcoord2D(h);
-      st[k++] = Vec2d((uv[0] - T.u0) / (T.u1 - T.u0), (uv[1] - T.v0) / (T.v1 - T.v0));
-    }
-    for (int a = 0; a <= 3; ++a)
-      for (int b = 0; a + b <= 3; ++b) {
-        const double w1 = a / 3.0, w2 = b / 3.0, w0 = 1 - w1 - w2;
-        const Vec2d q = w0 * st[0] + w1 * st[1] + w2 * st[2];
-        const double x[2] = {q[0], q[1]};
-        LimitSample s;
-        ref.evaluate(bf, x, s);
-        worst = std::max(worst, (s.P - (w0 * P[0] + w1 * P[1] + w2 * P[2])).norm());
-      }
-  }
-  return worst;
-}
-
-// texmap's quads: 9 bilinear points of each (domain coordinates from the UVs, as above).
-double quad_distance(const SubdivPatches& ref, const PatchTessellation& t, const PatchAtlas& atlas) {
-  const PolyMesh& om = t.mesh.om;
-  double worst = 0;
-  for (auto f : om.faces()) {
-    if (om.valence(f) != 4) continue;
-    const AtlasTile& T = atlas.tiles[t.base_face[f.idx()]];
-    Vec3d P[4];
-    Vec2d st[4];
-    int k = 0;
-    for (auto h : om.fh_range(f)) {
-      P[k] = om.point(om.to_vertex_handle(h));
-      const Vec2d uv = om.texcoord2D(h);
-      st[k++] = Vec2d((uv[0] - T.u0) / (T.u1 - T.u0), (uv[1] - T.v0) / (T.v1 - T.v0));
-    }
-    for (int i = 0; i <= 2; ++i)
-      for (int j = 0; j <= 2; ++j) {
-        const double x = i / 2.0, y = j / 2.0;
-        const double w[4] = {(1 - x) * (1 - y), x * (1 - y), x * y, (1 - x) * y};
-        Vec3d Q(0, 0, 0);
-        Vec2d q(0, 0);
-        for (int c = 0; c < 4; ++c) Q += w[c] * P[c], q += w[c] * st[c];
-        const double xx[2] = {q[0], q[1]};
-        LimitSample s;
-        ref.evaluate(t.base_face[f.idx()], xx, s);
-        worst = std::max(worst, (s.P - Q).norm());
-      }
-  }
-  return worst;
-}
-
-// The same for Far's refined quads: 9 bilinear points of each.
+// Far's refined quads: 9 bilinear points of each (texmap's facets: test::facet_distance, the same points).
 double far_distance(const SubdivPatches& ref, const UniformRefinement& u) {
   double worst = 0;
   for (size_t q = 0; q + 1 < u.offs.size(); ++q) {
@@ -178,14 +119,14 @@ int main(int argc, char** argv) {
     const PatchTessellation t = tessellate_patches(sp, to, "cube");
     double t1 = now();
     std::printf("| texmap --rate %d | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate, t.report.faces_out, t1 - t0,
-                t.report.faces_out / (t1 - t0) / 1e6, tess_distance(ref, t, atlas), t.report.seconds_rates,
+                t.report.faces_out / (t1 - t0) / 1e6, test::facet_distance(ref, t, atlas), t.report.seconds_rates,
                 t.report.seconds_points, t.report.seconds_mesh);
     to.quads = true;
     t0 = now();
     const PatchTessellation tq = tessellate_patches(sp, to, "cube");
     t1 = now();
     std::printf("| texmap --rate %d --quads (x2 = triangles' worth) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", rate,
-                2 * tq.report.faces_out, t1 - t0, 2 * tq.report.faces_out / (t1 - t0) / 1e6, quad_distance(ref, tq, atlas),
+                2 * tq.report.faces_out, t1 - t0, 2 * tq.report.faces_out / (t1 - t0) / 1e6, test::facet_distance(ref, tq, atlas),
                 tq.report.seconds_rates, tq.report.seconds_points, tq.report.seconds_mesh);
     t0 = now();
     const UniformRefinement u = far_uniform(cage, SubdivOptions{}, level, false);
@@ -214,7 +155,7 @@ int main(int argc, char** argv) {
       for (auto f : t.mesh.om.faces()) tris += t.mesh.om.valence(f) - 2;
       std::printf("| texmap --tolerance %g%s (%d rounds, rates %d..%d) | %zu | %.3f | %.2f | %.2e | %.3f / %.3f / %.3f |\n", tol,
                   quads ? " --quads" : "", t.report.rounds, t.report.min_edge_rate, t.report.max_edge_rate, tris, t1 - t0,
-                  tris / (t1 - t0) / 1e6, std::max(tess_distance(ref, t, atlas), quad_distance(ref, t, atlas)),
+                  tris / (t1 - t0) / 1e6, test::facet_distance(ref, t, atlas),
                   t.report.seconds_rates, t.report.seconds_points, t.report.seconds_mesh);
     }
 

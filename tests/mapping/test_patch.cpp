@@ -7,6 +7,7 @@
 #include "mapping/patch/tessellate_patches.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_soup.h"
+#include "tests/support/patch_distance.h"
 #include "tests/support/shapes.h"
 #include "tests/support/test_util.h"
 
@@ -296,36 +297,6 @@ TEST(Patch, AtlasTilesAreDisjointInsideTheUnitSquareAndHoldTheirFacesCorners) {
   EXPECT_THROW(layout_atlas(1000, 64, 2), UsageError);
 }
 
-// Largest distance between a tessellation and the surface, measured densely: at 10 barycentric points of every
-// output triangle (its corners' domain points interpolated) against the surface there.
-double dense_distance(const PatchSet& sp, const PatchTessellation& t, const PatchAtlas& atlas) {
-  const PolyMesh& om = t.mesh.om;
-  double worst = 0;
-  for (auto f : om.faces()) {
-    const int bf = t.base_face[f.idx()];
-    const AtlasTile& T = atlas.tiles[bf];
-    Vec3d P[3];
-    Vec2d st[3];
-    int k = 0;
-    for (auto h : om.fh_range(f)) {
-      P[k] = om.point(om.to_vertex_handle(h));
-      const Vec2d uv = om.texcoord2D(h);
-      st[k] = Vec2d((uv[0] - T.u0) / (T.u1 - T.u0), (uv[1] - T.v0) / (T.v1 - T.v0));
-      ++k;
-    }
-    for (int a = 0; a <= 3; ++a)
-      for (int b = 0; a + b <= 3; ++b) {
-        const double w1 = a / 3.0, w2 = b / 3.0, w0 = 1 - w1 - w2;
-        const Vec2d q = w0 * st[0] + w1 * st[1] + w2 * st[2];
-        const double qq[2] = {q[0], q[1]};
-        LimitSample s;
-        sp.evaluate(bf, qq, s);
-        worst = std::max(worst, (s.P - (w0 * P[0] + w1 * P[1] + w2 * P[2])).norm());
-      }
-  }
-  return worst;
-}
-
 TEST(Patch, ToleranceModeMeetsItsToleranceAndKeepsFlatRegionsCoarse) {
   // A grid that is flat on one half (z = 0) and curved on the other.
   const int n = 6;
@@ -345,7 +316,7 @@ TEST(Patch, ToleranceModeMeetsItsToleranceAndKeepsFlatRegionsCoarse) {
     const PatchTessellation t = tessellate_patches(sp, o, "grid");
     EXPECT_TRUE(t.report.tolerance_reached);
     EXPECT_LE(t.report.max_error, tol);
-    const double dense = dense_distance(sp, t, atlas);
+    const double dense = test::facet_distance(sp, t, atlas);
     EXPECT_LE(dense, 1.5 * tol) << "tolerance " << tol;
     // Faces far from the curved half stay at two triangles.
     std::map<int, int> per_face;
