@@ -16,6 +16,9 @@ namespace texmap::cli {
 
 void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std::string& gutter_name,
                        const std::string& max_faces_name) {
+  // Listed under their own heading in --help; in displace and bump they apply with --limit.
+  const std::string group = sub.get_name() == "patch" ? "Patch options" : "Patch options (with --limit)";
+  const size_t first = sub.get_options().size();
   sub.add_option("--scheme", p.scheme,
                  "Subdivision scheme of a mesh cage: catmark (Catmull-Clark), loop (triangles only), bilinear, or auto "
                  "(loop when every face is a triangle, else catmark)")
@@ -66,6 +69,8 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
   sub.add_option("--approx-level-sharp", p.approx_level_sharp, "The same for faces with semi-sharp creases")
       ->capture_default_str()
       ->check(CLI::Range(1, 10));
+  const auto all = sub.get_options();
+  for (size_t i = first; i < all.size(); ++i) all[i]->group(group);
 }
 
 static bool is_bpt(const std::string& path) {
