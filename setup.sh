@@ -43,6 +43,8 @@ case "${1:-run}" in
     "$T" project data/cylinder.ply -o "$BUILD_DIR/out/cylinder_uv.ply" --onto cylinder
     "$T" convert "$BUILD_DIR/out/sphere_uv.obj" "$BUILD_DIR/out/sphere_uv.drc"
     "$T" info "$BUILD_DIR/out/sphere_uv.drc"
+    "$T" patch data/vase.bpt -o "$BUILD_DIR/out/vase.obj" --tolerance 0.002 --report "$BUILD_DIR/out/vase.json" \
+      --preview "$BUILD_DIR/out/vase.png"
     ;;
   *)
     echo "usage: ./setup.sh [run|test]" >&2
