@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -324,6 +325,55 @@ TEST(Patch, ToleranceModeMeetsItsToleranceAndKeepsFlatRegionsCoarse) {
     EXPECT_EQ(per_face[0], 2);
     EXPECT_GT(per_face[n - 1], 8);
     std::printf("tolerance %g: %zu triangles, reported %.3g, dense %.3g\n", tol, t.report.faces_out, t.report.max_error, dense);
+  }
+}
+
+// The displaced limit surface (what displace --limit tessellates) as a PatchSet of its own, for the dense check:
+// P + d(P) N^, evaluated independently of the tessellator's code path. (A height that is a function of the point is
+// the same on both sides of every shared edge; a map that differs across tiles is averaged there instead.)
+class DisplacedSurface final : public PatchSet {
+ public:
+  DisplacedSurface(const PatchSet& base, std::function<double(const Vec3d&)> d) : base_(base), d_(std::move(d)) {}
+  PatchScheme scheme() const override { return base_.scheme(); }
+  size_t num_faces() const override { return base_.num_faces(); }
+  size_t num_vertices() const override { return base_.num_vertices(); }
+  size_t num_edges() const override { return base_.num_edges(); }
+  int face_size(size_t f) const override { return base_.face_size(f); }
+  int face_vertex(size_t f, int k) const override { return base_.face_vertex(f, k); }
+  int face_edge(size_t f, int k) const override { return base_.face_edge(f, k); }
+  bool face_edge_reversed(size_t f, int k) const override { return base_.face_edge_reversed(f, k); }
+  void evaluate(size_t f, const double st[2], LimitSample& out) const override {
+    base_.evaluate(f, st, out);
+    out.P += d_(out.P) * out.unit_normal();
+  }
+
+ private:
+  const PatchSet& base_;
+  std::function<double(const Vec3d&)> d_;
+};
+
+TEST(Patch, DisplacedLimitSurfaceMeetsTheTolerance) {
+  const Mesh cage = shapes::torus(8, 6);
+  const SubdivPatches sp(cage, SubdivOptions{}, false);
+  const PatchAtlas atlas = layout_atlas(sp.num_faces(), 1024, 4);
+  // Ripples along x: 4 periods per unit, amplitude 0.02.
+  auto d = [](const Vec3d& p) { return 0.02 * std::sin(2 * M_PI * 4 * p[0]); };
+  const DisplacedSurface ds(sp, d);
+  for (double tol : {0.004, 0.001}) {
+    TessellateOptions o;
+    o.tolerance = tol;
+    o.atlas = &atlas;
+    o.displacement = [&d](const Vec2d&, double, const LimitSample& s) { return d(s.P); };
+    const PatchTessellation t = tessellate_patches(sp, o, "torus");
+    EXPECT_TRUE(t.report.tolerance_reached);
+    const double dense = test::facet_distance(ds, t, atlas);
+    EXPECT_LE(dense, 1.5 * tol) << "tolerance " << tol;
+    for (auto e : t.mesh.om.edges()) ASSERT_FALSE(t.mesh.om.is_boundary(e));
+    // Without the displacement the same tolerance needs far fewer faces: the map asked for the rest.
+    TessellateOptions plain = o;
+    plain.displacement = nullptr;
+    EXPECT_LT(tessellate_patches(sp, plain, "torus").report.faces_out * 2, t.report.faces_out);
+    std::printf("displaced, tolerance %g: %zu faces, dense distance %.3g\n", tol, t.report.faces_out, dense);
   }
 }
 
