@@ -292,8 +292,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   };
   if (opt.tolerance <= 0 && estimated_faces(set, r.edge, r.inner) > static_cast<double>(opt.max_faces))
     throw UsageError("--rate " + std::to_string(opt.rate) + " would make about " +
-                     std::to_string(static_cast<long long>(estimated_faces(set, r.edge, r.inner))) + " faces, more than --max-faces " +
-                     std::to_string(opt.max_faces) + " (raise it if you mean it)");
+                     std::to_string(static_cast<long long>(estimated_faces(set, r.edge, r.inner))) + " faces, more than the limit of " +
+                     std::to_string(opt.max_faces) + " (raise --max-faces, or --limit-max-faces in bump, if you mean it)");
   const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();
   if (opt.tolerance > 0) {
