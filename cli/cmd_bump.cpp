@@ -31,6 +31,60 @@ struct BumpCli {
   WriteOptions write;
 };
 
+// The bump and everything after it, on the mesh read (or tessellated: `frames` are then the limit surface's).
+ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, WrapMode default_wrap,
+                        nlohmann::json& j, Filter filter, std::chrono::steady_clock::time_point t0) {
+  const WrapMode wrap = parse_wrap(c.tex, default_wrap);
+  Texture map(read_image(c.map), wrap);
+  BumpOptions bo;
+  bo.scale = c.scale;
+  bo.filter = filter;
+  bo.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
+  const auto t1 = std::chrono::steady_clock::now();
+  NormalMapReport nr;
+  Image nm;
+  if (!c.normal_map.empty()) {
+    NormalMapOptions no;
+    no.size = c.size;
+    no.gutter = c.gutter;
+    no.green_up = c.green == "up";
+    nm = bake_normal_map(mesh, map, bo, no, nr);  // from the input's own normals, before they are replaced
+  }
+  const BumpReport br = frames ? bump_normals(mesh, *frames, map, bo) : bump_normals(mesh, map, bo);
+  const auto t2 = std::chrono::steady_clock::now();
+  if (br.faces_without_uv_area)
+    print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
+  const WriteReport wr = write_mesh(mesh, c.output, c.write);
+  print_write_report(wr, c.output);
+  if (!c.normal_map.empty()) {
+    write_image(nm, c.normal_map, c.bits == 16);
+    print_info("wrote " + c.normal_map);
+  }
+  if (!c.preview.empty()) write_preview(mesh, c.preview, PreviewCli{});
+  if (!c.report.empty()) {
+    j["input"] = c.input;
+    j["output"] = c.output;
+    j["bump"] = {{"scale", c.scale},
+                 {"filter", to_string(filter)},
+                 {"derivative", "central differences at footprint scale"},
+                 {"frame", frames ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
+                 {"corners", br.corners},
+                 {"faces_without_uv_area", br.faces_without_uv_area},
+                 {"corners_unperturbed", br.corners_unperturbed},
+                 {"normals_written", br.per_vertex ? "per vertex" : "per corner"},
+                 {"max_tilt_deg", br.max_tilt_deg},
+                 {"mean_tilt_deg", br.mean_tilt_deg}};
+    if (!c.normal_map.empty())
+      j["normal_map"] = {{"file", c.normal_map}, {"size", c.size}, {"green", c.green}, {"texels_covered", nr.texels_covered},
+                         {"texels_dilated", nr.texels_dilated}};
+    j["write"] = write_report_json(wr);
+    auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"bump", sec(t1, t2)}};
+    write_json(j, c.report);
+  }
+  return kOk;
+}
+
 }  // namespace
 
 Runner add_bump_command(CLI::App& app) {
@@ -73,9 +127,6 @@ Runner add_bump_command(CLI::App& app) {
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json j;
-    Mesh mesh;
-    std::vector<CornerFrame> limit_frames;
-    WrapMode default_wrap;  // clamp
     if (c->limit) {
       if (!c->proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
       const LoadedPatches lp = load_patches(c->input, c->patch);
@@ -86,73 +137,25 @@ Runner add_bump_command(CLI::App& app) {
       PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
       print_patch_summary(lp, t.report);
       j["patch"] = patch_report_json(lp, c->patch, atlas, t.report);
-      mesh = std::move(t.mesh);
-      const PolyMesh& om = mesh.om;
-      limit_frames.resize(om.n_halfedges());
+      // Bumped in place: an OpenMesh mesh copies rather than moves.
+      const PolyMesh& om = t.mesh.om;
+      std::vector<CornerFrame> frames(om.n_halfedges());
       for (auto h : om.halfedges()) {
         if (om.is_boundary(h)) continue;
-        CornerFrame& f = limit_frames[h.idx()];
+        CornerFrame& f = frames[h.idx()];
         f.N = om.normal(om.to_vertex_handle(h));
         f.Ou = t.corner_Ou[h.idx()];
         f.Ov = t.corner_Ov[h.idx()];
         f.valid = cross(f.Ou, f.Ov).norm() > 0 && f.N.norm() > 0;
       }
-    } else {
-      if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
-      Warnings w;
-      mesh = read_mesh(c->input, w);
-      print_warnings(w);
-      default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
+      return bump_and_write(*c, t.mesh, &frames, WrapMode{}, j, filter, t0);
     }
-    const WrapMode wrap = parse_wrap(c->tex, default_wrap);
-    Texture map(read_image(c->map), wrap);
-    BumpOptions bo;
-    bo.scale = c->scale;
-    bo.filter = filter;
-    bo.channel = c->tex.channel < 0 ? 0 : c->tex.channel;
-    const auto t1 = std::chrono::steady_clock::now();
-    NormalMapReport nr;
-    Image nm;
-    if (!c->normal_map.empty()) {
-      NormalMapOptions no;
-      no.size = c->size;
-      no.gutter = c->gutter;
-      no.green_up = c->green == "up";
-      nm = bake_normal_map(mesh, map, bo, no, nr);  // from the input's own normals, before they are replaced
-    }
-    const BumpReport br = c->limit ? bump_normals(mesh, limit_frames, map, bo) : bump_normals(mesh, map, bo);
-    const auto t2 = std::chrono::steady_clock::now();
-    if (br.faces_without_uv_area)
-      print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
-    const WriteReport wr = write_mesh(mesh, c->output, c->write);
-    print_write_report(wr, c->output);
-    if (!c->normal_map.empty()) {
-      write_image(nm, c->normal_map, c->bits == 16);
-      print_info("wrote " + c->normal_map);
-    }
-    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
-    if (!c->report.empty()) {
-      j["input"] = c->input;
-      j["output"] = c->output;
-      j["bump"] = {{"scale", c->scale},
-                   {"filter", to_string(filter)},
-                   {"derivative", "central differences at footprint scale"},
-                   {"frame", c->limit ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
-                   {"corners", br.corners},
-                   {"faces_without_uv_area", br.faces_without_uv_area},
-                   {"corners_unperturbed", br.corners_unperturbed},
-                   {"normals_written", br.per_vertex ? "per vertex" : "per corner"},
-                   {"max_tilt_deg", br.max_tilt_deg},
-                   {"mean_tilt_deg", br.mean_tilt_deg}};
-      if (!c->normal_map.empty())
-        j["normal_map"] = {{"file", c->normal_map}, {"size", c->size}, {"green", c->green}, {"texels_covered", nr.texels_covered},
-                           {"texels_dilated", nr.texels_dilated}};
-      j["write"] = write_report_json(wr);
-      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-      j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"bump", sec(t1, t2)}};
-      write_json(j, c->report);
-    }
-    return kOk;
+    if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
+    Warnings w;
+    Mesh mesh = read_mesh(c->input, w);
+    print_warnings(w);
+    const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
+    return bump_and_write(*c, mesh, nullptr, default_wrap, j, filter, t0);
   };
 }
 

@@ -290,9 +290,10 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       evals += local;
     });
   };
-  if (opt.tolerance <= 0 && estimated_faces(set, r.edge, r.inner) > static_cast<double>(opt.max_faces))
+  const double estimate = opt.tolerance <= 0 ? estimated_faces(set, r.edge, r.inner) : 0;
+  if (estimate > static_cast<double>(opt.max_faces))
     throw UsageError("--rate " + std::to_string(opt.rate) + " would make about " +
-                     std::to_string(static_cast<long long>(estimated_faces(set, r.edge, r.inner))) + " faces, more than the limit of " +
+                     std::to_string(static_cast<long long>(estimate)) + " faces, more than the limit of " +
                      std::to_string(opt.max_faces) + " (raise --max-faces, or --limit-max-faces in bump, if you mean it)");
   const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();

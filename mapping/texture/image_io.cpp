@@ -82,44 +82,33 @@ void write_image_oiio(const Image& img, const std::string& path, bool bits16) {
 
 }  // namespace texmap
 
+// Runs `work`, turning an exception into text and a code (1: bad input, 2: anything else): no exception may cross the
+// module boundary.
+template <class F>
+static int guarded(std::string* error, F&& work) {
+  try {
+    work();
+    return 0;
+  } catch (const texmap::MeshError& e) {
+    *error = e.diagnostic().message;
+    return 1;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 2;
+  }
+}
+
 // The module's entry points: errors come back as text (no exception crosses the module boundary).
 extern "C" {
 __attribute__((visibility("default"))) int texmap_module_read_image(const char* path, texmap::Image* out, std::string* error) {
-  try {
-    *out = texmap::read_image_oiio(path);
-    return 0;
-  } catch (const texmap::MeshError& e) {
-    *error = e.diagnostic().message;
-    return 1;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return 2;
-  }
+  return guarded(error, [&] { *out = texmap::read_image_oiio(path); });
 }
 __attribute__((visibility("default"))) int texmap_module_read_pages(const char* path, std::vector<texmap::Image>* out,
                                                                      std::string* error) {
-  try {
-    *out = texmap::read_pages_oiio(path);
-    return 0;
-  } catch (const texmap::MeshError& e) {
-    *error = e.diagnostic().message;
-    return 1;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return 2;
-  }
+  return guarded(error, [&] { *out = texmap::read_pages_oiio(path); });
 }
 __attribute__((visibility("default"))) int texmap_module_write_image(const texmap::Image* img, const char* path, int bits16,
                                                                       std::string* error) {
-  try {
-    texmap::write_image_oiio(*img, path, bits16 != 0);
-    return 0;
-  } catch (const texmap::MeshError& e) {
-    *error = e.diagnostic().message;
-    return 1;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return 2;
-  }
+  return guarded(error, [&] { texmap::write_image_oiio(*img, path, bits16 != 0); });
 }
 }

@@ -65,6 +65,12 @@ void bspline(double x, double N[4], double D[4]) {
   D[3] = x * x / 2;
 }
 
+size_t boundary_edges(const PolyMesh& om) {
+  size_t n = 0;
+  for (auto e : om.edges()) n += om.is_boundary(e);
+  return n;
+}
+
 TEST(Patch, BfrEqualsTheClosedFormBSplineOnRegularFaces) {
   const int n = 7;
   const Mesh cage = bumpy_grid(n);
@@ -223,9 +229,7 @@ TEST(Patch, TessellationOfAClosedCageIsClosedAndSharesEveryEdgePoint) {
     o.atlas = &atlas;
     const PatchTessellation t = tessellate_patches(sp, o, "torus");
     const PolyMesh& om = t.mesh.om;
-    size_t boundary = 0;
-    for (auto e : om.edges()) boundary += om.is_boundary(e);
-    EXPECT_EQ(boundary, 0u) << "rate " << rate;
+    EXPECT_EQ(boundary_edges(om), 0u) << "rate " << rate;
     // V + E (r - 1) + F (r - 1)^2 points: every shared point made once.
     const size_t V = sp.num_vertices(), E = sp.num_edges(), F = sp.num_faces();
     EXPECT_EQ(om.n_vertices(), V + E * (rate - 1) + F * (rate - 1) * (rate - 1)) << "rate " << rate;
@@ -248,7 +252,7 @@ TEST(Patch, QuadsKeepBfrsQuadsAndTheSamePoints) {
   EXPECT_EQ(om.n_faces(), sp.num_faces() * 9);
   for (auto f : om.faces()) ASSERT_EQ(om.valence(f), 4u);
   EXPECT_EQ(om.n_vertices(), sp.num_vertices() + sp.num_edges() * 2 + sp.num_faces() * 4);
-  for (auto e : om.edges()) ASSERT_FALSE(om.is_boundary(e));
+  EXPECT_EQ(boundary_edges(om), 0u);
   // With a tolerance: mixed rates leave triangles in the transitions, still closed, tolerance met at the quads'
   // centres and edge midpoints.
   o.tolerance = 0.002;
@@ -256,7 +260,7 @@ TEST(Patch, QuadsKeepBfrsQuadsAndTheSamePoints) {
   size_t quads = 0;
   for (auto f : u.mesh.om.faces()) quads += u.mesh.om.valence(f) == 4;
   EXPECT_GT(quads, u.mesh.om.n_faces() / 2);
-  for (auto e : u.mesh.om.edges()) ASSERT_FALSE(u.mesh.om.is_boundary(e));
+  EXPECT_EQ(boundary_edges(u.mesh.om), 0u);
   EXPECT_TRUE(u.report.tolerance_reached);
   EXPECT_LE(u.report.max_error, 0.002);
 }
@@ -368,7 +372,7 @@ TEST(Patch, DisplacedLimitSurfaceMeetsTheTolerance) {
     EXPECT_TRUE(t.report.tolerance_reached);
     const double dense = test::facet_distance(ds, t, atlas);
     EXPECT_LE(dense, 1.5 * tol) << "tolerance " << tol;
-    for (auto e : t.mesh.om.edges()) ASSERT_FALSE(t.mesh.om.is_boundary(e));
+    EXPECT_EQ(boundary_edges(t.mesh.om), 0u);
     // Without the displacement the same tolerance needs far fewer faces: the map asked for the rest.
     TessellateOptions plain = o;
     plain.displacement = nullptr;
@@ -409,6 +413,33 @@ TEST(Patch, FaceVaryingUVsReproduceAnAffineLayoutOnRegularFaces) {
   EXPECT_TRUE(t.mesh.attrs.corner_uvs);
   EXPECT_FALSE(t.corner_Ou.empty());
   EXPECT_THROW(SubdivPatches(bumpy_grid(3, false), o, true), MeshError);
+  // O_u, O_v in closed form: on a flat grid under the bilinear scheme with linear face-varying UVs, uv = M (x, y),
+  // M = [0.1 0.02; 0.03 0.1], so dP/du and dP/dv are the columns of M^-1.
+  const int m = 4;
+  std::vector<Vec3d> flat;
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i) flat.emplace_back(i, j, 0);
+  std::vector<std::vector<int>> faces;
+  std::vector<Vec2d> uv;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      faces.push_back({j * (m + 1) + i, j * (m + 1) + i + 1, (j + 1) * (m + 1) + i + 1, (j + 1) * (m + 1) + i});
+      for (auto [a, b] : {std::pair{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}) uv.emplace_back(0.1 * a + 0.02 * b, 0.03 * a + 0.1 * b);
+    }
+  SubdivOptions bl;
+  bl.scheme = SubdivOptions::Scheme::Bilinear;
+  bl.fvar = SubdivOptions::FVarLinear::All;
+  const SubdivPatches fp(mesh_of(flat, faces, &uv), bl, true);
+  to.rate = 3;
+  const PatchTessellation ft = tessellate_patches(fp, to, "flat");
+  const double det = 0.1 * 0.1 - 0.02 * 0.03;
+  const Vec3d Ou(0.1 / det, -0.03 / det, 0), Ov(-0.02 / det, 0.1 / det, 0);
+  double frame_err = 0;
+  for (auto h : ft.mesh.om.halfedges()) {
+    if (ft.mesh.om.is_boundary(h)) continue;
+    frame_err = std::max({frame_err, (ft.corner_Ou[h.idx()] - Ou).norm(), (ft.corner_Ov[h.idx()] - Ov).norm()});
+  }
+  EXPECT_LT(frame_err, 1e-9 * Ou.norm());
 }
 
 TEST(Patch, LoopTriangles) {
@@ -420,9 +451,7 @@ TEST(Patch, LoopTriangles) {
   o.rate = 4;
   o.atlas = &atlas;
   const PatchTessellation t = tessellate_patches(sp, o, "sphere");
-  size_t boundary = 0;
-  for (auto e : t.mesh.om.edges()) boundary += t.mesh.om.is_boundary(e);
-  EXPECT_EQ(boundary, 0u);
+  EXPECT_EQ(boundary_edges(t.mesh.om), 0u);
   EXPECT_EQ(t.mesh.om.n_faces(), sp.num_faces() * 16);
   // Loop's limit of a sphere-like cage stays near the unit sphere, inside it (subdivision shrinks).
   for (auto v : t.mesh.om.vertices()) EXPECT_LT(t.mesh.om.point(v).norm(), 1.0 + 1e-9);
@@ -468,8 +497,7 @@ TEST(Patch, NGonSubFacesMeetAsTheLayoutAssumes) {
     o.atlas = &atlas;
     const PatchTessellation t = tessellate_patches(sp, o, "ngon");
     const PolyMesh& om = t.mesh.om;
-    size_t boundary = 0;
-    for (auto e : om.edges()) boundary += om.is_boundary(e);
+    const size_t boundary = boundary_edges(om);
     size_t flipped = 0;
     for (auto fh : om.faces()) {
       Vec2d uv[3];
