@@ -19,5 +19,6 @@ add_executable(texmap
   parse_values.cpp
   report_json.cpp
   write_options.cpp
+  io_paths.cpp
 )
 target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_patch texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)

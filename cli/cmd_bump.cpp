@@ -1,6 +1,7 @@
 // texmap bump IN -o OUT --map FILE [--scale S] [--filter F] [--normal-map FILE --size N [--gutter G] [--green up|down]]
 //   [--report FILE.json], with the projection options of texmap project when the input has no UVs.
 #include "cli_common.h"
+#include "io_paths.h"
 #include "patch_options.h"
 #include "preview_options.h"
 #include "projection_cli.h"
@@ -121,9 +122,14 @@ Runner add_bump_command(CLI::App& app) {
   add_patch_options(*sub, c->patch, true, "--atlas-gutter", "--limit-max-faces");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    check_output_path(c->input, c->output, c->in_place);
-    if (!c->normal_map.empty()) check_output_path(c->input, c->normal_map, false);
-    format_of(c->output);
+    IoPlan()
+        .read("input", c->input)
+        .read("--map", c->map)
+        .write_mesh("-o", c->output, kAddsNormals, c->write, c->in_place)
+        .write_image("--normal-map", c->normal_map)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .check();
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json j;

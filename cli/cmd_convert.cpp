@@ -1,5 +1,6 @@
 // texmap convert IN OUT [options]
 #include "cli_common.h"
+#include "io_paths.h"
 
 #include "mesh/mesh_io.h"
 #include "write_options.h"
@@ -25,8 +26,11 @@ Runner add_convert_command(CLI::App& app) {
   add_write_options(*sub, opt->write, opt->in_place);
   sub->add_option("--report", opt->report, "Write a JSON report (counts, splits, Draco errors) to FILE ('-' for stdout)");
   return [opt]() {
-    check_output_path(opt->input, opt->output, opt->in_place);
-    format_of(opt->output);  // usage error before reading a large input
+    IoPlan()
+        .read("input", opt->input)
+        .write_mesh("output", opt->output, kAddsNothing, opt->write, opt->in_place)
+        .write_json("--report", opt->report)
+        .check();  // before reading a large input
     Warnings w;
     Mesh mesh = read_mesh(opt->input, w);
     print_warnings(w);

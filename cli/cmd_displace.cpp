@@ -1,6 +1,7 @@
 // texmap displace IN -o OUT --map FILE [--scale S] [--midlevel M] [--tolerance T] [--max-faces N] [--filter F]
 //   [--uniform LEVEL] [--report FILE.json], with the projection options of texmap project.
 #include "cli_common.h"
+#include "io_paths.h"
 #include "patch_options.h"
 #include "preview_options.h"
 #include "projection_cli.h"
@@ -131,8 +132,13 @@ Runner add_displace_command(CLI::App& app) {
   add_patch_options(*sub, c->patch, false, "--atlas-gutter", "");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    check_output_path(c->input, c->output, c->in_place);
-    format_of(c->output);
+    IoPlan()
+        .read("input", c->input)
+        .read("--map", c->map)
+        .write_mesh("-o", c->output, c->proj.onto.empty() ? kAddsNothing : kAddsUVs, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .check();
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
     if (c->limit) return run_limit(*c, filter);

@@ -1,6 +1,7 @@
 // texmap envmap IN -o OUT --map FILE --eye X,Y,Z [--bake uv|color] [--layout ...] [--convention ...] [--filter F]
 //   [--report FILE.json] [--preview FILE.png]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "parse_values.h"
 #include "preview_options.h"
 #include "texture_options.h"
@@ -56,8 +57,13 @@ Runner add_envmap_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    check_output_path(c->input, c->output, c->in_place);
-    format_of(c->output);
+    IoPlan()
+        .read("input", c->input)
+        .read("--map", c->map)
+        .write_mesh("-o", c->output, c->bake == "color" ? kAddsColors : kAddsUVs, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .check();
     EnvBakeOptions o;
     o.eye = parse_vec3(c->eye, "--eye");
     o.bake = c->bake == "uv" ? EnvBake::UV : EnvBake::Color;

@@ -1,6 +1,7 @@
 // texmap hypertexture -o OUT --base sphere|box|MESH [--radius R] [--noise ...] [--amplitude A] [--bias B] [--gain G]
 //   [--soft W] [--size S] [--distance D] [--report FILE.json]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "preview_options.h"
 #include "write_options.h"
 
@@ -56,7 +57,13 @@ Runner add_hypertexture_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    format_of(c->output);
+    const bool base_file = c->base != "sphere" && c->base != "box";
+    IoPlan()
+        .read("--base", base_file ? c->base : std::string())
+        .write_mesh("-o", c->output, kAddsNothing, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .check();
     HyperOptions o;
     if (c->base == "sphere") o.base = HyperBase::Sphere;
     else if (c->base == "box") o.base = HyperBase::Box;
@@ -65,7 +72,6 @@ Runner add_hypertexture_command(CLI::App& app) {
       o.base = HyperBase::Mesh;
       o.mesh = std::make_shared<const Mesh>(read_mesh(c->base, w));
       print_warnings(w);
-      check_output_path(c->base, c->output, c->in_place);
     }
     o.radius = c->radius;
     o.noise = NoiseParams{c->frequency, c->octaves, c->lacunarity, c->persistence};

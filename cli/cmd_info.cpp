@@ -1,5 +1,6 @@
 // texmap info MESH [--json FILE|-]
 #include "cli_common.h"
+#include "io_paths.h"
 
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_stats.h"
@@ -86,6 +87,7 @@ Runner add_info_command(CLI::App& app) {
   sub->add_option("mesh", opt->input, "Mesh to read (.obj .ply .off .stl .drc)")->required();
   sub->add_option("--json", opt->json, "Write the same facts as JSON to FILE ('-' for stdout) instead of text");
   return [opt]() {
+    IoPlan().read("mesh", opt->input).write_json("--json", opt->json).check();
     Warnings w;
     Mesh mesh = read_mesh(opt->input, w);
     print_warnings(w);

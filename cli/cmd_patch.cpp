@@ -1,6 +1,7 @@
 // texmap patch IN -o OUT [--scheme catmark|loop|bilinear] [--rate N | --tolerance T] [--uv patch|face-varying]
 //   [--atlas-size N] [--gutter G] [--report FILE.json]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "patch_options.h"
 #include "preview_options.h"
 #include "report_json.h"
@@ -53,9 +54,13 @@ Runner add_patch_command(CLI::App& app) {
   sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout (the atlas) to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    check_output_path(c->input, c->output, c->in_place);
-    for (const std::string& out : {c->preview, c->uv_layout})
-      if (!out.empty()) check_output_path(c->input, out, false);
+    IoPlan()
+        .read("input", c->input)
+        .write_mesh("-o", c->output, kAddsUVs, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .write_image("--uv-layout", c->uv_layout)
+        .check();
     const auto t0 = std::chrono::steady_clock::now();
     const LoadedPatches lp = load_patches(c->input, c->patch);
     const auto t1 = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 // texmap preview IN -o FILE.png [--size WxH] [--texture checker|FILE] [--view X,Y,Z] [--uv-layout FILE.png]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "preview_options.h"
 #include "write_options.h"
 
@@ -32,8 +33,12 @@ Runner add_preview_command(CLI::App& app) {
   sub->add_option("--layout-size", c->layout_size, "Pixels of the UV layout's unit square")->capture_default_str()->check(CLI::Range(256, 8192));
   add_preview_options(*sub, c->p);
   return [c]() {
-    for (const std::string& out : {c->output, c->uv_layout})
-      if (!out.empty()) check_output_path(c->input, out, false);
+    IoPlan()
+        .read("input", c->input)
+        .read("--texture", c->p.texture == "checker" ? std::string() : c->p.texture)
+        .write_image("-o", c->output)
+        .write_image("--uv-layout", c->uv_layout)
+        .check();
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);
     print_warnings(w);

@@ -1,5 +1,6 @@
 // texmap project IN -o OUT --onto plane|cylinder|sphere|box [--via normal|centroid|surface] ...
 #include "cli_common.h"
+#include "io_paths.h"
 
 #include "mapping/project_mesh.h"
 #include "mapping/uv_quality.h"
@@ -54,10 +55,13 @@ Runner add_project_command(CLI::App& app) {
   sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    for (const std::string& out : {c->preview, c->uv_layout})
-      if (!out.empty()) check_output_path(c->input, out, false);
-    check_output_path(c->input, c->output, c->in_place);
-    format_of(c->output);
+    IoPlan()
+        .read("input", c->input)
+        .write_mesh("-o", c->output, kAddsUVs, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .write_image("--uv-layout", c->uv_layout)
+        .check();
     ProjectOptions opt = to_options(c->proj);
     Progress progress("--max-uv-error");
     opt.progress = progress.callback();

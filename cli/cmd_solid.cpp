@@ -1,12 +1,14 @@
 // texmap solid IN -o OUT --noise perlin|fbm|turbulence --as color|displace [--frequency F] [--octaves N]
 //   [--lacunarity L] [--gain G] [--seed S] [--frame TX,TY,TZ,SX,SY,SZ] [--scale S] [--tolerance T] [--report FILE.json]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "parse_values.h"
 #include "preview_options.h"
 #include "write_options.h"
 
 #include "mapping/displace/displace.h"
 #include "mapping/procedural/solid_texture.h"
+#include "mapping/procedural/volume.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_io.h"
 
@@ -69,8 +71,13 @@ Runner add_solid_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
   return [c]() {
-    check_output_path(c->input, c->output, c->in_place);
-    format_of(c->output);
+    IoPlan()
+        .read("input", c->input)
+        .reads("--volume", c->volume.empty() ? std::vector<std::string>{} : volume_files(c->volume))
+        .write_mesh("-o", c->output, c->as == "color" ? kAddsColors : kAddsNothing, c->write, c->in_place)
+        .write_json("--report", c->report)
+        .write_image("--preview", c->preview)
+        .check();
     const auto fr = parse_list(c->frame, 6, ',', "--frame", "TX,TY,TZ,SX,SY,SZ");
     SolidOptions so;
     so.kind = noise_from_string(c->noise);

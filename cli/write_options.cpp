@@ -24,11 +24,6 @@ void add_write_options(CLI::App& sub, WriteOptions& w, bool& in_place) {
       ->capture_default_str()->check(CLI::Range(0, 10));
 }
 
-void check_output_path(const std::string& input, const std::string& output, bool in_place) {
-  if (!in_place && same_file(input, output))
-    throw UsageError("output '" + output + "' is the input file; pass --in-place to replace it");
-}
-
 void print_write_report(const WriteReport& r, const std::string& path) {
   std::string msg = "wrote " + path + ": " + std::to_string(r.vertices_written) + " vertices, " +
                     std::to_string(r.faces_written) + " faces";

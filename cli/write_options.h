@@ -12,8 +12,6 @@ class App;
 namespace texmap::cli {
 
 void add_write_options(CLI::App& sub, WriteOptions& w, bool& in_place);
-// Refuses (UsageError) an output that is the input, unless in_place.
-void check_output_path(const std::string& input, const std::string& output, bool in_place);
 void print_write_report(const WriteReport& r, const std::string& path);
 nlohmann::json write_report_json(const WriteReport& r);
 

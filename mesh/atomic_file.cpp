@@ -2,7 +2,10 @@
 
 #include "diagnostics.h"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <mutex>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +14,61 @@
 
 namespace texmap {
 namespace fs = std::filesystem;
+
+// ---- Temporary files removed when the process is interrupted ----
+// A job killed by SIGINT, SIGTERM or SIGHUP while writing must leave no temporary file behind. Live temporary paths
+// sit in a fixed table the signal handler can walk (unlink is async-signal-safe); the handler then passes the signal
+// on to the handler it replaced (the image module has its own copy of this table and chains to ours), or re-raises
+// it with the default action so the exit status still says which signal ended the job.
+namespace {
+constexpr int kSlots = 64;
+std::atomic<const char*> g_temp_paths[kSlots];
+struct sigaction g_previous[3];
+constexpr int kSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+
+void on_signal(int sig) {
+  for (auto& slot : g_temp_paths)
+    if (const char* p = slot.load()) ::unlink(p);
+  for (int i = 0; i < 3; ++i) {
+    if (kSignals[i] != sig) continue;
+    const struct sigaction& prev = g_previous[i];
+    if (!(prev.sa_flags & SA_SIGINFO) && prev.sa_handler != SIG_DFL && prev.sa_handler != SIG_IGN) {
+      prev.sa_handler(sig);
+      return;
+    }
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void install_handlers_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int i = 0; i < 3; ++i) {
+      struct sigaction sa {};
+      sa.sa_handler = on_signal;
+      sigemptyset(&sa.sa_mask);
+      sigaction(kSignals[i], nullptr, &g_previous[i]);
+      if (!(g_previous[i].sa_flags & SA_SIGINFO) && g_previous[i].sa_handler == SIG_IGN) continue;  // nohup: keep ignoring
+      sigaction(kSignals[i], &sa, nullptr);
+    }
+  });
+}
+
+void register_temp(const char* p) {
+  install_handlers_once();
+  for (auto& slot : g_temp_paths) {
+    const char* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, p)) return;
+  }
+}
+void unregister_temp(const char* p) {
+  for (auto& slot : g_temp_paths) {
+    const char* expected = p;
+    if (slot.compare_exchange_strong(expected, nullptr)) return;
+  }
+}
+}  // namespace
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fs::path t(target_);
@@ -22,9 +80,11 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   char tag[32];
   std::snprintf(tag, sizeof tag, "%d-%08x", static_cast<int>(getpid()), rd());
   temp_ = (dir / ("." + t.stem().string() + ".tmp-" + tag + t.extension().string())).string();
+  register_temp(temp_.c_str());
 }
 
 AtomicFile::~AtomicFile() {
+  unregister_temp(temp_.c_str());
   if (!committed_) std::remove(temp_.c_str());
 }
 
@@ -32,6 +92,7 @@ void AtomicFile::commit() {
   if (std::rename(temp_.c_str(), target_.c_str()) != 0)
     throw MeshError(target_, std::string("cannot move the finished file into place: ") + std::strerror(errno));
   committed_ = true;
+  unregister_temp(temp_.c_str());
 }
 
 OutFile::OutFile(const std::string& path, const std::string& display_name) : name_(display_name) {

@@ -18,6 +18,12 @@ struct Diagnostic {
   std::string str() const;
 };
 
+// At most `max` characters of untrusted text for a message (a hostile file's line can be megabytes long).
+inline std::string excerpt(const std::string& text, size_t max = 60) {
+  if (text.size() <= max) return text;
+  return text.substr(0, max) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 // Thrown by readers and writers for a problem that stops the work (bad input, I/O failure).
 class MeshError : public std::runtime_error {
  public:

@@ -10,14 +10,23 @@
 #include <draco/mesh/triangle_soup_mesh_builder.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cmath>
 
 namespace texmap {
 
-MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
-  const FileBytes file(path);
-  const std::string_view data = file.view();
+MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, Warnings& warnings) {
   draco::DecoderBuffer buf;
   buf.Init(data.data(), data.size());
   draco::Decoder decoder;
@@ -33,6 +42,19 @@ MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
   const draco::PointAttribute* tex = dm->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD);
   const draco::PointAttribute* nrm = dm->GetNamedAttribute(draco::GeometryAttribute::NORMAL);
   const draco::PointAttribute* col = dm->GetNamedAttribute(draco::GeometryAttribute::COLOR);
+  // Draco allows 1..255 components per attribute; texmap reads 3 for positions and normals, 2 for UVs, up to 4 for
+  // colours, and converts no more than it has room for.
+  auto check_components = [&](const draco::PointAttribute* a, int want, const char* what) {
+    if (a && a->num_components() < want)
+      throw MeshError(path, std::string("Draco ") + what + " attribute has " + std::to_string(a->num_components()) +
+                                " component(s), needs " + std::to_string(want));
+  };
+  check_components(pos, 3, "POSITION");
+  check_components(tex, 2, "TEX_COORD");
+  check_components(nrm, 3, "NORMAL");
+  check_components(col, 1, "COLOR");
+  if (col && col->num_components() > 4)
+    throw MeshError(path, "Draco COLOR attribute has " + std::to_string(col->num_components()) + " components (1 to 4 are colours)");
   if (dm->num_attributes() > (1 + !!tex + !!nrm + !!col))
     warnings.add(path, std::to_string(dm->num_attributes() - (1 + !!tex + !!nrm + !!col)) + " Draco attribute(s) not kept");
 
@@ -75,7 +97,10 @@ MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
         col->ConvertValue<float>(col->mapped_index(p), col->num_components(), v);
         for (int k = 0; k < 4; ++k) c[k] = static_cast<unsigned char>(std::lround(std::clamp(v[k], 0.f, 1.f) * 255));
       }
-      s.colors[pos->mapped_index(p).value()] = c;
+      if (col->num_components() < 3) c[1] = c[2] = c[0];  // grey
+      const uint32_t vi = pos->mapped_index(p).value();
+      if (vi >= s.colors.size()) throw MeshError(path, "Draco point " + std::to_string(p.value()) + " has no position");
+      s.colors[vi] = c;
     }
   }
   const size_t nf = dm->num_faces();
@@ -85,11 +110,212 @@ MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
   for (draco::FaceIndex f(0); f < static_cast<uint32_t>(nf); ++f) {
     const auto& face = dm->face(f);
     for (int k = 0; k < 3; ++k) {
+      if (face[k].value() >= dm->num_points())
+        throw MeshError(path, "Draco face " + std::to_string(f.value()) + " names point " + std::to_string(face[k].value()) +
+                                  " of " + std::to_string(dm->num_points()));
       s.corner_vertex.push_back(pos->mapped_index(face[k]).value());
       if (tex) s.corner_uv.push_back(tex->mapped_index(face[k]).value());
       if (nrm) s.corner_normal.push_back(nrm->mapped_index(face[k]).value());
     }
     s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
+  }
+  return s;
+}
+
+
+// ---- Decoding under limits ----
+// Draco's decoder trusts the counts its bitstream declares: a 161-byte file can make it allocate 6.8 GB, a 279-byte
+// one decode for seconds. Parsing every encoder's bitstream to bound those counts beforehand would mean re-implementing
+// Draco's format; instead the decode runs in a child process under a memory limit (RLIMIT_AS, a budget in proportion
+// to the file) and a time limit (the parent kills it), and the result comes back through a pipe.
+namespace {
+
+size_t memory_budget(size_t file_bytes) { return (size_t(160) << 20) + 100 * file_bytes; }
+double time_budget_seconds(size_t file_bytes) { return 1.5 + static_cast<double>(file_bytes) / 1e6; }
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+struct Sink {
+  int fd;
+  bool ok = true;
+  void put(const void* p, size_t n) {
+    const char* c = static_cast<const char*>(p);
+    while (ok && n > 0) {
+      const ssize_t w = ::write(fd, c, n);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) ok = false;
+      else c += w, n -= static_cast<size_t>(w);
+    }
+  }
+  template <class T> void pod(const T& x) { put(&x, sizeof x); }
+  template <class T> void vec(const std::vector<T>& v) {
+    pod(static_cast<uint64_t>(v.size()));
+    put(v.data(), v.size() * sizeof(T));
+  }
+  void str(const std::string& t) {
+    pod(static_cast<uint64_t>(t.size()));
+    put(t.data(), t.size());
+  }
+};
+
+struct Source {
+  const std::string& bytes;
+  size_t at = 0;
+  void get(void* p, size_t n) {
+    if (bytes.size() - at < n) throw std::runtime_error("short");
+    std::memcpy(p, bytes.data() + at, n);
+    at += n;
+  }
+  template <class T> void pod(T& x) { get(&x, sizeof x); }
+  template <class T> void vec(std::vector<T>& v) {
+    uint64_t n;
+    pod(n);
+    if (n > (bytes.size() - at) / sizeof(T)) throw std::runtime_error("short");
+    v.resize(n);
+    get(v.data(), n * sizeof(T));
+  }
+  void str(std::string& t) {
+    uint64_t n;
+    pod(n);
+    if (n > bytes.size() - at) throw std::runtime_error("short");
+    t.assign(bytes.data() + at, n);
+    at += n;
+  }
+};
+
+size_t address_space_now() {
+  FILE* f = std::fopen("/proc/self/statm", "r");
+  unsigned long pages = 0;
+  if (f) {
+    if (std::fscanf(f, "%lu", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return static_cast<size_t>(pages) * static_cast<size_t>(sysconf(_SC_PAGESIZE));
+}
+
+[[noreturn]] void child_decode(int fd, const std::string& path, std::string_view data) {
+  rlimit lim{};
+  lim.rlim_cur = lim.rlim_max = address_space_now() + memory_budget(data.size());
+  setrlimit(RLIMIT_AS, &lim);
+  Sink out{fd};
+  uint8_t status = 0;
+  std::string message;
+  MeshSoup s;
+  Warnings w;
+  try {
+    s = decode_drc_in_process(path, data, w);
+  } catch (const MeshError& e) {
+    status = 1, message = e.diagnostic().message;
+  } catch (const std::bad_alloc&) {
+    status = 2;
+  } catch (const std::exception& e) {
+    status = 1, message = std::string("cannot decode Draco mesh: ") + e.what();
+  }
+  out.pod(status);
+  out.str(message);
+  if (status == 0) {
+    out.pod(static_cast<uint64_t>(w.items.size()));
+    for (const auto& d : w.items) out.str(d.message);
+    out.pod(static_cast<uint8_t>(s.color_alpha));
+    out.vec(s.positions), out.vec(s.colors), out.vec(s.uv_pool), out.vec(s.normal_pool);
+    out.vec(s.face_offsets), out.vec(s.corner_vertex), out.vec(s.corner_uv), out.vec(s.corner_normal);
+  }
+  ::close(fd);
+  _exit(out.ok ? 0 : 3);
+}
+
+}  // namespace
+
+MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
+  const FileBytes file(path);
+  const std::string_view data = file.view();
+  if (kSanitized || std::getenv("TEXMAP_DRACO_IN_PROCESS")) return decode_drc_in_process(path, data, warnings);
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw MeshError(path, std::string("cannot start the Draco decoder: ") + std::strerror(errno));
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    throw MeshError(path, std::string("cannot start the Draco decoder: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_decode(fds[1], path, data);
+  }
+  ::close(fds[1]);
+  const double limit = time_budget_seconds(data.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string bytes;
+  bool timed_out = false;
+  char chunk[1 << 16];
+  while (true) {
+    const double left = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int r = poll(&pfd, 1, static_cast<int>(left * 1000) + 1);
+    if (r < 0 && errno == EINTR) continue;
+    if (r == 0) continue;  // the loop's clock decides
+    const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(chunk, static_cast<size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) kill(pid, SIGKILL);
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  char lim[160];
+  if (timed_out) {
+    std::snprintf(lim, sizeof lim, "Draco decoding took longer than %.1f s, the limit for a %zu-byte file (corrupt or hostile counts?)",
+                  limit, data.size());
+    throw MeshError(path, lim);
+  }
+  std::snprintf(lim, sizeof lim, "Draco decoding needed more than %zu MB, the limit for a %zu-byte file (corrupt or hostile counts?)",
+                memory_budget(data.size()) >> 20, data.size());
+  MeshSoup s;
+  s.file = path;
+  try {
+    Source in{bytes};
+    uint8_t status;
+    std::string message;
+    in.pod(status);
+    in.str(message);
+    if (status == 1) throw MeshError(path, message);
+    if (status == 2) throw MeshError(path, lim);
+    uint64_t nw;
+    in.pod(nw);
+    if (nw > bytes.size()) throw std::runtime_error("short");
+    for (uint64_t i = 0; i < nw; ++i) {
+      std::string m;
+      in.str(m);
+      warnings.add(path, m);
+    }
+    uint8_t alpha;
+    in.pod(alpha);
+    s.color_alpha = alpha != 0;
+    in.vec(s.positions), in.vec(s.colors), in.vec(s.uv_pool), in.vec(s.normal_pool);
+    in.vec(s.face_offsets), in.vec(s.corner_vertex), in.vec(s.corner_uv), in.vec(s.corner_normal);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const MeshError*>(&e)) throw;
+    // The child died without finishing its answer: killed for memory (a failed allocation inside the library that
+    // did not unwind), or crashed inside Draco.
+    if (WIFSIGNALED(st) && WTERMSIG(st) != SIGKILL)
+      throw MeshError(path, "Draco's decoder crashed on this file (signal " + std::to_string(WTERMSIG(st)) + "): it is corrupt");
+    throw MeshError(path, lim);
   }
   return s;
 }
@@ -157,6 +383,41 @@ std::unique_ptr<draco::Mesh> to_draco(const Mesh& mesh, const std::vector<std::a
   return b.Finalize();
 }
 
+// Draco stores float32 and quantizes over each attribute's range (max - min, in float): a value beyond float's range,
+// or a range that overflows float, crashes its encoder. Refused here, before anything is written.
+void check_float_range(const Mesh& mesh, const std::string& path, const WriteOptions& opt) {
+  const PolyMesh& om = mesh.om;
+  constexpr double kFloatMax = 3.0e38;
+  auto check = [&](const double* x, int n, double lo[], double hi[], const std::string& what) {
+    for (int d = 0; d < n; ++d) {
+      if (!(std::abs(x[d]) <= kFloatMax))
+        throw MeshError(path, what + ": value " + std::to_string(x[d]) + " is beyond the float32 range Draco stores");
+      lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+    }
+  };
+  auto check_span = [&](const double lo[], const double hi[], int n, int bits, const char* what, const char* option) {
+    for (int d = 0; d < n; ++d)
+      if (bits > 0 && hi[d] - lo[d] > kFloatMax / 2)
+        throw MeshError(path, std::string("the ") + what + " span " + std::to_string(hi[d] - lo[d]) +
+                                  ", too wide for Draco's quantization (write with " + option + " 0, or another format)");
+  };
+  double plo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, phi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (auto v : om.vertices()) check(om.point(v).data(), 3, plo, phi, "vertex " + std::to_string(v.idx()));
+  check_span(plo, phi, 3, opt.draco_position_bits, "positions", "--draco-position-bits");
+  if (mesh.attrs.corner_uvs) {
+    double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    for (auto h : om.halfedges())
+      if (!om.is_boundary(h)) check(om.texcoord2D(h).data(), 2, lo, hi, "texture coordinate of corner " + std::to_string(h.idx()));
+    check_span(lo, hi, 2, opt.draco_texcoord_bits, "texture coordinates", "--draco-texcoord-bits");
+  }
+  double nlo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, nhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  if (mesh.attrs.corner_normals)
+    for (auto h : om.halfedges())
+      if (!om.is_boundary(h)) check(om.normal(h).data(), 3, nlo, nhi, "normal of corner " + std::to_string(h.idx()));
+  if (mesh.attrs.vertex_normals && !mesh.attrs.corner_normals)
+    for (auto v : om.vertices()) check(om.normal(v).data(), 3, nlo, nhi, "normal of vertex " + std::to_string(v.idx()));
+}
+
 void configure(draco::Encoder& enc, const WriteOptions& opt) {
   if (opt.draco_position_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::POSITION, opt.draco_position_bits);
   if (opt.draco_texcoord_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, opt.draco_texcoord_bits);
@@ -176,6 +437,7 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
   check_bits(opt.draco_normal_bits, "normal");
   if (opt.draco_speed < 0 || opt.draco_speed > 10) throw UsageError("--draco-speed must be 0..10");
   const PolyMesh& om = mesh.om;
+  check_float_range(mesh, path, opt);
   size_t extra = 0;
   const auto tris = fan_triangles(om, extra);
   report.faces_triangulated = extra;

@@ -12,7 +12,8 @@
 namespace texmap {
 
 FileBytes::FileBytes(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever. Only regular files are read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
   struct stat st {};
   if (fstat(fd, &st) != 0) {
@@ -23,6 +24,10 @@ FileBytes::FileBytes(const std::string& path) {
   if (S_ISDIR(st.st_mode)) {
     ::close(fd);
     throw MeshError(path, "cannot read: is a folder");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw MeshError(path, "cannot read: not a regular file (a FIFO, device or socket); texmap reads only files");
   }
   size_ = static_cast<size_t>(st.st_size);
   if (size_ > 0) {

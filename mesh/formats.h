@@ -6,6 +6,7 @@
 #include "mesh_soup.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace texmap {
@@ -36,7 +37,10 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings);
 MeshSoup read_ply_soup(const std::string& path, Warnings& warnings);
 MeshSoup read_off_soup(const std::string& path, Warnings& warnings);
 MeshSoup read_stl_soup(const std::string& path, Warnings& warnings);
+// Decodes in a child process under a memory and time limit (draco_format.cpp says why).
 MeshSoup read_drc_soup(const std::string& path, Warnings& warnings);
+// The decode itself, in this process, without limits (the fuzz target calls it; `path` only names the file).
+MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, Warnings& warnings);
 
 void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);

@@ -2,6 +2,7 @@
 
 #include "silence_openmesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -58,10 +59,31 @@ void check_index(const MeshSoup& s, size_t f, int64_t idx, size_t count, const c
                         std::to_string(count) + " " + plural(what, count) + ")");
 }
 
+// The arrays a reader filled must agree in size: a mismatch is a reader's bug, never an out-of-bounds read.
+void check_sizes(const MeshSoup& s) {
+  const size_t nv = s.positions.size(), nc = s.corner_vertex.size();
+  auto per_vertex = [&](size_t n, const char* what) {
+    if (n != 0 && n != nv)
+      throw MeshError(s.file, std::string("the file gives ") + what + " for " + std::to_string(n) + " of its " +
+                                  std::to_string(nv) + " vertices");
+  };
+  per_vertex(s.colors.size(), "colours");
+  per_vertex(s.vertex_normals.size(), "normals");
+  per_vertex(s.vertex_uvs.size(), "texture coordinates");
+  if (!s.position_line.empty() && s.position_line.size() != nv) throw MeshError(s.file, "inconsistent vertex lines");
+  if ((!s.corner_uv.empty() && s.corner_uv.size() != nc) || (!s.corner_normal.empty() && s.corner_normal.size() != nc))
+    throw MeshError(s.file, "per-corner texture coordinates or normals do not match the faces' corners");
+  if (s.face_offsets.empty() || s.face_offsets.front() != 0 || s.face_offsets.back() != nc ||
+      !std::is_sorted(s.face_offsets.begin(), s.face_offsets.end()))
+    throw MeshError(s.file, "inconsistent face corner lists");
+  if (!s.face_line.empty() && s.face_line.size() != s.num_faces()) throw MeshError(s.file, "inconsistent face lines");
+}
+
 }  // namespace
 
 Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
   silence_openmesh();
+  check_sizes(s);
   check_values(s);
   const size_t nv = s.positions.size();
   const size_t nf = s.num_faces();
@@ -77,6 +99,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
   std::vector<uint32_t>& offsets = s.face_offsets;
   std::vector<uint32_t> src_face;  // original index of each kept face; empty while none was dropped (identity)
   std::vector<uint32_t> keep;
+  std::vector<int64_t> sorted;
   size_t w = 0, fo = 0;
   uint32_t b = offsets[0];
   for (size_t f = 0; f < nf; ++f) {
@@ -108,11 +131,25 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       b = e;
       continue;
     }
-    for (size_t i = 0; i < keep.size(); ++i)
-      for (size_t j = i + 1; j < keep.size(); ++j)
-        if (cv[keep[i]] == cv[keep[j]])
-          throw MeshError(s.file, s.line_of_face(f),
-                          face_prefix(s, f) + "vertex " + std::to_string(cv[keep[i]] + vbase) + " appears twice in the face");
+    // A vertex twice in one face: pairwise for small faces, sorted for large ones (a face of 10^6 corners).
+    int64_t repeated = -1;
+    if (keep.size() <= 32) {
+      for (size_t i = 0; i < keep.size() && repeated < 0; ++i)
+        for (size_t j = i + 1; j < keep.size(); ++j)
+          if (cv[keep[i]] == cv[keep[j]]) {
+            repeated = cv[keep[i]];
+            break;
+          }
+    } else {
+      sorted.resize(keep.size());
+      for (size_t i = 0; i < keep.size(); ++i) sorted[i] = cv[keep[i]];
+      std::sort(sorted.begin(), sorted.end());
+      const auto it = std::adjacent_find(sorted.begin(), sorted.end());
+      if (it != sorted.end()) repeated = *it;
+    }
+    if (repeated >= 0)
+      throw MeshError(s.file, s.line_of_face(f),
+                      face_prefix(s, f) + "vertex " + std::to_string(repeated + vbase) + " appears twice in the face");
     for (uint32_t k : keep) {  // w <= k always: moving down in place is safe
       cv[w] = cv[k];
       if (has_corner_uv) cuv[w] = cuv[k];

@@ -11,6 +11,9 @@
 #include "text_number.h"
 
 #include <algorithm>
+#include <charconv>
+#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 
@@ -172,7 +175,8 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
           if (!has[i]) continue;
           if (idx[i] == 0) fail(std::string(names[i]) + " index 0 is invalid (OBJ numbers from 1)");
           if (idx[i] < 0) {
-            if (static_cast<size_t>(-idx[i]) > pools[i])
+            // Compared without negating: -INT64_MIN does not exist.
+            if (idx[i] < -static_cast<long long>(pools[i]))
               fail(std::string(names[i]) + " index " + std::to_string(idx[i]) + " is out of range (only " +
                    std::to_string(pools[i]) + " defined so far)");
             resolved[i] = static_cast<int64_t>(pools[i]) + idx[i];
@@ -199,18 +203,25 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       while (q < le && is_space(*q)) ++q;
       const char* name = q;
       while (q < le && !is_space(*q)) ++q;
-      const std::string tag(name, q);
-      double cnt[3] = {0, 0, 0};
+      const std::string tag = excerpt(std::string(name, q), 40);
+      size_t cnt[3] = {0, 0, 0};
       for (int i = 0; i < 3; ++i) {
         while (q < le && (is_space(*q) || (i > 0 && *q == '/'))) ++q;
         const char* st = q;
         while (q < le && *q >= '0' && *q <= '9') ++q;
         if (q == st) fail("tag '" + tag + "': expected the argument counts 'ints/floats/strings'");
-        cnt[i] = std::stod(std::string(st, q));
+        const auto r = std::from_chars(st, q, cnt[i]);
+        if (r.ec != std::errc()) cnt[i] = SIZE_MAX;
       }
-      std::vector<double> ints(static_cast<size_t>(cnt[0])), floats(static_cast<size_t>(cnt[1]));
+      // Each argument takes at least two characters of the line: a count the line cannot hold is refused before
+      // anything is allocated.
+      const size_t room = static_cast<size_t>(le - q) / 2 + 1;
+      if (cnt[0] > room || cnt[1] > room || cnt[0] + cnt[1] > room)
+        fail("tag '" + tag + "': its counts announce more arguments than the line holds");
+      std::vector<double> ints(cnt[0]), floats(cnt[1]);
       for (double& x : ints)
-        if (!parse_number(q, le, x) || x != std::floor(x)) fail("tag '" + tag + "': expected " + std::to_string(ints.size()) + " integer argument(s)");
+        if (!parse_number(q, le, x) || x != std::floor(x) || x < 0 || x > 2147483647.0)
+          fail("tag '" + tag + "': expected " + std::to_string(ints.size()) + " vertex index argument(s) (integers 0 .. 2147483647)");
       for (double& x : floats)
         if (!parse_number(q, le, x) || !std::isfinite(x) || x < 0) fail("tag '" + tag + "': expected " + std::to_string(floats.size()) + " sharpness value(s) >= 0");
       if (tag == "crease") {
@@ -230,7 +241,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
         ++ignored_statements;
       }
     } else if (!warned_unknown) {
-      warnings.add(path, line, "unknown statement '" + std::string(kw, kwlen) + "' ignored");
+      warnings.add(path, line, "unknown statement '" + excerpt(std::string(kw, kwlen), 40) + "' ignored");
       warned_unknown = true;
     }
   }

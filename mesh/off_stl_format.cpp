@@ -82,7 +82,7 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
     has_n = head.find('N') != std::string::npos;
     ++i;
   } else if (head.size() >= 3 && head.compare(head.size() - 3, 3, "OFF") == 0) {
-    throw MeshError(path, 1, "OFF variant '" + head + "' is not supported (OFF, COFF, NOFF, CNOFF are)");
+    throw MeshError(path, 1, "OFF variant '" + excerpt(head, 40) + "' is not supported (OFF, COFF, NOFF, CNOFF are)");
   } else if (!(head[0] >= '0' && head[0] <= '9')) {
     throw MeshError(path, 1, "not an OFF file (no 'OFF' header)");
   }
@@ -90,7 +90,10 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
   integer("the edge count");
   if (nv < 0 || nf < 0) throw MeshError(path, line_at(i - 1), "negative element count");
   const size_t remaining = t.tok.size() - i;
-  if (static_cast<size_t>(nv) * 3 + static_cast<size_t>(nf) * 4 > remaining)
+  // Divided rather than multiplied: counts near the integer limit must not wrap around the check.
+  const size_t per_vertex = 3 + (has_n ? 3 : 0) + (has_c ? 4 : 0);
+  if (static_cast<unsigned long long>(nv) > remaining / per_vertex ||
+      static_cast<unsigned long long>(nf) > (remaining - static_cast<size_t>(nv) * per_vertex) / 4)
     throw MeshError(path, line_at(i - 1), "header says " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                                               " faces, more than the file holds (truncated?)");
   s.positions.reserve(nv);
@@ -174,6 +177,8 @@ MeshSoup read_stl_soup(const std::string& path, Warnings& warnings) {
   while (i < t.tok.size() && t.line[i] == t.line[0]) ++i;  // the solid's name
   auto word = [&](size_t k) { return std::string(t.tok[k].first, t.tok[k].second); };
   std::vector<int64_t> face;
+  size_t polygon_facets = 0;
+  long first_polygon_line = -1;
   while (i < t.tok.size()) {
     const std::string w = word(i);
     if (w == "vertex") {
@@ -191,6 +196,7 @@ MeshSoup read_stl_soup(const std::string& path, Warnings& warnings) {
       i += 4;
     } else if (w == "endloop") {
       if (face.size() < 3) throw MeshError(path, t.line[i], "facet has " + std::to_string(face.size()) + " vertices (needs 3)");
+      if (face.size() > 3 && polygon_facets++ == 0) first_polygon_line = t.line[i];
       s.corner_vertex.insert(s.corner_vertex.end(), face.begin(), face.end());
       s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
       s.face_line.push_back(t.line[i]);
@@ -202,6 +208,9 @@ MeshSoup read_stl_soup(const std::string& path, Warnings& warnings) {
   }
   if (!face.empty()) throw MeshError(path, t.line.back(), "file ends inside a facet (truncated?)");
   if (s.face_line.empty() && s.positions.empty()) throw MeshError(path, "ASCII STL holds no facets");
+  if (polygon_facets > 0)
+    warnings.add(path, first_polygon_line, std::to_string(polygon_facets) +
+                                               " facet(s) have more than 3 vertices (STL facets are triangles); read as polygons");
   return s;
 }
 
@@ -219,6 +228,21 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
       throw MeshError(path, std::string(is_stl ? "STL" : "OFF") + " holds geometry only: writing it would drop " + what +
                                 " (pass --drop-attributes to allow, or write .obj, .ply or .drc)");
     report.notes.push_back("dropped " + what);
+  }
+  if (is_stl && mesh.om.n_faces() == 0)
+    throw MeshError(path, "STL holds triangles only and the mesh has no faces: nothing would be written (write .obj, .ply or .off)");
+  if (is_stl) {
+    // STL stores float32: a coordinate beyond float's range would be written as infinity, a file no reader accepts.
+    for (auto v : mesh.om.vertices()) {
+      const Vec3d& p = mesh.om.point(v);
+      for (int d = 0; d < 3; ++d)
+        if (!std::isfinite(static_cast<float>(p[d])))
+          throw MeshError(path, "vertex " + std::to_string(v.idx()) + ": coordinate " + std::to_string(p[d]) +
+                                    " is beyond the float32 range STL stores (write .obj, .ply or .off to keep it)");
+    }
+    size_t isolated = 0;
+    for (auto v : mesh.om.vertices()) isolated += mesh.om.is_isolated(v);
+    if (isolated > 0) report.notes.push_back("STL holds triangles only: " + std::to_string(isolated) + " isolated vertex(es) not written");
   }
   if (!is_stl) {
     // OFF by hand: OpenMesh's OFF writer goes through float and would lose the double positions.

@@ -167,7 +167,7 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
       if (tok[1] == "ascii") enc = Encoding::Ascii;
       else if (tok[1] == "binary_little_endian") enc = Encoding::BinaryLE;
       else if (tok[1] == "binary_big_endian") enc = Encoding::BinaryBE;
-      else throw MeshError(path, line, "unknown PLY format '" + tok[1] + "'");
+      else throw MeshError(path, line, "unknown PLY format '" + excerpt(tok[1], 40) + "'");
       have_format = true;
     } else if (tok[0] == "element") {
       long long n;
@@ -191,20 +191,35 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
       }
       elems.back().props.push_back(p);
     } else {
-      throw MeshError(path, line, "unknown header line '" + tok[0] + "'");
+      throw MeshError(path, line, "unknown header line '" + excerpt(tok[0], 40) + "'");
     }
   }
   if (!ended) throw MeshError(path, "header has no 'end_header' (truncated?)");
   if (!have_format) throw MeshError(path, "header has no 'format' line");
 
-  // A header count larger than the file can hold is caught before allocating anything.
+  // One vertex and one face element at most: a second one would mix its attributes into the first one's arrays.
+  for (size_t i = 0; i < elems.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if ((elems[i].name == "vertex" || elems[i].name == "face") && elems[i].name == elems[j].name)
+        throw MeshError(path, "the header declares element '" + elems[i].name + "' twice");
+  for (const Element& e : elems)
+    if ((e.name == "vertex" || e.name == "face") && e.props.empty() && e.count > 0)
+      throw MeshError(path, "element '" + e.name + "' has no properties (a " + e.name + " needs " +
+                                (e.name == "vertex" ? "x, y, z" : "vertex_indices") + ")");
+  // Header counts larger than the file can hold are caught before allocating anything: every record of an element
+  // takes at least its minimum size, and all the elements share one body.
   const size_t body_bytes = data.size() - std::min(pos, data.size());
+  size_t min_total = 0;
   for (const Element& e : elems) {
     size_t min_record = 0;
     for (const Property& p : e.props) min_record += enc == Encoding::Ascii ? 2 : (p.is_list ? type_size(p.count_type) : type_size(p.type));
     if (min_record > 0 && e.count > body_bytes / min_record + 1)
-      throw MeshError(path, "header says " + std::to_string(e.count) + " " + e.name + " elements, more than the " +
+      throw MeshError(path, "header says " + std::to_string(e.count) + " " + excerpt(e.name, 40) + " elements, more than the " +
                                 std::to_string(body_bytes) + "-byte body can hold");
+    min_total += min_record * e.count;
+    if (enc != Encoding::Ascii && min_total > body_bytes + 1)  // ASCII: the record that runs out is named instead
+      throw MeshError(path, "header counts more elements than the " + std::to_string(body_bytes) +
+                                "-byte body can hold (truncated?)");
   }
 
   Body body(path, data.data() + std::min(pos, data.size()), data.data() + data.size(), enc, line + 1);
@@ -247,6 +262,7 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
       if (has_uv) s.vertex_uvs.reserve(e.count);
       if (has_c) s.colors.reserve(e.count);
     }
+    if (e.props.empty()) continue;  // an element without properties holds no data, whatever its count
     for (size_t r = 0; r < e.count; ++r) {
       const std::string what = e.name + " " + std::to_string(r) + " of " + std::to_string(e.count);
       const long rec_line = body.record_line();
@@ -261,6 +277,10 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
           if (is_face && !face_done && (p.name == "vertex_indices" || p.name == "vertex_index")) {
             for (size_t k = 0; k < n; ++k) {
               const double idx = body.read(p.type, what);
+              // Range-checked before the conversion (a float index may be NaN, huge or fractional).
+              if (!(idx >= 0 && idx < 9.0e15) || idx != std::floor(idx))
+                throw MeshError(path, body.line(), what + ": vertex index " + std::to_string(idx) +
+                                                       " is not a vertex number (a whole number >= 0)");
               s.corner_vertex.push_back(static_cast<int64_t>(idx));
             }
             s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
@@ -314,7 +334,7 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
   }
   if (!body.at_end()) warnings.add(path, "data after the last element ignored");
   if (ignored_props > 0)
-    warnings.add(path, std::to_string(ignored_props) + " PLY propert(ies) not kept (e.g. '" + ignored_example + "')");
+    warnings.add(path, std::to_string(ignored_props) + " PLY propert(ies) not kept (e.g. '" + excerpt(ignored_example) + "')");
   if (!s.vertex_uvs.empty() && corner_texcoords) s.vertex_uvs.clear();  // per-corner UVs win
   return s;
 }

@@ -2,11 +2,13 @@
 
 #include "mesh/atomic_file.h"
 #include "mesh/diagnostics.h"
+#include "mesh/file_bytes.h"
 #include "mesh/text_number.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -59,14 +61,24 @@ Key3 key(const Vec3d& v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 std::vector<BezierPatch> read_bpt(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MeshError(path, "cannot open the file");
+  const FileBytes file(path);  // regular files only: a FIFO or /dev/zero is refused, not read forever
+  const std::string_view data = file.view();
+  if (std::memchr(data.data(), '\0', data.size())) throw MeshError(path, "not a text .bpt file (contains NUL bytes)");
+  size_t pos = 0;
   std::string line;
   long ln = 0;
   std::vector<double> nums;
+  auto getline = [&] {
+    if (pos >= data.size()) return false;
+    size_t e = data.find('\n', pos);
+    if (e == std::string_view::npos) e = data.size();
+    line.assign(data.substr(pos, e - pos));
+    pos = e + 1;
+    return true;
+  };
   // Next non-empty line, or throws naming what was expected.
   auto next = [&](const std::string& what) {
-    while (std::getline(in, line)) {
+    while (getline()) {
       ++ln;
       if (line.find_first_not_of(" \t\r") != std::string::npos) return;
     }
@@ -74,27 +86,33 @@ std::vector<BezierPatch> read_bpt(const std::string& path) {
   };
   next("the number of patches");
   if (!parse_numbers(line, nums) || nums.size() != 1 || nums[0] < 1 || nums[0] != std::floor(nums[0]) || nums[0] > 1e7)
-    throw MeshError(path, ln, "the first line must be the number of patches (a positive integer), not '" + line + "'");
+    throw MeshError(path, ln, "the first line must be the number of patches (a positive integer), not '" + excerpt(line) + "'");
   const size_t n = static_cast<size_t>(nums[0]);
+  // A patch takes at least 17 lines ("3 3" and 16 points of "x y z"): 4 + 16 * 6 bytes. A count the rest of the file
+  // cannot hold is refused before anything is allocated.
+  const size_t min_patch_bytes = 4 + 16 * 6 - 1;
+  if (n > (data.size() - std::min(pos, data.size())) / min_patch_bytes + 1)
+    throw MeshError(path, ln, "the first line announces " + std::to_string(n) + " patches, more than the " +
+                                  std::to_string(data.size()) + "-byte file can hold (truncated?)");
   std::vector<BezierPatch> patches(n);
   for (size_t p = 0; p < n; ++p) {
     const std::string which = "patch " + std::to_string(p);
     next("the degree line '3 3' of " + which);
     if (!parse_numbers(line, nums) || nums.size() != 2)
-      throw MeshError(path, ln, which + ": expected the degree line '3 3', got '" + line + "'");
+      throw MeshError(path, ln, which + ": expected the degree line '3 3', got '" + excerpt(line) + "'");
     if (nums[0] != 3 || nums[1] != 3)
-      throw MeshError(path, ln, which + ": degree " + line + ": only bicubic patches (3 3) are supported");
+      throw MeshError(path, ln, which + ": degree " + excerpt(line) + ": only bicubic patches (3 3) are supported");
     for (int i = 0; i < 16; ++i) {
       next("control point " + std::to_string(i) + " of " + which);
       if (!parse_numbers(line, nums) || nums.size() != 3)
-        throw MeshError(path, ln, which + ", control point " + std::to_string(i) + ": expected 'x y z', got '" + line + "'");
+        throw MeshError(path, ln, which + ", control point " + std::to_string(i) + ": expected 'x y z', got '" + excerpt(line) + "'");
       for (double x : nums)
         if (!std::isfinite(x))
           throw MeshError(path, ln, which + ", control point " + std::to_string(i) + ": not a finite number");
       patches[p].cp[i / 4][i % 4] = Vec3d(nums[0], nums[1], nums[2]);
     }
   }
-  while (std::getline(in, line)) {
+  while (getline()) {
     ++ln;
     if (line.find_first_not_of(" \t\r") != std::string::npos)
       throw MeshError(path, ln, "unexpected content after the " + std::to_string(n) + " patches the first line announced");

@@ -73,23 +73,30 @@ double Volume::sample(const Vec3d& w, double h) const {
   return (1 - t) * sample_level(k, w) + t * sample_level(k + 1, w);
 }
 
+std::vector<std::string> volume_files(const std::string& spec) {
+  if (spec.find('%') == std::string::npos) return {spec};
+  // Exactly one integer conversion (%d, %3d, %03d): the pattern goes to snprintf.
+  const size_t p = spec.find('%');
+  size_t q = p + 1;
+  while (q < spec.size() && std::isdigit(static_cast<unsigned char>(spec[q]))) ++q;
+  if (q >= spec.size() || spec[q] != 'd' || spec.find('%', q) != std::string::npos || q - p > 4)
+    throw UsageError("--volume '" + spec + "': a numbered pattern takes exactly one %d, %3d or %03d");
+  auto name = [&](int i) {
+    char b[4096];
+    std::snprintf(b, sizeof b, spec.c_str(), i);
+    return std::string(b);
+  };
+  std::vector<std::string> files;
+  const int first = std::filesystem::exists(name(0)) ? 0 : 1;
+  for (int i = first; std::filesystem::exists(name(i)); ++i) files.push_back(name(i));
+  if (files.empty()) throw MeshError(spec, "no slice found (tried " + name(0) + " and " + name(1) + ")");
+  return files;
+}
+
 Volume read_volume(const std::string& spec) {
   if (spec.find('%') != std::string::npos) {
-    // Exactly one integer conversion (%d, %3d, %03d): the pattern goes to snprintf.
-    const size_t p = spec.find('%');
-    size_t q = p + 1;
-    while (q < spec.size() && std::isdigit(static_cast<unsigned char>(spec[q]))) ++q;
-    if (q >= spec.size() || spec[q] != 'd' || spec.find('%', q) != std::string::npos)
-      throw UsageError("--volume '" + spec + "': a numbered pattern takes exactly one %d, %3d or %03d");
     std::vector<Image> slices;
-    auto name = [&](int i) {
-      char b[4096];
-      std::snprintf(b, sizeof b, spec.c_str(), i);
-      return std::string(b);
-    };
-    int first = std::filesystem::exists(name(0)) ? 0 : 1;
-    for (int i = first; std::filesystem::exists(name(i)); ++i) slices.push_back(read_image(name(i)));
-    if (slices.empty()) throw MeshError(spec, "no slice found (tried " + name(0) + " and " + name(1) + ")");
+    for (const std::string& f : volume_files(spec)) slices.push_back(read_image(f));
     return Volume(slices, spec);
   }
   return Volume(read_image_pages(spec), spec);

@@ -35,5 +35,7 @@ class Volume {
 // Reads a volume: a printf-style numbered pattern ("ct_%03d.png", indices from 0 or 1 up to the first missing one),
 // or a multi-page file (TIFF), one slice per page. Throws MeshError naming the file.
 Volume read_volume(const std::string& spec);
+// The files a volume spec names (the pattern's slices in order, or the one multi-page file).
+std::vector<std::string> volume_files(const std::string& spec);
 
 }  // namespace texmap

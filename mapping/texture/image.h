@@ -2,6 +2,7 @@
 // have it; converted once when the file is read).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,19 @@ struct Image {
   float at(int x, int y, int c) const { return texels[(static_cast<size_t>(y) * width + x) * channels + c]; }
   float& at(int x, int y, int c) { return texels[(static_cast<size_t>(y) * width + x) * channels + c]; }
 };
+
+// The image formats texmap lists, by file extension (case-insensitive). A map is opened only with the reader its
+// extension names, and a file whose extension is not listed is refused before any reader sees its bytes: hostile data
+// never reaches a reader texmap does not test.
+//   read:  .png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga
+//   write: .png .jpg .jpeg .exr .tif .tiff .hdr .pfm
+bool is_readable_image(const std::string& path);
+bool is_writable_image(const std::string& path);
+const char* readable_image_list();
+const char* writable_image_list();
+
+// Largest map texmap reads, in samples (width x height x channels): 2^30 (4 GiB as float).
+constexpr size_t kMaxImageSamples = size_t(1) << 30;
 
 // Reads any image OpenImageIO reads (PNG 8/16, EXR half/float, TIFF, JPEG, HDR, PFM) as raw data: no colour
 // transform, 8- and 16-bit integers scaled to [0, 1]. Throws MeshError naming the file for an unreadable file and

@@ -11,26 +11,73 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
+#include <memory>
+#include <sys/stat.h>
 
 namespace texmap {
 
 Image read_subimage(OIIO::ImageInput& in, const std::string& path, int sub, const OIIO::ImageSpec& spec);
 
-Image read_image_oiio(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
-  auto in = OIIO::ImageInput::open(path);
+namespace {
+
+// Opens a map with the one reader its extension names: OpenImageIO's own open() falls back to every other reader when
+// that one fails, which sent IFF data in a file named .png to the IFF reader (heap corruption in OpenImageIO 2.4).
+// Only regular files are opened (a FIFO would block forever).
+std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path, uint64_t& file_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw MeshError(path, "cannot read: is a folder");
+  if (!S_ISREG(st.st_mode)) throw MeshError(path, "cannot read: not a regular file (a FIFO, device or socket)");
+  file_bytes = static_cast<uint64_t>(st.st_size);
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);  // chosen by the extension only
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
+  if (!in->valid_file(path)) throw MeshError(path, std::string("not a valid ") + in->format_name() + " file (corrupt, or named with the wrong extension)");
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec)) throw MeshError(path, "cannot read image: " + in->geterror());
+  return in;
+}
+
+// The size a header declares is checked against a limit and against what the file can hold before a texel is
+// allocated: a 31-byte PPM header declaring 20000 x 20000 must not allocate gigabytes. No format texmap reads packs
+// more than about 1000 samples into a byte (deflate's limit is 1032:1; JPEG needs at least 2 bits per 8 x 8 block).
+void check_declared_size(const std::string& path, const OIIO::ImageSpec& spec, uint64_t file_bytes) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1) {
+    if (spec.depth > 1) throw MeshError(path, "volume images (depth > 1) are not read as maps");
+    throw MeshError(path, "image has no pixels");
+  }
+  const double samples = double(spec.width) * double(spec.height) * double(spec.nchannels);
+  if (samples > double(kMaxImageSamples))
+    throw MeshError(path, "image header declares " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " x " +
+                              std::to_string(spec.nchannels) + " samples, more than texmap's limit of 2^30");
+  if (samples > 4096.0 * double(file_bytes) + 65536.0)
+    throw MeshError(path, "image header declares " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                              " pixels, more than a " + std::to_string(file_bytes) + "-byte file can hold (corrupt or truncated)");
+}
+
+}  // namespace
+
+Image read_image_oiio(const std::string& path) {
+  uint64_t bytes = 0;
+  auto in = open_image(path, bytes);
+  check_declared_size(path, in->spec(), bytes);
   Image img = read_subimage(*in, path, 0, in->spec());
   in->close();
   return img;
 }
 
 std::vector<Image> read_pages_oiio(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw MeshError(path, "cannot read: no such file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
+  uint64_t bytes = 0;
+  auto in = open_image(path, bytes);
   std::vector<Image> pages;
-  for (int sub = 0; in->seek_subimage(sub, 0); ++sub) pages.push_back(read_subimage(*in, path, sub, in->spec()));
+  double total = 0;
+  for (int sub = 0; in->seek_subimage(sub, 0); ++sub) {
+    check_declared_size(path, in->spec(), bytes);
+    total += double(in->spec().width) * in->spec().height * in->spec().nchannels;
+    if (total > double(kMaxImageSamples)) throw MeshError(path, "the pages together hold more than texmap's limit of 2^30 samples");
+    pages.push_back(read_subimage(*in, path, sub, in->spec()));
+  }
   in->close();
   return pages;
 }
@@ -43,8 +90,12 @@ Image read_subimage(OIIO::ImageInput& in_ref, const std::string& path, int sub, 
   img.height = spec.height;
   img.channels = std::min(spec.nchannels, 4);
   std::vector<float> top_down(static_cast<size_t>(img.width) * img.height * spec.nchannels);
-  if (!in->read_image(sub, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, top_down.data()))
-    throw MeshError(path, "cannot read image (page " + std::to_string(sub) + "): " + in->geterror());
+  // A truncated or corrupt file must be an error, never a map of the decoder's fill value: OpenImageIO's JPEG and PNG
+  // readers can return success and leave the problem only in the error queue.
+  const bool ok = in->read_image(sub, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, top_down.data());
+  const std::string err = in->geterror();
+  if (!ok || !err.empty())
+    throw MeshError(path, "cannot read image (page " + std::to_string(sub) + "): " + (err.empty() ? std::string("corrupt or truncated") : err));
   img.texels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
   for (int y = 0; y < img.height; ++y) {
     const int src_row = img.height - 1 - y;  // the file's top row is v = 1

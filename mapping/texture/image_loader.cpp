@@ -51,10 +51,38 @@ const Module& module() {
   return m;
 }
 
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+bool listed(const std::string& path, std::initializer_list<const char*> exts) {
+  const std::string e = lower_extension(path);
+  for (const char* x : exts)
+    if (e == x) return true;
+  return false;
+}
+
+void check_readable(const std::string& path) {
+  if (!is_readable_image(path))
+    throw MeshError(path, "not an image format texmap reads (by extension: " + std::string(readable_image_list()) + ")");
+}
+
 }  // namespace
+
+bool is_readable_image(const std::string& path) {
+  return listed(path, {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr", ".pfm", ".ppm", ".pgm", ".pnm", ".bmp", ".tga"});
+}
+bool is_writable_image(const std::string& path) {
+  return listed(path, {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr", ".pfm"});
+}
+const char* readable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga"; }
+const char* writable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm"; }
 
 Image read_image(const std::string& path) {
   const Module& m = module();
+  check_readable(path);
   if (!m.read) throw MeshError(path, "cannot read images: " + m.error);
   Image img;
   std::string err;
@@ -64,6 +92,7 @@ Image read_image(const std::string& path) {
 
 std::vector<Image> read_image_pages(const std::string& path) {
   const Module& m = module();
+  check_readable(path);
   if (!m.pages) throw MeshError(path, "cannot read images: " + m.error);
   std::vector<Image> pages;
   std::string err;
@@ -73,6 +102,8 @@ std::vector<Image> read_image_pages(const std::string& path) {
 
 void write_image(const Image& img, const std::string& path, bool bits16) {
   const Module& m = module();
+  if (!is_writable_image(path))
+    throw MeshError(path, "not an image format texmap writes (by extension: " + std::string(writable_image_list()) + ")");
   if (!m.write) throw MeshError(path, "cannot write images: " + m.error);
   std::string err;
   if (m.write(&img, path.c_str(), bits16 ? 1 : 0, &err) != 0) throw MeshError(path, err);
