@@ -14,6 +14,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(TEXMAP_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+option(TEXMAP_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; -fsanitize=fuzzer,address,undefined)" OFF)
 
 # ---- Dependencies: all from Debian's packages (see ../shared/DEPENDENCIES.md) ----
 # OpenMesh first and in CONFIG mode: CGAL ships a FindOpenMesh.cmake that fails against Debian's config.
@@ -53,6 +54,17 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+endif()
+
+if(TEXMAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TEXMAP_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(mesh)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(mesh)

@@ -64,12 +64,7 @@ void check_mesh_format(const std::string& option, const std::string& path, unsig
 }  // namespace
 
 void IoPlan::check() const {
-  for (const Entry& o : outputs_) {
-    check_writable_place(o.option, o.path);
-    if (o.kind == Entry::Mesh) check_mesh_format(o.option, o.path, o.adds, o.drop_attributes);
-    if (o.kind == Entry::Image && !is_writable_image(o.path))
-      throw UsageError(named(o.option, o.path) + ": not an image format texmap writes (" + writable_image_list() + ")");
-  }
+  // Collisions first: they are the usage error that matters most (an input about to be destroyed).
   for (const Entry& o : outputs_)
     for (size_t i = 0; i < inputs_.size(); ++i) {
       const Entry& in = inputs_[i];
@@ -83,6 +78,12 @@ void IoPlan::check() const {
       if (same_file(outputs_[i].path, outputs_[j].path))
         throw UsageError(named(outputs_[i].option, outputs_[i].path) + " and " + named(outputs_[j].option, outputs_[j].path) +
                          " are the same file: one output would overwrite the other");
+  for (const Entry& o : outputs_) {
+    check_writable_place(o.option, o.path);
+    if (o.kind == Entry::Mesh) check_mesh_format(o.option, o.path, o.adds, o.drop_attributes);
+    if (o.kind == Entry::Image && !is_writable_image(o.path))
+      throw UsageError(named(o.option, o.path) + ": not an image format texmap writes (" + writable_image_list() + ")");
+  }
 }
 
 }  // namespace texmap::cli

@@ -45,6 +45,11 @@ MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, W
   // Draco allows 1..255 components per attribute; texmap reads 3 for positions and normals, 2 for UVs, up to 4 for
   // colours, and converts no more than it has room for.
   auto check_components = [&](const draco::PointAttribute* a, int want, const char* what) {
+    // Values are converted from the attribute's stored type; a bool attribute would load arbitrary bytes as bool
+    // (undefined behaviour inside Draco's converter), and an unknown type has no conversion.
+    if (a && (a->data_type() == draco::DT_BOOL || a->data_type() <= draco::DT_INVALID || a->data_type() > draco::DT_FLOAT64))
+      throw MeshError(path, std::string("Draco ") + what + " attribute has data type " + std::to_string(a->data_type()) +
+                                ", not a number type");
     if (a && a->num_components() < want)
       throw MeshError(path, std::string("Draco ") + what + " attribute has " + std::to_string(a->num_components()) +
                                 " component(s), needs " + std::to_string(want));
@@ -130,8 +135,8 @@ MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, W
 // to the file) and a time limit (the parent kills it), and the result comes back through a pipe.
 namespace {
 
-size_t memory_budget(size_t file_bytes) { return (size_t(160) << 20) + 100 * file_bytes; }
-double time_budget_seconds(size_t file_bytes) { return 1.5 + static_cast<double>(file_bytes) / 1e6; }
+size_t memory_budget(size_t file_bytes) { return (size_t(192) << 20) + 400 * file_bytes; }
+double time_budget_seconds(size_t file_bytes) { return 1.5 + 2.0 * static_cast<double>(file_bytes) / 1e6; }
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;

@@ -12,7 +12,7 @@ target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patc
 file(GLOB TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
-target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_hypertexture texmap_patch texmap_mapping texmap_mesh GTest::gtest GTest::gtest_main
+target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(texmap_tests PRIVATE
   TEXMAP_BINARY="$<TARGET_FILE:texmap>"
@@ -57,3 +57,5 @@ add_executable(texmap_bench_patch bench/bench_patch.cpp)
 target_link_libraries(texmap_bench_patch PRIVATE texmap_testsupport texmap_patch texmap_mapping TBB::tbb)
 target_include_directories(texmap_bench_patch PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_patch_smoke COMMAND texmap_bench_patch --quick)
+
+add_subdirectory(fuzz)

@@ -20,7 +20,7 @@ struct Image {
 // extension names, and a file whose extension is not listed is refused before any reader sees its bytes: hostile data
 // never reaches a reader texmap does not test.
 //   read:  .png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga
-//   write: .png .jpg .jpeg .exr .tif .tiff .hdr .pfm
+//   write: .png .jpg .jpeg .exr .tif .tiff .hdr
 bool is_readable_image(const std::string& path);
 bool is_writable_image(const std::string& path);
 const char* readable_image_list();

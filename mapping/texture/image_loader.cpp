@@ -75,10 +75,10 @@ bool is_readable_image(const std::string& path) {
   return listed(path, {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr", ".pfm", ".ppm", ".pgm", ".pnm", ".bmp", ".tga"});
 }
 bool is_writable_image(const std::string& path) {
-  return listed(path, {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr", ".pfm"});
+  return listed(path, {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr"});
 }
 const char* readable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga"; }
-const char* writable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm"; }
+const char* writable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr"; }
 
 Image read_image(const std::string& path) {
   const Module& m = module();

@@ -28,4 +28,12 @@ struct RunResult {
 // Runs `binary args` through /bin/sh (args are passed as written: quote them yourself).
 RunResult run(const std::string& binary, const std::string& args);
 
+// Runs `binary args` (split on spaces, no shell) and measures it: wall time and peak memory (ru_maxrss of the process
+// and every child it waited for).
+struct MeasuredRun : RunResult {
+  double seconds = 0;
+  long peak_kb = 0;
+};
+MeasuredRun run_measured(const std::string& binary, const std::string& args);
+
 }  // namespace texmap::test

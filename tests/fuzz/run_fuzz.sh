@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, AddressSanitizer + UBSan) into build-fuzz/ and runs each for a bounded time;
+# exits non-zero on any finding (crash, sanitizer report, timeout, out-of-memory) and keeps the input that caused it.
+#   tests/fuzz/run_fuzz.sh                  every target, FUZZ_SECONDS each (default 60), FUZZ_JOBS at a time (default 2)
+#   FUZZ_SECONDS=900 tests/fuzz/run_fuzz.sh obj ply      a longer campaign on some targets
+# The corpus grows in build-fuzz/corpus/TARGET (seeded from tests/fuzz/corpus/TARGET; the repository copy is never
+# changed). A finding is left in build-fuzz/findings/TARGET/: add it to tests/fuzz/regressions/TARGET/ with the fix.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+SECONDS_EACH=${FUZZ_SECONDS:-60}
+JOBS=${FUZZ_JOBS:-2}
+B=${FUZZ_BUILD_DIR:-build-fuzz}
+TARGETS=("$@")
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(obj ply off stl drc bpt image roundtrip)
+
+CCACHE=()
+command -v ccache >/dev/null && CCACHE=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DTEXMAP_FUZZ=ON "${CCACHE[@]}" >/dev/null
+cmake --build "$B" -j "$(nproc)" >/dev/null
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:allocator_may_return_null=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+run_one() {
+  local t=$1
+  mkdir -p "$B/corpus/$t" "$B/findings/$t" "$B/logs"
+  local log="$B/logs/$t.log"
+  if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 \
+       -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
+    echo "ok" >"$B/logs/$t.status"
+  else
+    echo "FINDING" >"$B/logs/$t.status"
+  fi
+}
+running=0
+for t in "${TARGETS[@]}"; do
+  run_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$JOBS" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+
+status=0
+printf '%-10s %-8s %12s %10s %8s %8s\n' target result executions exec/s cov features
+for t in "${TARGETS[@]}"; do
+  log="$B/logs/$t.log"
+  res=$(cat "$B/logs/$t.status" 2>/dev/null || echo "FINDING")
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
+  ft=$(grep -oE 'ft: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
+  printf '%-10s %-8s %12s %10s %8s %8s\n' "$t" "$res" "$execs" "$speed" "$cov" "$ft"
+  if [ "$res" != ok ]; then
+    status=1
+    echo "---- $t: finding (log $log, input in $B/findings/$t/) ----" >&2
+    grep -E 'ERROR|SUMMARY|runtime error|finding|Test unit written|Base64' "$log" | head -20 >&2 || true
+  fi
+done
+exit $status
