@@ -194,6 +194,21 @@ TEST(Hostile, Writers) {
   EXPECT_FALSE(test::file_exists(d.file("points.stl")));
 }
 
+// A PNG that declares w x h (8-bit RGB) and holds 16 bytes of image data: signature, IHDR, IDAT, IEND, with CRCs.
+std::string png_header(uint32_t w, uint32_t h) {
+  auto be32 = [](uint32_t x) { return std::string{char(x >> 24), char(x >> 16), char(x >> 8), char(x)}; };
+  auto chunk = [&](const std::string& type_and_data) {
+    uint32_t crc = 0xffffffffu;  // CRC-32 of the chunk type and data, as PNG defines it
+    for (unsigned char c : type_and_data) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return be32(static_cast<uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc ^ 0xffffffffu);
+  };
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR" + be32(w) + be32(h) + std::string("\x08\x02\x00\x00\x00", 5)) +
+         chunk("IDAT" + std::string(16, '\0')) + chunk("IEND");
+}
+
 TEST(Hostile, Images) {
   test::TempDir d;
   // A truncated JPEG (head -c 5000) is an error, never a map of constant grey.
@@ -211,6 +226,8 @@ TEST(Hostile, Images) {
   // Headers declaring 20000 x 20000 (4-13 GB allocated before a pixel was read).
   write_bytes(d.file("big.ppm"), "P6\n20000 20000\n255\n");
   expect_refused("lookup " + d.file("big.ppm") + " --uv 0.5,0.5", d.file("big.ppm"), "20000 x 20000");
+  write_bytes(d.file("big.png"), png_header(20000, 20000));
+  expect_refused("lookup " + d.file("big.png") + " --uv 0.5,0.5", d.file("big.png"), "20000 x 20000");
   write_bytes(d.file("big2.ppm"), "P5\n8000 8000\n255\n");  // under the absolute limit, far beyond the file
   expect_refused("lookup " + d.file("big2.ppm") + " --uv 0.5,0.5", d.file("big2.ppm"), "more than a 17-byte file can hold");
   // IFF data named .png reached OpenImageIO's IFF reader (heap corruption): only the PNG reader sees it now.
