@@ -74,11 +74,7 @@ Runner add_project_command(CLI::App& app) {
     progress.finish();
     const auto t2 = std::chrono::steady_clock::now();
     print_info(describe_surface(rep.surface));
-    if (rep.misses) print_info("warning: " + std::to_string(rep.misses) + " point(s) missed the surface; their UVs were kept");
-    if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
-    if (rep.refine_capped)
-      print_info("warning: --max-uv-error " + std::to_string(opt.max_uv_error) + " not reached (largest remaining error " +
-                 std::to_string(rep.max_uv_error) + "); raise --max-faces");
+    print_projection_warnings(rep, opt);
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     const auto t3 = std::chrono::steady_clock::now();
     print_write_report(wr, c->output);

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <map>
 
 namespace texmap::cli {
@@ -34,6 +35,8 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
                   "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
   if (with_max_faces)
     sub.add_option("--max-faces", c.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+  sub.add_option("--max-rounds", c.max_rounds, "Stop --max-uv-error splitting after this many rounds (with a warning)")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
 }
 
 ProjectOptions to_options(const ProjectionCli& c) {
@@ -46,15 +49,31 @@ ProjectOptions to_options(const ProjectionCli& c) {
   if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
   o.axis = parse_vec3(c.axis, "--axis");
   o.ref = parse_vec3(c.ref, "--ref");
-  if (c.radius > 0) o.radius = c.radius;
-  if (c.height > 0) o.height = c.height;
+  // A given radius or height must be a positive finite number: nan, -1 and 0 are usage errors, never "fitted".
+  auto positive = [](const std::string& text, const char* option) {
+    double x = 0;
+    try {
+      size_t used = 0;
+      x = std::stod(text, &used);
+      if (used != text.size()) x = NAN;
+    } catch (const std::exception&) {
+      x = NAN;
+    }
+    if (!(x > 0) || !std::isfinite(x))
+      throw UsageError(std::string(option) + " '" + excerpt(text, 40) + "' must be a positive finite number (object units)");
+    return x;
+  };
+  if (!c.radius.empty()) o.radius = positive(c.radius, "--radius");
+  if (!c.height.empty()) o.height = positive(c.height, "--height");
   if (!c.bounds.empty()) o.bounds = parse_bounds(c.bounds, "--bounds");
   if (!c.centroid.empty()) o.centroid = parse_vec3(c.centroid, "--centroid");
   if (!c.theta.empty()) o.theta_deg = parse_range(c.theta, "--theta");
   if (!c.phi.empty()) o.phi_deg = parse_range(c.phi, "--phi");
   if ((o.theta_deg || o.phi_deg) && o.onto != SurfaceKind::Sphere) throw UsageError("--theta and --phi apply to --onto sphere only");
   if (o.bounds && o.onto != SurfaceKind::Plane) throw UsageError("--bounds applies to --onto plane only");
-  if (c.height > 0 && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
+  if (o.height && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
+  if (o.radius && o.onto != SurfaceKind::Cylinder && o.onto != SurfaceKind::Sphere)
+    throw UsageError("--radius applies to --onto cylinder and sphere only");
   const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
                                                   {"area", NormalSource::Area}, {"face", NormalSource::Face}};
   o.normals = ns.at(c.normals);
@@ -62,7 +81,25 @@ ProjectOptions to_options(const ProjectionCli& c) {
   o.on_miss = om.at(c.on_miss);
   o.max_uv_error = c.max_uv_error;
   o.max_faces = c.max_faces;
+  o.max_rounds = c.max_rounds;
   return o;
+}
+
+void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& opt) {
+  if (rep.misses) {
+    std::string what = rep.misses_mapped_by_surface ? "mapped along the surface's normal instead (--on-miss surface)"
+                                                    : "their UVs were kept (--on-miss keep)";
+    print_info("warning: " + std::to_string(rep.misses) + " point(s) missed the surface along --via " + to_string(opt.via) +
+               "; " + what);
+  }
+  if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
+  if (rep.refine_capped) {
+    const std::string limit = rep.stop_reason == "face limit"
+                                  ? "stopped by the face limit (--max-faces " + std::to_string(opt.max_faces) + "): raise --max-faces"
+                                  : "stopped by the round limit (--max-rounds " + std::to_string(opt.max_rounds) + "): raise --max-rounds";
+    print_info("warning: --max-uv-error " + std::to_string(opt.max_uv_error) + " not reached (largest remaining error " +
+               std::to_string(rep.max_uv_error) + ", " + std::to_string(rep.faces_after) + " faces); " + limit);
+  }
 }
 
 
@@ -75,6 +112,7 @@ WrapMode ensure_uvs(Mesh& mesh, const ProjectionCli& c, const std::string& input
   const ProjectOptions po = to_options(c);
   const ProjectReport pr = project_mesh(mesh, po);
   print_info(describe_surface(pr.surface));
+  print_projection_warnings(pr, po);
   report["projection"] = project_report_json(pr, po);
   const bool periodic = po.onto == SurfaceKind::Cylinder || po.onto == SurfaceKind::Sphere;
   return WrapMode{periodic ? Wrap::Periodic : Wrap::Clamp, Wrap::Clamp};

@@ -18,8 +18,10 @@ namespace texmap::cli {
 struct ProjectionCli {
   std::string onto, via = "surface", center, axis = "0,0,1", ref = "1,0,0", bounds, centroid, theta, phi;
   std::string normals = "input", on_miss = "surface";
-  double radius = 0, height = 0, max_uv_error = 0;
+  std::string radius, height;  // as given (empty: fitted); validated in to_options
+  double max_uv_error = 0;
   size_t max_faces = 20000000;
+  int max_rounds = 40;
 };
 
 // Adds --onto (required when onto_required), --via, --center, --axis, --ref, --radius, --height, --bounds,
@@ -28,6 +30,8 @@ struct ProjectionCli {
 void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces = true);
 // Throws UsageError for inconsistent values.
 ProjectOptions to_options(const ProjectionCli& c);
+// Misses, corners outside [0,1], and a --max-uv-error that stopped early (naming the limit that stopped it).
+void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& opt);
 
 // For commands that need UVs: projects when --onto was given (the report goes to report["projection"]), else
 // requires the input's own UVs (UsageError naming the file). Returns the wrap mode maps should default to:

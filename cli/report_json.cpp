@@ -70,6 +70,7 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   j["samples"] = r.samples;
   j["corners"] = r.corners;
   j["misses"] = r.misses;
+  j["misses_mapped_by_surface"] = r.misses_mapped_by_surface;
   j["zero_normals"] = r.zero_normals;
   j["outside"] = r.outside;
   j["pole_corners"] = r.pole_corners;
@@ -77,7 +78,8 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   if (opt.max_uv_error > 0)
     j["refine"] = {{"max_uv_error", opt.max_uv_error}, {"faces_before", r.faces_before}, {"faces_after", r.faces_after},
                    {"faces_added", r.faces_after - r.faces_before}, {"rounds", r.refine_rounds},
-                   {"largest_remaining_error", r.max_uv_error}, {"reached", !r.refine_capped}};
+                   {"largest_remaining_error", r.max_uv_error}, {"reached", !r.refine_capped},
+                   {"stop_reason", r.stop_reason}, {"max_rounds", opt.max_rounds}, {"max_faces", opt.max_faces}};
   return j;
 }
 

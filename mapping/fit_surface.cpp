@@ -83,10 +83,16 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
     case SurfaceKind::Cylinder: {
       CylinderSurface s;
       if (!opt.center) {
-        // Axis through the centroid; the base circle's centre at the lowest point along the axis.
-        frame.c = frame.c + lo[2] * frame.a;
-        hi[2] -= lo[2];
-        lo[2] = 0;
+        // Axis through the centroid; the base circle's centre at the lowest point along the axis. Moving the centre
+        // rounds: the lowest point may land an ulp below the base (v < 0). Step the centre down until it is not.
+        const Vec3d c0 = frame.c;
+        double step = lo[2];
+        for (int it = 0; it < 64; ++it) {
+          frame.c = c0 + step * frame.a;
+          local_extent(om, frame, lo, hi);
+          if (lo[2] >= 0) break;
+          step += 2 * lo[2] - std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(step)) * (it + 1);
+        }
       }
       s.frame = frame;
       double rmax = 0;

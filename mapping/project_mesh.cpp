@@ -87,7 +87,8 @@ const Frame& frame_of(const Surface& s) {
 
 struct Sample {
   SurfaceUV uv;
-  bool miss = false;  // O-mapping missed and the fallback was "keep"
+  bool miss = false;       // O-mapping missed and the fallback was "keep"
+  bool fell_back = false;  // O-mapping missed and the point was mapped along the surface's normal instead
 };
 
 struct Context {
@@ -125,7 +126,7 @@ int box_side(const Context& cx, const Polygons& g, size_t f) {
 }
 
 struct AssignStats {
-  size_t misses = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0;
+  size_t misses = 0, fallbacks = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0;
 };
 
 double theta_span(const Surface& s) {
@@ -146,6 +147,7 @@ Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side,
     case OnMiss::Surface:
       map_local(cx, Via::Surface, p, n, side, s.uv);
       s.miss = false;
+      s.fell_back = true;
       break;
     case OnMiss::Error:
       throw MeshError("", std::string(per_corner ? "corner " : "vertex ") + std::to_string(element) + ": the line along " +
@@ -185,7 +187,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
       }
     }
   });
-  for (const auto& s : samples) st.misses += s.miss;
+  for (const auto& s : samples) st.misses += s.miss || s.fell_back, st.fallbacks += s.fell_back;
   if (cx.opt->via == Via::Normal) {
     if (g.CN.empty()) {
       for (const auto& n : g.N) st.zero_normals += !(n.sqrnorm() > 0);
@@ -407,9 +409,18 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
       while (true) {
         std::unordered_map<uint64_t, int> marks;
         rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, marks);
-        if (marks.empty()) break;
-        if (rep.refine_rounds >= opt.max_rounds || g.faces() >= opt.max_faces) {
+        if (marks.empty()) {
+          rep.stop_reason = "tolerance reached";
+          break;
+        }
+        if (g.faces() >= opt.max_faces) {
           rep.refine_capped = true;
+          rep.stop_reason = "face limit";
+          break;
+        }
+        if (rep.refine_rounds >= opt.max_rounds) {
+          rep.refine_capped = true;
+          rep.stop_reason = "round limit";
           break;
         }
         g = split(g, marks);
@@ -426,6 +437,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   rep.samples = (std::holds_alternative<BoxSurface>(rep.surface) || !g.CN.empty()) ? g.cv.size() : g.nv;
   rep.corners = g.cv.size();
   rep.misses = st.misses;
+  rep.misses_mapped_by_surface = st.fallbacks;
   rep.outside = st.outside;
   rep.pole_corners = st.poles;
   rep.seam_faces = st.seam_faces;

@@ -36,7 +36,7 @@ struct ProjectOptions {
   OnMiss on_miss = OnMiss::Surface;
   double max_uv_error = 0;                     // 0: no refinement
   size_t max_faces = 20000000;                 // refinement stops at this many faces
-  int max_rounds = 16;                         // refinement rounds at most
+  int max_rounds = 40;                         // refinement rounds at most (--max-rounds)
   std::function<void(int round, size_t faces)> progress;  // called after every refinement round (may be empty)
 };
 
@@ -49,7 +49,8 @@ struct ProjectReport {
   std::string normals_used;    // "input", "input (per corner)", "angle", "area", "face"
   size_t samples = 0;          // points projected (vertices, or corners where normals are per corner)
   size_t corners = 0;
-  size_t misses = 0;           // O-mapping found no intersection
+  size_t misses = 0;           // O-mapping found no intersection (counted whatever --on-miss did)
+  size_t misses_mapped_by_surface = 0;  // of those, mapped along the surface's normal (--on-miss surface)
   size_t outside = 0;          // corners whose (u, v) lies outside [0,1]^2 (outside the part / the bounds)
   size_t pole_corners = 0;     // corners with no defined angle (pole, axis), given the mean u of their face
   size_t seam_faces = 0;       // faces whose corners were unwrapped across the periodic seam
@@ -59,6 +60,7 @@ struct ProjectReport {
   int refine_rounds = 0;
   double max_uv_error = 0;     // largest remaining error of linear interpolation (UV units), when measured
   bool refine_capped = false;  // stopped by max_faces or max_rounds before reaching the tolerance
+  std::string stop_reason;     // "tolerance reached", "face limit" (max_faces), "round limit" (max_rounds); "" if no refinement
 };
 
 }  // namespace texmap

@@ -155,7 +155,10 @@ TEST(Projections, MissesFallBackErrorOrKeep) {
   o.height = 2;
   Mesh a = m;
   ProjectReport r = project_mesh(a, o);
-  EXPECT_EQ(r.misses, 0u);  // fell back to --via surface
+  // Every line misses; the misses are counted whatever --on-miss does (issue 15), and all of them fell back to --via
+  // surface.
+  EXPECT_EQ(r.misses, a.om.n_vertices());
+  EXPECT_EQ(r.misses_mapped_by_surface, a.om.n_vertices());
   // Fallback is the radial projection: u from the angle of the point, v = (z + 1) / 2 = 0.5.
   for (auto f : a.om.faces())
     for (auto h : a.om.fh_range(f)) EXPECT_NEAR(a.om.texcoord2D(h)[1], 0.5, 1e-15);
