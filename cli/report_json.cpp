@@ -71,6 +71,7 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   j["corners"] = r.corners;
   j["misses"] = r.misses;
   j["misses_mapped_by_surface"] = r.misses_mapped_by_surface;
+  j["axis_faces_split"] = r.axis_faces_split;
   j["zero_normals"] = r.zero_normals;
   j["outside"] = r.outside;
   j["pole_corners"] = r.pole_corners;

@@ -3,6 +3,10 @@
 #include "mesh/diagnostics.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <string>
+#include <string_view>
 #include <cmath>
 #include <limits>
 
@@ -18,6 +22,42 @@ void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
     lo.minimize(l);
     hi.maximize(l);
   }
+}
+
+// The resolution of the input's coordinates: the largest spacing of the grid its numbers lie on, read from the numbers
+// themselves. A coordinate that is a float32 value resolves to float's ulp; one written with 6 decimals to 1e-6; a
+// full double to its own ulp. A centre fitted from such data (centroid, lowest point) can be off by about this much
+// from the centre the data were made around, so a point closer to the fitted axis than this cannot be told from one
+// on it (CGAL's icosphere: 6-decimal coordinates, poles exactly on the axis, a centroid 1e-10 off).
+double coordinate_resolution(const PolyMesh& om) {
+  const size_t n = om.n_vertices();
+  const size_t step = std::max<size_t>(1, n / 65536);
+  double decimal = std::numeric_limits<double>::infinity(), float_ulp = 0, double_ulp = 0;
+  bool all_float = true;
+  char buf[64];
+  for (size_t i = 0; i < n; i += step) {
+    const Vec3d& p = om.point(OpenMesh::VertexHandle(static_cast<int>(i)));
+    for (int k = 0; k < 3; ++k) {
+      const double x = p[k];
+      if (x == 0 || !std::isfinite(x)) continue;
+      const float xf = static_cast<float>(x);
+      if (static_cast<double>(xf) == x) float_ulp = std::max(float_ulp, double(std::abs(std::nextafter(xf, 0.0f) - xf)));
+      else all_float = false;
+      double_ulp = std::max(double_ulp, std::abs(std::nextafter(x, 0.0) - x));
+      // The shortest decimal that reads back as x: the place of its last digit. Every coordinate of a file written
+      // with D decimals lies on the 10^-D grid (some by chance on a coarser one), so the grid is the finest place seen.
+      const auto res = std::to_chars(buf, buf + sizeof buf, x);
+      const std::string_view t(buf, static_cast<size_t>(res.ptr - buf));
+      const size_t e = t.find('e');
+      const std::string_view mant = t.substr(0, e);
+      const int exp10 = e == std::string_view::npos ? 0 : std::atoi(std::string(t.substr(e + 1)).c_str());
+      const size_t dot = mant.find('.');
+      const int frac = dot == std::string_view::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
+      decimal = std::min(decimal, std::pow(10.0, exp10 - frac));
+    }
+  }
+  if (all_float && float_ulp > 0) return float_ulp;  // float32 data (binary PLY, STL, Draco)
+  return std::isfinite(decimal) ? std::max(decimal, double_ulp) : double_ulp;
 }
 
 void check_positive(double x, const char* what) {
@@ -55,6 +95,9 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
   double mag = 0;
   for (int k = 0; k < 3; ++k) mag = std::max(mag, std::abs(frame.c[k]));
   const double axis_eps = 16 * std::numeric_limits<double>::epsilon() * (mag + size);
+  // Poles and axis points: also within the error of a fitted centre (the data's own resolution, see above).
+  // Never more than 1e-6 of the mesh's size: past that a point is off the axis whatever the data's grid.
+  const double pole_eps = opt.center ? axis_eps : std::max(axis_eps, std::min(coordinate_resolution(om), 1e-6 * size));
   // Normals computed from positions carry that error divided by the edge lengths they come from.
   double edge_sum = 0;
   if (opt.via == Via::Normal)  // only lines along normals use it
@@ -101,7 +144,7 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
         rmax = std::max(rmax, std::hypot(l[0], l[1]));
       }
       s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
-      s.axis_eps = axis_eps;
+      s.axis_eps = pole_eps;
       s.noise = noise;
       s.H = opt.height.value_or(hi[2] - lo[2] > 0 ? hi[2] - std::min(0.0, lo[2]) : size);
       check_positive(s.R, "--radius");
@@ -114,7 +157,7 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
       double rmax = 0;
       for (auto v : om.vertices()) rmax = std::max(rmax, (om.point(v) - frame.c).norm());
       s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
-      s.axis_eps = axis_eps;
+      s.axis_eps = pole_eps;
       s.noise = noise;
       check_positive(s.R, "--radius");
       if (opt.theta_deg) {

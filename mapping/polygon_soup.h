@@ -24,6 +24,7 @@ struct Polygons {
   std::vector<Vec3d> attr_vn;     // per-vertex normals of the input, or empty
   std::vector<Vec3d> attr_cn;     // per-corner normals of the input, or empty
   std::vector<Vec2d> old_uv;      // per-corner UVs of the input, or empty
+  std::vector<char> on_axis;      // per vertex: 1 for a vertex placed on the surface's axis (a pole), or empty
   size_t faces() const { return offs.size() - 1; }
 };
 
@@ -47,6 +48,11 @@ struct EdgeKey {
 // error was chased along a fan of ever thinner triangles), while --max-uv-error converges faster without it (its
 // pole fans would otherwise keep bisecting their spokes).
 Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure = false);
+
+// Each listed face (ascending) becomes the fan of triangles around a new vertex at its point, marked on_axis; the
+// new vertex's attributes are the means of the face's corners. The point lies inside the face, so neighbours keep
+// their edges (no T-junction).
+Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at);
 
 // Every polygon with more than 3 corners becomes its fan of triangles (corner attributes kept).
 Polygons fan_triangulate(const Polygons& g);

@@ -159,7 +159,10 @@ Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side,
 }
 
 // Maps every corner. per_corner: samples per corner (corner normals); box: always per corner (side per face).
-void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st) {
+// winds (optional): per face, 1 when its corners' angles wind around the axis (the face contains the axis, with no
+// corner on it); only for surfaces periodic over a whole turn.
+void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
+            std::vector<char>* winds = nullptr) {
   const Surface& surf = *cx.surface;
   const bool is_box = std::holds_alternative<BoxSurface>(surf);
   const bool per_corner = is_box || !g.CN.empty();
@@ -188,6 +191,10 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
     }
   });
   for (const auto& s : samples) st.misses += s.miss || s.fell_back, st.fallbacks += s.fell_back;
+  // Vertices placed on the axis (where a face around it was split) are poles whatever rounding says.
+  if (!g.on_axis.empty())
+    for (size_t i = 0; i < samples.size(); ++i)
+      if (g.on_axis[per_corner ? g.cv[i] : i]) samples[i].uv.theta_defined = false;
   if (cx.opt->via == Via::Normal) {
     if (g.CN.empty()) {
       for (const auto& n : g.N) st.zero_normals += !(n.sqrnorm() > 0);
@@ -202,6 +209,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
   const double span = theta_span(surf), t0 = theta0(surf);
   const bool periodic = span > 0;
   const bool check_u = !periodic || span < 2 * M_PI - 1e-12;  // a whole revolution has no "outside" in u
+  if (winds) winds->assign(periodic && !check_u ? nf : 0, 0);
   tbb::combinable<AssignStats> part;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 2048), [&](const tbb::blocked_range<size_t>& range) {
   AssignStats& st = part.local();
@@ -240,6 +248,18 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
         for (uint32_t k = b; k < e; ++k) th[k - b] -= shift;
       }
       st.seam_faces += unwrapped;
+      if (winds && !winds->empty()) {
+        // The turning of the corners' angles around the face: +-2pi when the axis passes through the face.
+        double turn = 0;
+        bool all = true;
+        for (uint32_t k = b; k < e && all; ++k) {
+          const Sample& s0 = S(k);
+          const Sample& s1 = S(k + 1 < e ? k + 1 : b);
+          all = !s0.miss && !s1.miss && s0.uv.theta_defined && s1.uv.theta_defined;
+          turn += std::remainder(s1.uv.theta - s0.uv.theta, 2 * M_PI);
+        }
+        if (all && std::abs(turn) > M_PI) (*winds)[f] = 1;
+      }
       const double mean_u = ref >= 0 ? (mean - t0) / span : 0.5;
       for (uint32_t k = b; k < e; ++k) {
         const Sample& s = S(k);
@@ -340,8 +360,22 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
         if (err > tol) all = true;
       }
       if (all) {
-        local_marks[f].clear();
-        for (uint32_t k = b; k < e; ++k) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k + 1 < e ? k + 1 : b]));
+        // Split the whole face. A face at a pole whose other corners span a wide angle first has only its edges away
+        // from the pole split: halving its spokes would make a child that does not touch the pole, spans as wide an
+        // angle at half the distance, and errs as much in u (scale-invariant), a cascade no round ends (measured on
+        // nefertiti's split pole: stuck at 0.0034). Once the angle is narrow, the spokes are split too (the v error
+        // along them needs it).
+        bool touches_pole = false;
+        double ulo = 1e300, uhi = -1e300;
+        for (uint32_t k = b; k < e; ++k) {
+          if (pole[k]) touches_pole = true;
+          else ulo = std::min(ulo, uv[k][0]), uhi = std::max(uhi, uv[k][0]);
+        }
+        const bool wide_fan = touches_pole && uhi - ulo > 0.125 * (2 * M_PI / std::max(theta_span(*cx.surface), 1e-300));
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t k2 = k + 1 < e ? k + 1 : b;
+          if (!wide_fan || (!pole[k] && !pole[k2])) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k2]));
+        }
       }
       face_err[f] = worst;
     }
@@ -404,7 +438,28 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   std::vector<char> pole;
   AssignStats st;
   try {
-    assign(cx, g, uv, pole, st);
+    std::vector<char> winds;
+    assign(cx, g, uv, pole, st, &winds);
+    // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of
+    // more than half a turn. It contains the pole: split it there, the new vertex a pole like any other.
+    std::vector<std::pair<uint32_t, Vec3d>> at;
+    for (size_t f = 0; f < winds.size(); ++f) {
+      if (!winds[f]) continue;
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      Vec3d n(0, 0, 0);
+      const Vec3d l0 = cx.frame->local(g.P[g.cv[b]]);
+      for (uint32_t k = b + 1; k + 1 < e; ++k)
+        n += cross(cx.frame->local(g.P[g.cv[k]]) - l0, cx.frame->local(g.P[g.cv[k + 1]]) - l0);
+      if (!(std::abs(n[2]) > 1e-9 * n.norm())) continue;  // parallel to the axis: the axis does not cross it
+      const double t = dot(n, l0) / n[2];
+      at.emplace_back(static_cast<uint32_t>(f), cx.frame->world(Vec3d(0, 0, t)));
+    }
+    if (!at.empty()) {
+      g = split_faces_at(g, at);
+      rep.axis_faces_split = at.size();
+      st = AssignStats{};
+      assign(cx, g, uv, pole, st);
+    }
     if (opt.max_uv_error > 0) {
       while (true) {
         std::unordered_map<uint64_t, int> marks;

@@ -1,0 +1,151 @@
+// Poles and the axis on meshes built the way real files are: decimals rounded by the writer (so a fitted centre is
+// off the axis by more than rounding of the arithmetic), and closed scans whose pole falls inside a face.
+#include "mapping/project_mesh.h"
+#include "mapping/uv_quality.h"
+#include "mesh/mesh_soup.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace texmap {
+namespace {
+
+// An octahedron subdivided `level` times (midpoints), pushed onto the sphere of radius r: vertices exactly on the
+// three axes. `rotate` is applied to every vertex, then coordinates are rounded to `decimals` (-1: not rounded), as a
+// file written with that many decimals holds them.
+Mesh octasphere(int level, double r, const std::function<Vec3d(const Vec3d&)>& rotate, int decimals) {
+  std::vector<Vec3d> P = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::array<int, 3>> T = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto m = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      P.push_back((P[a] + P[b]).normalized());
+      return mid[key] = static_cast<int>(P.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> U;
+    for (const auto& t : T) {
+      const int a = m(t[0], t[1]), b = m(t[1], t[2]), c = m(t[2], t[0]);
+      U.push_back({t[0], a, c}), U.push_back({a, t[1], b}), U.push_back({c, b, t[2]}), U.push_back({a, b, c});
+    }
+    T = U;
+  }
+  MeshSoup s;
+  s.file = "octasphere";
+  const double scale = decimals >= 0 ? std::pow(10.0, decimals) : 0;
+  for (const Vec3d& p : P) {
+    Vec3d q = rotate(r * p);
+    if (decimals >= 0)
+      for (int k = 0; k < 3; ++k) q[k] = std::round(q[k] * scale) / scale;
+    s.positions.push_back(q);
+  }
+  for (const auto& t : T) {
+    for (int k : t) s.corner_vertex.push_back(k);
+    s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
+  }
+  Warnings w;
+  return build_mesh(std::move(s), w);
+}
+
+Vec3d same(const Vec3d& p) { return p; }
+
+// Largest u span of a face over its corners that are not poles.
+double u_span(const Mesh& m, OpenMesh::FaceHandle f, const std::vector<char>& pole_vertex) {
+  double lo = 1e9, hi = -1e9;
+  for (auto h : m.om.fh_range(f)) {
+    if (pole_vertex[m.om.to_vertex_handle(h).idx()]) continue;
+    lo = std::min(lo, m.om.texcoord2D(h)[0]), hi = std::max(hi, m.om.texcoord2D(h)[0]);
+  }
+  return hi - lo;
+}
+
+TEST(Poles, FittedCentreOffTheAxisByTheFilesRounding) {
+  // CGAL's sphere.off: 4 decimals, poles exactly at (0, +-r, 0); the centroid is then off the y axis by ~1e-10 and
+  // the pole vertices were not poles (0 pole corners, flipped faces). Projected about y, as the command.
+  const Mesh base = octasphere(3, 0.5, same, 4);
+  ProjectOptions o;
+  o.onto = SurfaceKind::Sphere;
+  o.axis = Vec3d(0, 1, 0);
+  o.ref = Vec3d(1, 0, 0);
+  Mesh m = base;
+  const ProjectReport r = project_mesh(m, o);
+  const Vec3d c = std::get<SphereSurface>(r.surface).frame.c;
+  ASSERT_GT(std::hypot(c[0], c[2]), 0.0) << "the test needs a centre off the axis";
+  // Each pole vertex of the octasphere has valence 4: 8 pole corners, and no face flipped in UV.
+  EXPECT_EQ(r.pole_corners, 8u);
+  EXPECT_EQ(measure_uv_quality(m).flipped_faces, 0u);
+  // The same with the centre given exactly: the same answer.
+  o.center = Vec3d(0, 0, 0);
+  Mesh m2 = base;
+  const ProjectReport r2 = project_mesh(m2, o);
+  EXPECT_EQ(r2.pole_corners, 8u);
+  EXPECT_EQ(measure_uv_quality(m2).flipped_faces, 0u);
+  // A given centre is exact: a vertex 1e-7 from that axis is not a pole; the axis then passes through one of the
+  // four faces around it, which is split there (3 pole corners at each end).
+  ProjectOptions near = o;
+  near.center = Vec3d(1e-7, 0, 0);
+  Mesh m3 = octasphere(3, 0.5, same, -1);
+  const ProjectReport r3 = project_mesh(m3, near);
+  EXPECT_EQ(r3.axis_faces_split, 2u);
+  EXPECT_EQ(r3.pole_corners, 6u);
+}
+
+TEST(Poles, TriangleAroundThePoleIsSplitAtThePole) {
+  // Rotate the octasphere so the z axis passes through the centres of two opposite faces: no vertex on the axis, a
+  // triangle around each pole (as bunny, armadillo, fandisk and nefertiti each have).
+  const Vec3d d = Vec3d(1, 1, 1).normalized();
+  const Vec3d axis = cross(d, Vec3d(0, 0, 1)).normalized();
+  const double ang = std::acos(dot(d, Vec3d(0, 0, 1)));
+  auto rot = [&](const Vec3d& p) {  // Rodrigues: d -> +z
+    return p * std::cos(ang) + cross(axis, p) * std::sin(ang) + axis * dot(axis, p) * (1 - std::cos(ang));
+  };
+  for (int decimals : {-1, 6}) {
+    Mesh m = octasphere(3, 1.0, rot, decimals);
+    for (auto v : m.om.vertices()) ASSERT_GT(std::hypot(m.om.point(v)[0], m.om.point(v)[1]), 1e-3);
+    const size_t faces = m.om.n_faces();
+    ProjectOptions o;
+    o.onto = SurfaceKind::Sphere;
+    o.center = Vec3d(0, 0, 0);  // exact: the split points are then exactly the poles of the surface
+    const ProjectReport r = project_mesh(m, o);
+    EXPECT_EQ(r.axis_faces_split, 2u);
+    EXPECT_EQ(m.om.n_faces(), faces + 4);  // each triangle became three around its pole
+    EXPECT_EQ(r.pole_corners, 6u);
+    std::vector<char> pole(m.om.n_vertices(), 0);
+    size_t on_axis = 0;
+    for (auto v : m.om.vertices()) {
+      const Vec3d p = m.om.point(v);
+      if (std::hypot(p[0], p[1]) < 1e-12) pole[v.idx()] = 1, ++on_axis;
+    }
+    EXPECT_EQ(on_axis, 2u);  // the new vertices sit on the axis, on the faces' planes
+    // No face spans more u than its true angular width: around a split pole each third spans about 1/3 turn, and
+    // elsewhere faces are narrow; the nonsense spans (> 1/2 turn) are gone.
+    for (auto f : m.om.faces()) EXPECT_LT(u_span(m, f, pole), 0.34) << f.idx();
+    EXPECT_EQ(measure_uv_quality(m).flipped_faces, 0u);
+    // Watertight still.
+    for (auto h : m.om.halfedges()) ASSERT_FALSE(m.om.is_boundary(h));
+  }
+}
+
+TEST(Poles, SplitPoleFansConvergeUnderMaxUVError) {
+  const Vec3d d = Vec3d(1, 1, 1).normalized();
+  const Vec3d axis = cross(d, Vec3d(0, 0, 1)).normalized();
+  const double ang = std::acos(dot(d, Vec3d(0, 0, 1)));
+  auto rot = [&](const Vec3d& p) {
+    return p * std::cos(ang) + cross(axis, p) * std::sin(ang) + axis * dot(axis, p) * (1 - std::cos(ang));
+  };
+  Mesh m = octasphere(2, 1.0, rot, -1);
+  ProjectOptions o;
+  o.onto = SurfaceKind::Sphere;
+  o.max_uv_error = 0.002;
+  const ProjectReport r = project_mesh(m, o);
+  EXPECT_EQ(r.stop_reason, "tolerance reached");
+  EXPECT_LE(r.max_uv_error, 0.002);
+  EXPECT_LT(r.refine_rounds, 20);
+}
+
+}  // namespace
+}  // namespace texmap
