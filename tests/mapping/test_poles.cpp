@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace texmap {
 namespace {
@@ -51,8 +52,6 @@ Mesh octasphere(int level, double r, const std::function<Vec3d(const Vec3d&)>& r
   return build_mesh(std::move(s), w);
 }
 
-Vec3d same(const Vec3d& p) { return p; }
-
 // Largest u span of a face over its corners that are not poles.
 double u_span(const Mesh& m, OpenMesh::FaceHandle f, const std::vector<char>& pole_vertex) {
   double lo = 1e9, hi = -1e9;
@@ -66,7 +65,19 @@ double u_span(const Mesh& m, OpenMesh::FaceHandle f, const std::vector<char>& po
 TEST(Poles, FittedCentreOffTheAxisByTheFilesRounding) {
   // CGAL's sphere.off: 4 decimals, poles exactly at (0, +-r, 0); the centroid is then off the y axis by ~1e-10 and
   // the pole vertices were not poles (0 pole corners, flipped faces). Projected about y, as the command.
-  const Mesh base = octasphere(3, 0.5, same, 4);
+  // Turned about y by an angle off every symmetry, so the rounding is not symmetric (as a generator's output is not).
+  auto turn = [](const Vec3d& p) {
+    const double a = 0.3;
+    return Vec3d(std::cos(a) * p[0] + std::sin(a) * p[2], p[1], -std::sin(a) * p[0] + std::cos(a) * p[2]);
+  };
+  Mesh base = octasphere(3, 0.5, turn, 6);
+  // One coordinate rounded the other way, one unit of the last digit (as a generator's own rounding does): the file
+  // loses its symmetry and the fitted centre moves off the axis by about 1e-9, the poles staying exactly on it.
+  {
+    const auto v = OpenMesh::VertexHandle(7);
+    ASSERT_GT(std::hypot(base.om.point(v)[0], base.om.point(v)[2]), 0.1);
+    base.om.point(v)[0] += 1e-6;
+  }
   ProjectOptions o;
   o.onto = SurfaceKind::Sphere;
   o.axis = Vec3d(0, 1, 0);
@@ -74,7 +85,9 @@ TEST(Poles, FittedCentreOffTheAxisByTheFilesRounding) {
   Mesh m = base;
   const ProjectReport r = project_mesh(m, o);
   const Vec3d c = std::get<SphereSurface>(r.surface).frame.c;
-  ASSERT_GT(std::hypot(c[0], c[2]), 0.0) << "the test needs a centre off the axis";
+  const double off = std::hypot(c[0], c[2]);
+  ASSERT_GT(off, 1e-12) << "the test needs a centre off the axis by more than rounding of the arithmetic";
+  ASSERT_LT(off, 1e-5) << off;
   // Each pole vertex of the octasphere has valence 4: 8 pole corners, and no face flipped in UV.
   EXPECT_EQ(r.pole_corners, 8u);
   EXPECT_EQ(measure_uv_quality(m).flipped_faces, 0u);
@@ -88,7 +101,7 @@ TEST(Poles, FittedCentreOffTheAxisByTheFilesRounding) {
   // four faces around it, which is split there (3 pole corners at each end).
   ProjectOptions near = o;
   near.center = Vec3d(1e-7, 0, 0);
-  Mesh m3 = octasphere(3, 0.5, same, -1);
+  Mesh m3 = octasphere(3, 0.5, turn, -1);
   const ProjectReport r3 = project_mesh(m3, near);
   EXPECT_EQ(r3.axis_faces_split, 2u);
   EXPECT_EQ(r3.pole_corners, 6u);
