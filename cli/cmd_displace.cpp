@@ -142,6 +142,8 @@ Runner add_displace_command(CLI::App& app) {
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
     if (c->limit) return run_limit(*c, filter);
+    if (c->uniform >= 0 && c->tolerance > 0)
+      throw UsageError("--uniform LEVEL splits every face LEVEL times whatever the error: it takes no --tolerance");
     if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
     Warnings w;
     Mesh mesh = read_mesh(c->input, w);
@@ -170,8 +172,14 @@ Runner add_displace_command(CLI::App& app) {
                     r.tolerance, r.faces_in, r.faces_out, r.rounds, r.estimated_error);
       print_info(b);
     }
-    if (!r.tolerance_reached)
-      print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces); raise --max-faces");
+    if (c->uniform < 0 && !r.tolerance_reached)
+      print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces, estimated error " +
+                 std::to_string(r.estimated_error) + ") by the " + r.stop_reason +
+                 (r.stop_reason == "face limit" ? " (--max-faces " + std::to_string(c->max_faces) + "): raise --max-faces"
+                                                : " (" + std::to_string(r.rounds) + " rounds)"));
+    if (c->uniform >= 0 && r.stop_reason == "face limit")
+      print_info("warning: --uniform " + std::to_string(c->uniform) + " stopped after " + std::to_string(r.rounds) +
+                 " level(s): the next would pass --max-faces " + std::to_string(c->max_faces));
     if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     print_write_report(wr, c->output);
@@ -183,7 +191,9 @@ Runner add_displace_command(CLI::App& app) {
       j["output"] = c->output;
       j["displace"] = {{"scale", c->scale}, {"midlevel", c->midlevel}, {"filter", to_string(filter)},
                        {"mode", c->uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c->uniform},
-                       {"tolerance", r.tolerance}, {"tolerance_reached", r.tolerance_reached},
+                       {"tolerance", r.tolerance},
+                       {"tolerance_reached", c->uniform >= 0 ? nlohmann::json() : nlohmann::json(r.tolerance_reached)},
+                       {"stop_reason", r.stop_reason}, {"max_faces", c->max_faces},
                        {"estimated_largest_error", r.estimated_error}, {"faces_in", r.faces_in}, {"faces_out", r.faces_out},
                        {"vertices_out", r.vertices_out}, {"rounds", r.rounds}, {"seam_positions", r.seam_positions},
                        {"flipped_faces", r.flipped_faces}};

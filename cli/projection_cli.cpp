@@ -18,7 +18,10 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
   if (onto_required) onto->required();
   sub.add_option("--via", c.via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
   sub.add_option("--center", c.center, "X,Y,Z: sphere centre, cylinder base centre, plane origin, box centre (default: fitted)");
-  sub.add_option("--axis", c.axis, "X,Y,Z: the surface's axis (plane normal)")->capture_default_str();
+  sub.add_option("--axis", c.axis,
+                 "X,Y,Z: the surface's axis (plane normal); or 'auto': the principal axis of the mesh's surface (area-"
+                 "weighted PCA, sign making its largest component positive: a Y-up scan gets 0,1,0); the axis chosen is "
+                 "printed as --axis X,Y,Z")->capture_default_str();
   sub.add_option("--ref", c.ref, "X,Y,Z: reference direction, u = 0 (made perpendicular to the axis)")->capture_default_str();
   sub.add_option("--radius", c.radius, "Sphere or cylinder radius, object units (default: fitted)");
   sub.add_option("--height", c.height, "Cylinder height along the axis, object units (default: fitted)");
@@ -47,7 +50,8 @@ ProjectOptions to_options(const ProjectionCli& c) {
   const std::map<std::string, Via> vias = {{"normal", Via::Normal}, {"centroid", Via::Centroid}, {"surface", Via::Surface}};
   o.via = vias.at(c.via);
   if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
-  o.axis = parse_vec3(c.axis, "--axis");
+  if (c.axis == "auto") o.axis_auto = true;
+  else o.axis = parse_vec3(c.axis, "--axis");
   o.ref = parse_vec3(c.ref, "--ref");
   // A given radius or height must be a positive finite number: nan, -1 and 0 are usage errors, never "fitted".
   auto positive = [](const std::string& text, const char* option) {

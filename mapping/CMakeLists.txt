@@ -25,7 +25,7 @@ add_library(texmap_mapping STATIC
   texture/texture.cpp
 )
 target_include_directories(texmap_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb ${CMAKE_DL_LIBS})
+target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # OpenImageIO lives in a module loaded on first use (see texture/image_io.cpp), next to the texmap executable.
 add_library(texmap_imageio MODULE texture/image_io.cpp)

@@ -2,6 +2,8 @@
 
 #include "mesh/diagnostics.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
@@ -84,9 +86,50 @@ const char* to_string(Via v) {
   return "?";
 }
 
+Vec3d principal_axis(const PolyMesh& om) {
+  // Second moments of each fan triangle (a, b, c; area A): A/12 (sum_i v_i v_i^T + (sum_i v_i)(sum_i v_i)^T), taken
+  // about the first vertex for accuracy far from the origin, then moved to the area centroid.
+  const Vec3d o = om.n_vertices() ? om.point(OpenMesh::VertexHandle(0)) : Vec3d(0, 0, 0);
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d S = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (auto f : om.faces()) {
+    auto h = om.halfedge_handle(f);
+    const Vec3d p0 = om.point(om.to_vertex_handle(h)) - o;
+    h = om.next_halfedge_handle(h);
+    for (size_t k = 2; k < om.valence(f); ++k) {
+      const Vec3d p1 = om.point(om.to_vertex_handle(h)) - o;
+      h = om.next_halfedge_handle(h);
+      const Vec3d p2 = om.point(om.to_vertex_handle(h)) - o;
+      const double A = 0.5 * cross(p1 - p0, p2 - p0).norm();
+      const Eigen::Vector3d a(p0[0], p0[1], p0[2]), b(p1[0], p1[1], p1[2]), c(p2[0], p2[1], p2[2]);
+      const Eigen::Vector3d s = a + b + c;
+      M += A / 12 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+      S += A / 3 * s;
+      area += A;
+    }
+  }
+  if (!(area > 0)) throw MeshError("", "--axis auto: the mesh has no surface area to take a principal axis from");
+  const Eigen::Vector3d m = S / area;
+  const Eigen::Matrix3d C = M / area - m * m.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Eigen::Vector3d e = es.eigenvectors().col(2);  // eigenvalues ascending: the last is the largest
+  int big = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(e[k]) > std::abs(e[big]) + 1e-12) big = k;
+  if (e[big] < 0) e = -e;
+  return Vec3d(e[0], e[1], e[2]).normalized();
+}
+
 Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& centroid) {
   const Vec3d c = opt.center.value_or(centroid);
-  Frame frame = make_frame(c, opt.axis, opt.ref);
+  Vec3d axis = opt.axis, ref = opt.ref;
+  if (opt.axis_auto) {
+    axis = principal_axis(om);
+    // The default reference is +x; across an axis near x take +y instead.
+    if (std::abs(dot(ref.normalized(), axis)) > 0.99) ref = std::abs(axis[1]) < 0.9 ? Vec3d(0, 1, 0) : Vec3d(0, 0, 1);
+  }
+  Frame frame = make_frame(c, axis, ref);
   Vec3d lo, hi;
   local_extent(om, frame, lo, hi);
   const double size = std::max((hi - lo).norm(), std::numeric_limits<double>::min());

@@ -6,6 +6,11 @@
 
 namespace texmap {
 
+// The principal axis of the mesh's surface: the eigenvector of the largest eigenvalue of the area-weighted second
+// moment of the surface about its area centroid (exact over each triangle of each face's fan). Its sign is fixed so
+// that its largest component (by magnitude; the first of equal ones) is positive: a Y-up scan gets +Y.
+Vec3d principal_axis(const PolyMesh& om);
+
 // Throws UsageError for inconsistent options (zero radius, empty bounds, bad angle ranges).
 Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& centroid);
 

@@ -478,7 +478,13 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
           rep.stop_reason = "round limit";
           break;
         }
-        g = split(g, marks);
+        Polygons next = split(g, marks);
+        if (next.faces() > opt.max_faces) {  // a limit, never overshot: the round that would pass it is not taken
+          rep.refine_capped = true;
+          rep.stop_reason = "face limit";
+          break;
+        }
+        g = std::move(next);
         ++rep.refine_rounds;
         if (opt.progress) opt.progress(rep.refine_rounds, g.faces());
         st = AssignStats{};

@@ -27,6 +27,7 @@ struct ProjectOptions {
   Via via = Via::Surface;
   std::optional<Vec3d> center;                 // sphere centre, cylinder base centre, plane origin, box centre
   Vec3d axis{0, 0, 1};
+  bool axis_auto = false;                      // --axis auto: the principal axis of the surface (principal_axis())
   Vec3d ref{1, 0, 0};
   std::optional<double> radius, height;
   std::optional<std::array<double, 4>> bounds;  // plane: ul, ur, vl, vr in object units

@@ -195,6 +195,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
     std::unordered_map<uint64_t, int> marks;
     if (opt.uniform >= 0) {
       if (rep.rounds >= opt.uniform) {
+        rep.stop_reason = "uniform level reached";
         const Tester t{g, src, opt, d, spacing, obj_spacing};
         std::unordered_map<uint64_t, int> none;
         rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
@@ -206,13 +207,29 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
     } else {
       const Tester t{g, src, opt, d, spacing, obj_spacing};
       rep.estimated_error = measure(t, marks, rep.tolerance);
-      if (marks.empty()) break;
-      if (g.faces() >= opt.max_faces || rep.rounds >= 40) {
+      if (marks.empty()) {
+        rep.stop_reason = "tolerance reached";
+        break;
+      }
+      if (rep.rounds >= opt.max_rounds) {
         rep.tolerance_reached = false;
+        rep.stop_reason = "round limit";
         break;
       }
     }
-    g = split(g, marks, true);
+    // --max-faces is a limit, never overshot: a round that would pass it is not taken.
+    Polygons next = split(g, marks, true);
+    if (next.faces() > opt.max_faces) {
+      rep.tolerance_reached = opt.uniform >= 0 ? rep.tolerance_reached : false;
+      rep.stop_reason = "face limit";
+      if (opt.uniform >= 0) {
+        const Tester t{g, src, opt, d, spacing, obj_spacing};
+        std::unordered_map<uint64_t, int> none;
+        rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
+      }
+      break;
+    }
+    g = std::move(next);
     ++rep.rounds;
     if (opt.progress) opt.progress(rep.rounds, g.faces());
   }

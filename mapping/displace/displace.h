@@ -17,6 +17,7 @@
 #include "mesh/mesh.h"
 
 #include <functional>
+#include <string>
 
 namespace texmap {
 
@@ -24,7 +25,8 @@ struct DisplaceOptions {
   double scale = 1;
   double midlevel = 0;
   double tolerance = 0;    // object units; 0 = 1e-3 of the bounding-box diagonal
-  size_t max_faces = 5000000;
+  size_t max_faces = 5000000;   // a limit: a round that would pass it is not taken
+  int max_rounds = 40;
   int uniform = -1;        // >= 0: split every face this many times instead (each edge into 2^LEVEL), the baseline
   Filter filter = Filter::EWA;
   int channel = 0;
@@ -37,6 +39,7 @@ struct DisplaceReport {
   double tolerance = 0;          // the one used
   double estimated_error = 0;    // largest chord error at the test points of the output
   bool tolerance_reached = true;
+  std::string stop_reason;       // "tolerance reached", "face limit", "round limit", "uniform level reached"
   size_t seam_positions = 0;     // positions whose corners carry different UVs (displaced by their mean sample)
   size_t flipped_faces = 0;      // faces whose normal turned by more than 90 degrees
 };

@@ -141,8 +141,11 @@ TEST(Displace, ExtremesStopAndReport) {
   o.filter = Filter::Nearest;
   const DisplaceReport r = displace_mesh(g, hard, o);
   EXPECT_FALSE(r.tolerance_reached);
-  EXPECT_GE(r.faces_out, 3000u);
-  EXPECT_LT(r.faces_out, 3000u * 8);
+  // --max-faces is a limit, never overshot (issue 15): the round that would pass it is not taken, and a round at most
+  // quadruples the faces, so the output has more than a quarter of the limit.
+  EXPECT_LE(r.faces_out, 3000u);
+  EXPECT_GT(r.faces_out, 3000u / 4);
+  EXPECT_EQ(r.stop_reason, "face limit");
   // Displacement that folds the surface is reported: a cylinder pushed inwards by more than its radius turns over
   // around its axis (one principal direction inverts). (A sphere pushed through its centre does not count: both
   // directions invert and every face keeps its orientation.)

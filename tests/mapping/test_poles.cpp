@@ -2,7 +2,9 @@
 // off the axis by more than rounding of the arithmetic), and closed scans whose pole falls inside a face.
 #include "mapping/project_mesh.h"
 #include "mapping/uv_quality.h"
+#include "mapping/fit_surface.h"
 #include "mesh/mesh_soup.h"
+#include "tests/support/shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -158,6 +160,45 @@ TEST(Poles, SplitPoleFansConvergeUnderMaxUVError) {
   EXPECT_EQ(r.stop_reason, "tolerance reached");
   EXPECT_LE(r.max_uv_error, 0.002);
   EXPECT_LT(r.refine_rounds, 20);
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(AxisAuto, PrincipalAxisOfARotatedOffCentreScan) {
+  // A Y-up "scan": a cylinder of radius 0.3 and height 2 along y, moved far off the origin and tilted by a known small
+  // rotation about z; the principal axis is the tilted y axis (the surface's second moment is largest along it).
+  Mesh m = shapes::cylinder(48, 12, 0.3, 2.0);  // along z
+  const double tilt = 0.05;
+  for (auto v : m.om.vertices()) {
+    const Vec3d p = m.om.point(v);
+    const Vec3d y_up(p[0], p[2], -p[1]);  // z -> y
+    const Vec3d t(std::cos(tilt) * y_up[0] - std::sin(tilt) * y_up[1], std::sin(tilt) * y_up[0] + std::cos(tilt) * y_up[1], y_up[2]);
+    m.om.set_point(v, t + Vec3d(1e4, -3e3, 250));
+  }
+  const Vec3d a = principal_axis(m.om);
+  const Vec3d expect(-std::sin(tilt), std::cos(tilt), 0);  // sign: the largest component (y) positive
+  EXPECT_NEAR((a - expect).norm(), 0, 1e-9) << a;
+  // Through project: the fitted cylinder's axis is that one, and the whole height maps to v in [0, 1] exactly.
+  ProjectOptions o;
+  o.onto = SurfaceKind::Cylinder;
+  o.axis_auto = true;
+  Mesh p = m;
+  const ProjectReport r = project_mesh(p, o);
+  const auto& cyl = std::get<CylinderSurface>(r.surface);
+  EXPECT_NEAR((cyl.frame.a - expect).norm(), 0, 1e-9);
+  EXPECT_NEAR(cyl.H, 2.0, 1e-9);
+  EXPECT_EQ(r.outside, 0u);
+  double vlo = 1, vhi = 0;
+  for (auto h : p.om.halfedges())
+    if (!p.om.is_boundary(h)) vlo = std::min(vlo, p.om.texcoord2D(h)[1]), vhi = std::max(vhi, p.om.texcoord2D(h)[1]);
+  EXPECT_GE(vlo, 0.0);  // the fitted base is exactly at or below the lowest point (never an ulp above)
+  EXPECT_LE(vhi, 1.0);
+  EXPECT_NEAR(vlo, 0.0, 1e-12);
+  EXPECT_NEAR(vhi, 1.0, 1e-12);
 }
 
 }  // namespace
