@@ -26,7 +26,99 @@
 
 namespace texmap {
 
+namespace {
+
+// ---- The counts a Draco header declares, checked before Draco allocates for them ----
+// Draco's decoder reserves memory for the face and vertex counts of its connectivity header before reading a symbol
+// (a 133-byte file asked for 3.2 GB). Those counts are read here first, following the bitstream specification
+// (header, optional metadata, then the sequential or edgebreaker connectivity header), and refused when a file of
+// this size cannot hold them: at most 1024 faces or vertices per byte (1/128 bit each), far beyond what any real
+// encoding reaches, since positions alone take bits per vertex. The child process (below) bounds everything else.
+struct HeaderReader {
+  const unsigned char* p;
+  const unsigned char* end;
+  bool ok = true;
+  uint64_t u8() {
+    if (p >= end) return ok = false, 0;
+    return *p++;
+  }
+  uint64_t u16() { return u8() | (u8() << 8); }
+  uint64_t u32() { return u16() | (u16() << 16); }
+  uint64_t varint() {
+    uint64_t x = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      const uint64_t b = u8();
+      if (!ok) return 0;
+      x |= (b & 0x7f) << shift;
+      if (!(b & 0x80)) return x;
+    }
+    return ok = false, 0;
+  }
+  void skip(uint64_t n) {
+    if (static_cast<uint64_t>(end - p) < n) ok = false, p = end;
+    else p += n;
+  }
+  size_t left() const { return static_cast<size_t>(end - p); }
+};
+
+bool skip_metadata_element(HeaderReader& r, int depth) {
+  if (depth > 32) return false;
+  const uint64_t entries = r.varint();
+  if (!r.ok || entries > r.left() / 2) return false;
+  for (uint64_t i = 0; i < entries && r.ok; ++i) {
+    r.skip(r.u8());  // key
+    r.skip(r.u8());  // value
+  }
+  const uint64_t subs = r.varint();
+  if (!r.ok || subs > r.left() / 2) return false;
+  for (uint64_t i = 0; i < subs && r.ok; ++i) {
+    r.skip(r.u8());  // key
+    if (!skip_metadata_element(r, depth + 1)) return false;
+  }
+  return r.ok;
+}
+
+void check_header_counts(const std::string& path, std::string_view data) {
+  HeaderReader r{reinterpret_cast<const unsigned char*>(data.data()), reinterpret_cast<const unsigned char*>(data.data()) + data.size()};
+  r.skip(5);  // "DRACO"
+  const uint64_t major = r.u8(), minor = r.u8();
+  const uint64_t version = major * 256 + minor;
+  const uint64_t type = r.u8(), method = r.u8(), flags = r.u16();
+  if (!r.ok || type != draco::TRIANGULAR_MESH) return;  // Draco's own checks answer these
+  if (flags & 0x8000) {
+    const uint64_t n = r.varint();
+    if (!r.ok || n > r.left() / 2) throw MeshError(path, "Draco metadata declares more entries than the file holds");
+    for (uint64_t i = 0; i < n; ++i) {
+      r.varint();  // attribute id
+      if (!skip_metadata_element(r, 0)) throw MeshError(path, "Draco metadata declares more than the file holds");
+    }
+    if (!skip_metadata_element(r, 0)) throw MeshError(path, "Draco metadata declares more than the file holds");
+  }
+  auto count = [&](bool fixed32) { return fixed32 ? r.u32() : r.varint(); };
+  uint64_t faces = 0, vertices = 0;
+  if (method == draco::MESH_SEQUENTIAL_ENCODING) {
+    const bool fixed = version < 0x0202;
+    faces = count(fixed);
+    vertices = count(fixed);
+  } else if (method == draco::MESH_EDGEBREAKER_ENCODING) {
+    r.u8();  // traversal decoder type
+    if (version < 0x0202) count(version < 0x0200);  // number of new vertices
+    vertices = count(version < 0x0200);
+    faces = count(version < 0x0200);
+  } else {
+    return;
+  }
+  if (!r.ok) return;  // truncated: Draco's decoder says so
+  const uint64_t limit = 1024 * static_cast<uint64_t>(data.size()) + 4096;
+  if (faces > limit || vertices > limit)
+    throw MeshError(path, "Draco header declares " + std::to_string(faces) + " faces and " + std::to_string(vertices) +
+                              " vertices, more than a " + std::to_string(data.size()) + "-byte file can hold (corrupt or hostile)");
+}
+
+}  // namespace
+
 MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, Warnings& warnings) {
+  check_header_counts(path, data);
   draco::DecoderBuffer buf;
   buf.Init(data.data(), data.size());
   draco::Decoder decoder;
