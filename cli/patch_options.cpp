@@ -24,13 +24,14 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
                  "(loop when every face is a triangle, else catmark)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "catmark", "loop", "bilinear"}));
-  sub.add_option("--boundary", p.boundary, "Boundary interpolation (OpenSubdiv's VTX_BOUNDARY_*): edge-and-corner or edge-only")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"edge-only", "edge-and-corner"}));
+  sub.add_option("--boundary", p.boundary,
+                 "Boundary interpolation (OpenSubdiv's VTX_BOUNDARY_*): edge-and-corner, edge-only or none (default: the "
+                 "cage's 't interpolateboundary' tag, else edge-and-corner)")
+      ->check(CLI::IsMember({"edge-only", "edge-and-corner", "none"}));
   sub.add_option("--fvar-linear", p.fvar,
                  "Face-varying UV interpolation for --uv face-varying (OpenSubdiv's FVAR_LINEAR_*): none (smooth everywhere), "
-                 "corners-only, corners-plus1, corners-plus2, boundaries, all (bilinear)")
-      ->capture_default_str()
+                 "corners-only, corners-plus1, corners-plus2, boundaries, all (bilinear) (default: the cage's "
+                 "'t facevaryinginterpolateboundary' tag, else corners-plus1)")
       ->check(CLI::IsMember({"none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all"}));
   sub.add_option("--uv", p.uv,
                  "patch: u = s, v = t of each face, placed into its own atlas tile; face-varying: the cage's own UVs "
@@ -98,8 +99,28 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
   if (cage.attrs.vertex_colors) print_info("note: the cage's vertex colours are not carried to the limit surface");
   SubdivOptions o;
   o.scheme = parse_scheme(p.scheme);
-  o.boundary = parse_boundary(p.boundary);
-  o.fvar = parse_fvar_linear(p.fvar);
+  // OpenSubdiv's shape-format tags set the options the cage was made for; the command line wins over them.
+  const SharpnessTags& tags = cage.sharpness;
+  static const char* const kVtx[] = {"none", "edge-and-corner", "edge-only"};
+  static const char* const kFVar[] = {"none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all"};
+  const std::string boundary = !p.boundary.empty() ? p.boundary : tags.vtx_boundary >= 0 ? kVtx[tags.vtx_boundary] : "edge-and-corner";
+  const std::string fvar = !p.fvar.empty() ? p.fvar : tags.fvar_boundary >= 0 ? kFVar[tags.fvar_boundary] : "corners-plus1";
+  auto from = [](bool given, bool tagged) { return given ? "command line" : tagged ? "the cage's tag" : "default"; };
+  lp.boundary = boundary, lp.boundary_from = from(!p.boundary.empty(), tags.vtx_boundary >= 0);
+  lp.fvar = fvar, lp.fvar_from = from(!p.fvar.empty(), tags.fvar_boundary >= 0);
+  o.boundary = parse_boundary(boundary);
+  o.fvar = parse_fvar_linear(fvar);
+  o.creasing = tags.crease_method == 1 ? SubdivOptions::Creasing::Chaikin : SubdivOptions::Creasing::Uniform;
+  o.triangles = tags.smooth_triangles == 1 ? SubdivOptions::Triangles::Smooth : SubdivOptions::Triangles::Catmark;
+  lp.creasing = tags.crease_method == 1 ? "chaikin" : "normal";
+  lp.triangles = tags.smooth_triangles == 1 ? "smooth" : "catmark";
+  if (tags.smooth_triangles >= 0 && parse_scheme(p.scheme) == SubdivOptions::Scheme::Loop)
+    print_info("note: 't smoothtriangles' applies to Catmull-Clark cages only (" + input + ")");
+  if (!tags.hole_faces.empty()) {
+    lp.holes_ignored = tags.hole_faces.size();
+    print_info("warning: " + input + ": " + std::to_string(tags.hole_faces.size()) +
+               " 't hole' face(s) are tessellated as ordinary faces (holes are not supported yet)");
+  }
   o.approx_level_smooth = p.approx_level;
   o.approx_level_sharp = std::max(p.approx_level_sharp, p.approx_level);
   o.crease_edges = cage.sharpness.crease_edges;
@@ -163,12 +184,16 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
   if (lp.bezier) {
     j["collapsed_edges"] = lp.collapsed_edges;
   } else {
-    j["boundary"] = p.boundary;
+    j["boundary"] = lp.boundary;
+    j["boundary_from"] = lp.boundary_from;
+    j["crease_method"] = lp.creasing;
+    j["smooth_triangles"] = lp.triangles;
+    j["hole_faces_not_supported"] = lp.holes_ignored;
     j["irregular_faces"] = lp.irregular_faces;
     j["crease_edges"] = lp.creases;
     j["sharp_corners"] = lp.corners;
     j["approx_level"] = p.approx_level;
-    if (p.uv == "face-varying") j["fvar_linear"] = p.fvar;
+    if (p.uv == "face-varying") j["fvar_linear"] = lp.fvar, j["fvar_linear_from"] = lp.fvar_from;
   }
   if (p.uv == "patch") {
     nlohmann::json tiles = nlohmann::json::array();

@@ -18,7 +18,9 @@ class App;
 namespace texmap::cli {
 
 struct PatchCli {
-  std::string scheme = "auto", boundary = "edge-and-corner", fvar = "corners-plus1", uv = "patch";
+  // boundary and fvar: "" = the cage's own tag (t interpolateboundary, t facevaryinginterpolateboundary), else the
+  // defaults edge-and-corner and corners-plus1; a value given on the command line wins over the tag.
+  std::string scheme = "auto", boundary, fvar, uv = "patch";
   int rate = 0;            // 0: not given
   double tolerance = 0;    // 0: not given
   int min_rate = 1, max_rate = 256;
@@ -43,6 +45,9 @@ struct LoadedPatches {
   size_t irregular_faces = 0; // subdivision: faces that are not a single regular patch
   size_t collapsed_edges = 0; // Bezier: edges collapsed to a point
   size_t creases = 0, corners = 0;  // subdivision: the cage's crease edges and sharp corners
+  std::string boundary, fvar, creasing, triangles;  // subdivision: the options used
+  std::string boundary_from, fvar_from;             // "command line", "the cage's tag" or "default"
+  size_t holes_ignored = 0;
 };
 LoadedPatches load_patches(const std::string& input, const PatchCli& p);
 

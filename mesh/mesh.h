@@ -41,7 +41,17 @@ struct SharpnessTags {
   std::vector<double> crease_sharpness;
   std::vector<int> corner_vertices;
   std::vector<double> corner_sharpness;
-  bool empty() const { return crease_edges.empty() && corner_vertices.empty(); }
+  // OpenSubdiv's shape-format options (regression/common/far_utils.h); -1 = not given (the command's option applies).
+  int vtx_boundary = -1;      // t interpolateboundary 1/0/0 N: 0 none, 1 edge-and-corner, 2 edge-only
+  int fvar_boundary = -1;     // t facevaryinginterpolateboundary 1/0/0 N: 0..5 = FVAR_LINEAR_NONE, CORNERS_ONLY,
+                              //   CORNERS_PLUS1, CORNERS_PLUS2, BOUNDARIES, ALL
+  int crease_method = -1;     // t creasemethod 0/0/1 normal|chaikin: 0 normal (uniform), 1 chaikin
+  int smooth_triangles = -1;  // t smoothtriangles 0/0/1 catmark|smooth: 0 catmark, 1 smooth
+  std::vector<int> hole_faces;  // t hole N/0/0 f...: faces (0-based) that are holes
+  bool empty() const {
+    return crease_edges.empty() && corner_vertices.empty() && vtx_boundary < 0 && fvar_boundary < 0 && crease_method < 0 &&
+           smooth_triangles < 0 && hole_faces.empty();
+  }
 };
 
 struct Mesh {

@@ -294,6 +294,18 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
     if (v < 0 || static_cast<size_t>(v) >= s.positions.size())
       throw MeshError(s.file, "corner tag: vertex " + std::to_string(v) + " out of range (0-based, " +
                                   std::to_string(s.positions.size()) + " vertices)");
+  // Hole tags name faces of the file: renumbered past faces dropped above, dropped with them.
+  if (!s.sharpness.hole_faces.empty()) {
+    std::vector<int> kept_index(nf, -1);
+    for (size_t f = 0; f + 1 < offsets.size(); ++f) kept_index[source_face(f)] = static_cast<int>(f);
+    std::vector<int> holes;
+    for (int h : s.sharpness.hole_faces) {
+      if (h < 0 || static_cast<size_t>(h) >= nf)
+        throw MeshError(s.file, "hole tag: face " + std::to_string(h) + " out of range (0-based, " + std::to_string(nf) + " faces)");
+      if (kept_index[h] >= 0) holes.push_back(kept_index[h]);
+    }
+    s.sharpness.hole_faces = std::move(holes);
+  }
   mesh.sharpness = std::move(s.sharpness);
   return mesh;
 }

@@ -11,6 +11,7 @@
 #include "text_number.h"
 
 #include <algorithm>
+#include <map>
 #include <charconv>
 #include <climits>
 #include <cstdint>
@@ -60,6 +61,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   long line = 0;
   bool any_color = false, warned_w = false, warned_unknown = false;
   size_t ignored_statements = 0;
+  std::map<std::string, size_t> unsupported_tags;
   std::vector<int64_t> uv_of_corner, n_of_corner;
   bool any_uv = false, any_n = false;
   if (memchr(data.data(), '\0', data.size()) != nullptr)
@@ -218,12 +220,38 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       const size_t room = static_cast<size_t>(le - q) / 2 + 1;
       if (cnt[0] > room || cnt[1] > room || cnt[0] + cnt[1] > room)
         fail("tag '" + tag + "': its counts announce more arguments than the line holds");
+      static const char* const kKnown[] = {"crease", "corner", "hole", "interpolateboundary", "facevaryinginterpolateboundary",
+                                           "creasemethod", "smoothtriangles"};
+      bool known = false;
+      for (const char* k : kKnown) known = known || tag == k;
+      if (!known) {  // hedit, facevaryingpropagatecorners, ...: counted, and named in one warning per tag
+        ++unsupported_tags[tag];
+        continue;
+      }
       std::vector<double> ints(cnt[0]), floats(cnt[1]);
       for (double& x : ints)
         if (!parse_number(q, le, x) || x != std::floor(x) || x < 0 || x > 2147483647.0)
-          fail("tag '" + tag + "': expected " + std::to_string(ints.size()) + " vertex index argument(s) (integers 0 .. 2147483647)");
+          fail("tag '" + tag + "': expected " + std::to_string(ints.size()) + " index argument(s) (integers 0 .. 2147483647)");
       for (double& x : floats)
         if (!parse_number(q, le, x) || !std::isfinite(x) || x < 0) fail("tag '" + tag + "': expected " + std::to_string(floats.size()) + " sharpness value(s) >= 0");
+      std::vector<std::string> strings;
+      for (size_t i = 0; i < cnt[2]; ++i) {
+        while (q < le && is_space(*q)) ++q;
+        const char* b = q;
+        while (q < le && !is_space(*q)) ++q;
+        if (q == b) fail("tag '" + tag + "': expected " + std::to_string(cnt[2]) + " string argument(s)");
+        strings.emplace_back(b, q);
+      }
+      auto one_int = [&](int max) {
+        if (ints.size() != 1 || ints[0] > max)
+          fail("tag '" + tag + "': expected one integer 0.." + std::to_string(max) + " ('t " + tag + " 1/0/0 N')");
+        return static_cast<int>(ints[0]);
+      };
+      auto one_string = [&](const char* a, const char* b) {
+        if (strings.size() != 1 || (strings[0] != a && strings[0] != b))
+          fail("tag '" + tag + "': expected '" + a + "' or '" + b + "' ('t " + tag + " 0/0/1 " + a + "')");
+        return strings[0] == a ? 0 : 1;
+      };
       if (tag == "crease") {
         if (ints.size() < 2 || (floats.size() != 1 && floats.size() != ints.size() - 1))
           fail("tag 'crease': expected at least 2 vertices and 1 sharpness (or one per edge)");
@@ -237,8 +265,16 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
           s.sharpness.corner_vertices.push_back(static_cast<int>(ints[i]));
           s.sharpness.corner_sharpness.push_back(floats.size() == 1 ? floats[0] : floats[i]);
         }
-      } else {
-        ++ignored_statements;
+      } else if (tag == "hole") {
+        for (double f : ints) s.sharpness.hole_faces.push_back(static_cast<int>(f));
+      } else if (tag == "interpolateboundary") {
+        s.sharpness.vtx_boundary = one_int(2);
+      } else if (tag == "facevaryinginterpolateboundary") {
+        s.sharpness.fvar_boundary = one_int(5);
+      } else if (tag == "creasemethod") {
+        s.sharpness.crease_method = one_string("normal", "chaikin");
+      } else if (tag == "smoothtriangles") {
+        s.sharpness.smooth_triangles = one_string("catmark", "smooth");
       }
     } else if (!warned_unknown) {
       warnings.add(path, line, "unknown statement '" + excerpt(std::string(kw, kwlen), 40) + "' ignored");
@@ -247,6 +283,8 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   }
   if (any_uv) s.corner_uv = std::move(uv_of_corner);
   if (any_n) s.corner_normal = std::move(n_of_corner);
+  for (const auto& [name, count] : unsupported_tags)
+    warnings.add(path, std::to_string(count) + " 't " + name + "' tag(s) not supported by texmap: ignored");
   if (ignored_statements > 0)
     warnings.add(path, std::to_string(ignored_statements) +
                            " group, object, smoothing, line or material statement(s) are not kept");
@@ -370,6 +408,11 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     append_number(buf, sh.crease_sharpness[i]);
     buf += '\n';
   }
+  for (int h : sh.hole_faces) buf += "t hole 1/0/0 " + std::to_string(h) + "\n";
+  if (sh.vtx_boundary >= 0) buf += "t interpolateboundary 1/0/0 " + std::to_string(sh.vtx_boundary) + "\n";
+  if (sh.fvar_boundary >= 0) buf += "t facevaryinginterpolateboundary 1/0/0 " + std::to_string(sh.fvar_boundary) + "\n";
+  if (sh.crease_method >= 0) buf += std::string("t creasemethod 0/0/1 ") + (sh.crease_method ? "chaikin" : "normal") + "\n";
+  if (sh.smooth_triangles >= 0) buf += std::string("t smoothtriangles 0/0/1 ") + (sh.smooth_triangles ? "smooth" : "catmark") + "\n";
   for (size_t i = 0; i < sh.corner_vertices.size(); ++i) {
     buf += "t corner 1/1/0 ";
     append_number(buf, static_cast<long long>(sh.corner_vertices[i]));

@@ -101,7 +101,11 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
   }
   Sdc::Options sdc;
   sdc.SetVtxBoundaryInterpolation(opt.boundary == SubdivOptions::Boundary::EdgeOnly ? Sdc::Options::VTX_BOUNDARY_EDGE_ONLY
+                                   : opt.boundary == SubdivOptions::Boundary::None ? Sdc::Options::VTX_BOUNDARY_NONE
                                                                                     : Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+  sdc.SetCreasingMethod(opt.creasing == SubdivOptions::Creasing::Chaikin ? Sdc::Options::CREASE_CHAIKIN : Sdc::Options::CREASE_UNIFORM);
+  sdc.SetTriangleSubdivision(opt.triangles == SubdivOptions::Triangles::Smooth ? Sdc::Options::TRI_SUB_SMOOTH
+                                                                               : Sdc::Options::TRI_SUB_CATMARK);
   static const Sdc::Options::FVarLinearInterpolation fv[] = {
       Sdc::Options::FVAR_LINEAR_NONE,          Sdc::Options::FVAR_LINEAR_CORNERS_ONLY, Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1,
       Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2, Sdc::Options::FVAR_LINEAR_BOUNDARIES,   Sdc::Options::FVAR_LINEAR_ALL};

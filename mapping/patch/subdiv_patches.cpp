@@ -26,7 +26,8 @@ SubdivOptions::Scheme parse_scheme(const std::string& s) {
 SubdivOptions::Boundary parse_boundary(const std::string& s) {
   if (s == "edge-only") return SubdivOptions::Boundary::EdgeOnly;
   if (s == "edge-and-corner") return SubdivOptions::Boundary::EdgeAndCorner;
-  throw UsageError("--boundary " + s + ": expected edge-only or edge-and-corner");
+  if (s == "none") return SubdivOptions::Boundary::None;
+  throw UsageError("--boundary " + s + ": expected edge-only, edge-and-corner or none");
 }
 
 static const char* const kFVarNames[] = {"none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all"};
@@ -38,7 +39,12 @@ SubdivOptions::FVarLinear parse_fvar_linear(const std::string& s) {
 }
 
 const char* to_string(SubdivOptions::Boundary b) {
-  return b == SubdivOptions::Boundary::EdgeOnly ? "edge-only" : "edge-and-corner";
+  switch (b) {
+    case SubdivOptions::Boundary::EdgeOnly: return "edge-only";
+    case SubdivOptions::Boundary::EdgeAndCorner: return "edge-and-corner";
+    case SubdivOptions::Boundary::None: return "none";
+  }
+  return "?";
 }
 const char* to_string(SubdivOptions::FVarLinear f) { return kFVarNames[static_cast<int>(f)]; }
 

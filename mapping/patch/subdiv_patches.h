@@ -15,12 +15,16 @@ namespace texmap {
 
 struct SubdivOptions {
   enum class Scheme { Auto, Catmark, Loop, Bilinear };
-  enum class Boundary { EdgeOnly, EdgeAndCorner };  // OpenSubdiv's VTX_BOUNDARY_EDGE_ONLY / _EDGE_AND_CORNER
+  enum class Boundary { EdgeOnly, EdgeAndCorner, None };  // OpenSubdiv's VTX_BOUNDARY_EDGE_ONLY / _EDGE_AND_CORNER / _NONE
+  enum class Creasing { Uniform, Chaikin };               // Sdc::Options::CREASE_UNIFORM / CREASE_CHAIKIN
+  enum class Triangles { Catmark, Smooth };               // Sdc::Options::TRI_SUB_CATMARK / TRI_SUB_SMOOTH
   // OpenSubdiv's FVAR_LINEAR_NONE, _CORNERS_ONLY, _CORNERS_PLUS1, _CORNERS_PLUS2, _BOUNDARIES, _ALL
   enum class FVarLinear { None, CornersOnly, CornersPlus1, CornersPlus2, Boundaries, All };
   Scheme scheme = Scheme::Auto;  // Auto: Loop when every face is a triangle, else Catmull-Clark
   Boundary boundary = Boundary::EdgeAndCorner;
   FVarLinear fvar = FVarLinear::CornersPlus1;
+  Creasing creasing = Creasing::Uniform;
+  Triangles triangles = Triangles::Catmark;
   // Semi-sharp creases (vertex pairs of cage edges) and corners, sharpness 0..10 (10 = infinitely sharp).
   std::vector<std::pair<int, int>> crease_edges;
   std::vector<double> crease_sharpness;
@@ -34,7 +38,7 @@ struct SubdivOptions {
 };
 
 SubdivOptions::Scheme parse_scheme(const std::string& s);           // catmark|loop|bilinear|auto
-SubdivOptions::Boundary parse_boundary(const std::string& s);       // edge-only|edge-and-corner
+SubdivOptions::Boundary parse_boundary(const std::string& s);       // edge-only|edge-and-corner|none
 SubdivOptions::FVarLinear parse_fvar_linear(const std::string& s);  // none|corners-only|corners-plus1|...|all
 const char* to_string(SubdivOptions::Boundary b);
 const char* to_string(SubdivOptions::FVarLinear f);
