@@ -14,14 +14,24 @@ void height_gradient(const Texture& map, const BumpOptions& opt, double u, doubl
   hu = std::max(hu, 1.0 / map.width());
   hv = std::max(hv, 1.0 / map.height());
   const Footprint fp{2 * hu, 0, 0, 2 * hv};
-  float a[4], b[4], c[4], d[4];
-  map.lookup(opt.filter, u + hu, v, fp, a);
-  map.lookup(opt.filter, u - hu, v, fp, b);
-  map.lookup(opt.filter, u, v + hv, fp, c);
-  map.lookup(opt.filter, u, v - hv, fp, d);
   const int k = opt.channel;
-  Bu = opt.scale * (static_cast<double>(a[k]) - b[k]) / (2 * hu);
-  Bv = opt.scale * (static_cast<double>(c[k]) - d[k]) / (2 * hv);
+  auto at = [&](double x, double y) {
+    float t[4];
+    map.lookup(opt.filter, x, y, fp, t);
+    return static_cast<double>(t[k]);
+  };
+  // A central difference, except where one of its samples would fall past a clamped (or mirrored) border of the map:
+  // there the map is flat by construction, and the central difference would halve the derivative. The one-sided
+  // difference on the map's own side is used instead.
+  auto derivative = [&](Wrap w, double x, double h, auto sample) {
+    const bool bounded = w == Wrap::Clamp || w == Wrap::Mirror;
+    if (bounded && x + h > 1 && x - h >= 0) return (sample(x) - sample(x - h)) / h;
+    if (bounded && x - h < 0 && x + h <= 1) return (sample(x + h) - sample(x)) / h;
+    return (sample(x + h) - sample(x - h)) / (2 * h);
+  };
+  const WrapMode w = map.wrap();
+  Bu = opt.scale * derivative(w.u, u, hu, [&](double x) { return at(x, v); });
+  Bv = opt.scale * derivative(w.v, v, hv, [&](double y) { return at(u, y); });
 }
 
 Vec3d perturbed_normal(const Vec3d& N, const Vec3d& Ou, const Vec3d& Ov, double Bu, double Bv) {

@@ -24,6 +24,7 @@ run_one() {
   local t=$1
   mkdir -p "$B/corpus/$t" "$B/findings/$t" "$B/logs"
   local log="$B/logs/$t.log"
+  rm -f "$B/logs/$t.status"
   if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 \
        -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     echo "ok" >"$B/logs/$t.status"

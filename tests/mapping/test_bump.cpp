@@ -49,6 +49,45 @@ TEST(Bump, SinusoidOnAPlaneMatchesTheClosedForm) {
   EXPECT_GT(r.max_tilt_deg, 10);  // the bump is really there: atan(0.02 * 2 pi * 3 * 0.99) = 20 degrees
 }
 
+TEST(Bump, ClampedBorderUsesTheOneSidedDifference) {
+  // A clamped map is flat past its border: a central difference across u = 0 or u = 1 would halve the derivative.
+  // There the one-sided difference on the map's side is taken: B_u = a (F(1) - F(1 - h)) / h at u = 1 and
+  // a (F(h) - F(0)) / h at u = 0, where F is the clamped map: F(1) = f(1 - 0.5/4096) and F(0) = f(0.5/4096), the
+  // outermost texel centres (bilinear reconstruction of 4096 texels inside).
+  const double a = 0.02, k = 1;
+  auto f = [&](double u) { return std::sin(2 * M_PI * k * u); };
+  const Texture map = u_map(4096, f, Wrap::Clamp);
+  const int nx = 32;
+  Mesh g = shapes::grid(nx, nx);
+  BumpOptions o;
+  o.scale = a;
+  o.filter = Filter::Bilinear;
+  bump_normals(g, map, o);
+  const double h = 0.5 / nx;
+  double worst_border = 0, worst_inside = 0;
+  int border = 0;
+  for (auto v : g.om.vertices()) {
+    const double u = g.om.point(v)[0];
+    double Bu;
+    if (u == 1) Bu = a * (f(1 - 0.5 / 4096) - f(1 - h)) / h, ++border;
+    else if (u == 0) Bu = a * (f(h) - f(0.5 / 4096)) / h, ++border;
+    else Bu = a * (f(u + h) - f(u - h)) / (2 * h);
+    const Vec3d want = Vec3d(-Bu, 0, 1).normalized();
+    double& worst = (u == 0 || u == 1) ? worst_border : worst_inside;
+    worst = std::max(worst, (g.om.normal(v) - want).norm());
+    if (u == 1) {
+      // Against the true derivative 2 pi a k cos(2 pi k): within the one-sided difference's O(h) error, where the
+      // central difference across the clamp gave about half of it.
+      const double true_bu = a * 2 * M_PI * k * std::cos(2 * M_PI * k);
+      const Vec3d n = g.om.normal(v);
+      EXPECT_NEAR(-n[0] / n[2], true_bu, 0.1 * true_bu);
+    }
+  }
+  EXPECT_EQ(border, 2 * (nx + 1));
+  EXPECT_LT(worst_border, 1e-4);
+  EXPECT_LT(worst_inside, 1e-4);
+}
+
 // The unit sphere with sphere UVs and exactly radial input normals, B = A sin(2 pi u).
 Mesh unit_sphere_with_uvs(int seg) {
   Mesh m = shapes::uv_sphere(seg, seg / 2, 1.0, Vec3d(0, 0, 0), true);
