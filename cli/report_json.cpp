@@ -72,6 +72,7 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   j["misses"] = r.misses;
   j["misses_mapped_by_surface"] = r.misses_mapped_by_surface;
   j["axis_faces_split"] = r.axis_faces_split;
+  j["hole_tags_dropped"] = r.hole_tags_dropped;
   j["zero_normals"] = r.zero_normals;
   j["outside"] = r.outside;
   j["pole_corners"] = r.pole_corners;

@@ -238,6 +238,31 @@ Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t,
   return o;
 }
 
+SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint64_t, int>& splits, size_t& holes_dropped) {
+  SharpnessTags out = in;
+  out.crease_edges.clear();
+  out.crease_sharpness.clear();
+  holes_dropped = in.hole_faces.size();
+  out.hole_faces.clear();
+  std::vector<std::pair<int, int>> stack;
+  for (size_t i = 0; i < in.crease_edges.size(); ++i) {
+    stack.assign(1, in.crease_edges[i]);
+    while (!stack.empty()) {  // depth first, second half pushed first: the pieces come out in order along the edge
+      const auto [a, b] = stack.back();
+      stack.pop_back();
+      const auto it = splits.find(EdgeKey::of(a, b));
+      if (it == splits.end() || it->second < 0) {
+        out.crease_edges.emplace_back(a, b);
+        out.crease_sharpness.push_back(in.crease_sharpness[i]);
+        continue;
+      }
+      stack.emplace_back(it->second, b);
+      stack.emplace_back(a, it->second);
+    }
+  }
+  return out;
+}
+
 Polygons fan_triangulate(const Polygons& g) {
   Polygons o = g;
   o.offs.assign(1, 0);

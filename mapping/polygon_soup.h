@@ -54,6 +54,11 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
 // their edges (no T-junction).
 Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at);
 
+// The subdivision tags of a mesh whose edges were split (edge key -> midpoint vertex, over every round): a crease edge
+// becomes the chain of its pieces with the same sharpness; corners and options are kept (vertex indices of the input
+// survive a split); hole tags name faces, which splits renumber, so they are dropped (counted in `holes_dropped`).
+SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint64_t, int>& splits, size_t& holes_dropped);
+
 // Every polygon with more than 3 corners becomes its fan of triangles (corner attributes kept).
 Polygons fan_triangulate(const Polygons& g);
 

@@ -437,6 +437,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   std::vector<Vec2d> uv;
   std::vector<char> pole;
   AssignStats st;
+  std::unordered_map<uint64_t, int> all_splits;  // every edge split, over all rounds: edge key -> its midpoint
   try {
     std::vector<char> winds;
     assign(cx, g, uv, pole, st, &winds);
@@ -485,6 +486,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
           break;
         }
         g = std::move(next);
+        for (const auto& [key, mid] : marks) all_splits.emplace(key, mid);
         ++rep.refine_rounds;
         if (opt.progress) opt.progress(rep.refine_rounds, g.faces());
         st = AssignStats{};
@@ -505,7 +507,10 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   rep.zero_normals = st.zero_normals;
 
   if (rep.faces_after != rep.faces_before) {
+    // Crease and corner tags follow the splits (a subdivision cage stays a valid cage).
+    const SharpnessTags tags = carry_tags(mesh.sharpness, all_splits, rep.hole_tags_dropped);
     mesh = to_mesh(mesh, g, uv);
+    mesh.sharpness = tags;
   } else {
     mesh.attrs.corner_uvs = true;
     request_attributes(mesh);

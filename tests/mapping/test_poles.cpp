@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <algorithm>
 #include <random>
 
 namespace texmap {
@@ -199,6 +200,52 @@ TEST(AxisAuto, PrincipalAxisOfARotatedOffCentreScan) {
   EXPECT_LE(vhi, 1.0);
   EXPECT_NEAR(vlo, 0.0, 1e-12);
   EXPECT_NEAR(vhi, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(ProjectTags, CreaseAndCornerTagsFollowTheSplitsOfMaxUVError) {
+  // A tagged cage (a crease loop around the equator of a coarse sphere, a sharp corner at a pole) projected with
+  // --max-uv-error: the crease becomes the chain of its pieces, every piece an edge of the output, same sharpness.
+  Mesh m = shapes::uv_sphere(8, 4);
+  // Equator: the vertices with z == 0.
+  std::vector<int> eq;
+  for (auto v : m.om.vertices())
+    if (std::abs(m.om.point(v)[2]) < 1e-12) eq.push_back(v.idx());
+  ASSERT_EQ(eq.size(), 8u);
+  std::sort(eq.begin(), eq.end(), [&](int a, int b) {
+    const Vec3d pa = m.om.point(OpenMesh::VertexHandle(a)), pb = m.om.point(OpenMesh::VertexHandle(b));
+    return std::atan2(pa[1], pa[0]) < std::atan2(pb[1], pb[0]);
+  });
+  for (int i = 0; i < 8; ++i) {
+    m.sharpness.crease_edges.emplace_back(eq[i], eq[(i + 1) % 8]);
+    m.sharpness.crease_sharpness.push_back(2.5);
+  }
+  m.sharpness.corner_vertices = {0};
+  m.sharpness.corner_sharpness = {4};
+  ProjectOptions o;
+  o.onto = SurfaceKind::Sphere;
+  o.via = Via::Centroid;
+  o.max_uv_error = 0.002;
+  const ProjectReport r = project_mesh(m, o);
+  ASSERT_GT(r.faces_after, r.faces_before);
+  // Every crease piece is an edge of the output and lies on the original equator chord it came from.
+  double length = 0;
+  for (size_t i = 0; i < m.sharpness.crease_edges.size(); ++i) {
+    const auto [a, b] = m.sharpness.crease_edges[i];
+    const auto va = OpenMesh::VertexHandle(a), vb = OpenMesh::VertexHandle(b);
+    EXPECT_TRUE(m.om.find_halfedge(va, vb).is_valid()) << a << " " << b;
+    EXPECT_EQ(m.sharpness.crease_sharpness[i], 2.5);
+    EXPECT_NEAR(m.om.point(va)[2], 0, 1e-12);
+    length += (m.om.point(va) - m.om.point(vb)).norm();
+  }
+  EXPECT_GT(m.sharpness.crease_edges.size(), 8u);  // the equator was split
+  EXPECT_NEAR(length, 8 * 2 * std::sin(M_PI / 8), 1e-9);  // the pieces add up to the eight chords
+  EXPECT_EQ(m.sharpness.corner_vertices, std::vector<int>{0});
 }
 
 }  // namespace
