@@ -97,6 +97,9 @@ void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& o
                "; " + what);
   }
   if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
+  if (rep.box_faces_outside_cell)
+    print_info("warning: " + std::to_string(rep.box_faces_outside_cell) + " face(s) have corners outside their box side's cell "
+               "(their lines along --via " + to_string(opt.via) + " land past the side's edge; --via surface keeps every face inside)");
   if (rep.refine_capped) {
     const std::string limit = rep.stop_reason == "face limit"
                                   ? "stopped by the face limit (--max-faces " + std::to_string(opt.max_faces) + "): raise --max-faces"

@@ -73,6 +73,7 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   j["misses_mapped_by_surface"] = r.misses_mapped_by_surface;
   j["axis_faces_split"] = r.axis_faces_split;
   j["hole_tags_dropped"] = r.hole_tags_dropped;
+  if (std::holds_alternative<BoxSurface>(r.surface)) j["box_faces_outside_cell"] = r.box_faces_outside_cell;
   j["zero_normals"] = r.zero_normals;
   j["outside"] = r.outside;
   j["pole_corners"] = r.pole_corners;

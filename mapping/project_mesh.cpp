@@ -126,7 +126,7 @@ int box_side(const Context& cx, const Polygons& g, size_t f) {
 }
 
 struct AssignStats {
-  size_t misses = 0, fallbacks = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0;
+  size_t misses = 0, fallbacks = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0, outside_cell = 0;
 };
 
 double theta_span(const Surface& s) {
@@ -292,12 +292,24 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
       if (!s.uv.v_defined) uv[k][1] = vn ? vsum / vn : 0.5;
       if ((check_u && (uv[k][0] < 0 || uv[k][0] > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
     }
+    if (is_box) {
+      // The six cells are promised disjoint: a face whose corners leave its side's cell (a line along the normal
+      // that lands past the side's edge) is counted.
+      const int sd = side[f], col = sd % 3, row = sd < 3 ? 1 : 0;
+      const double tol = 1e-12;
+      bool out = false;
+      for (uint32_t k = b; k < e && !out; ++k)
+        out = uv[k][0] < col / 3.0 - tol || uv[k][0] > (col + 1) / 3.0 + tol || uv[k][1] < row / 2.0 - tol ||
+              uv[k][1] > (row + 1) / 2.0 + tol;
+      st.outside_cell += out;
+    }
   }
   });
   part.combine_each([&](const AssignStats& p) {
     st.outside += p.outside;
     st.poles += p.poles;
     st.seam_faces += p.seam_faces;
+    st.outside_cell += p.outside_cell;
   });
 }
 
@@ -504,6 +516,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   rep.outside = st.outside;
   rep.pole_corners = st.poles;
   rep.seam_faces = st.seam_faces;
+  rep.box_faces_outside_cell = st.outside_cell;
   rep.zero_normals = st.zero_normals;
 
   if (rep.faces_after != rep.faces_before) {

@@ -56,7 +56,8 @@ struct ProjectReport {
   size_t pole_corners = 0;     // corners with no defined angle (pole, axis), given the mean u of their face
   size_t seam_faces = 0;       // faces whose corners were unwrapped across the periodic seam
   size_t axis_faces_split = 0; // faces around the axis (no corner on it) split at the axis point, which became a pole
-  size_t hole_tags_dropped = 0; // subdivision hole tags dropped because splitting renumbered the faces
+  size_t hole_tags_dropped = 0;
+  size_t box_faces_outside_cell = 0;  // box: faces with a corner outside their side's cell (--via normal, centroid) // subdivision hole tags dropped because splitting renumbered the faces
   size_t zero_normals = 0;     // samples with a zero normal under --via normal (treated as misses)
   // --max-uv-error
   size_t faces_before = 0, faces_after = 0;

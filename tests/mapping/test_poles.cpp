@@ -250,3 +250,47 @@ TEST(ProjectTags, CreaseAndCornerTagsFollowTheSplitsOfMaxUVError) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(ProjectBox, FacesOutsideTheirCellAreCounted) {
+  // A unit sphere with exact radial normals onto its bounding box along the normals: a corner near a side's edge
+  // lands past it. The count is computed here from the closed form: side by the face's normal, the line p + t n
+  // against that side's plane x_k = +-1, outside when another coordinate of the hit exceeds 1.
+  Mesh m = shapes::uv_sphere(24, 12, 1.0, Vec3d(0, 0, 0), true);
+  m.attrs.vertex_normals = true;
+  request_attributes(m);
+  for (auto v : m.om.vertices()) m.om.set_normal(v, m.om.point(v).normalized());
+  size_t expect = 0;
+  for (auto f : m.om.faces()) {
+    std::vector<Vec3d> p;
+    for (auto v : m.om.fv_range(f)) p.push_back(m.om.point(v));
+    const Vec3d n = cross(p[1] - p[0], p[2] - p[0]);
+    int k = 0;
+    for (int j = 1; j < 3; ++j)
+      if (std::abs(n[j]) > std::abs(n[k]) + 1e-15) k = j;
+    const double plane = n[k] >= 0 ? 1 : -1;
+    bool out = false;
+    for (const Vec3d& q : p) {
+      const Vec3d d = q.normalized();
+      const Vec3d hit = q + ((plane - q[k]) / d[k]) * d;
+      for (int j = 0; j < 3; ++j)
+        if (j != k && std::abs(hit[j]) > 1 + 1e-9) out = true;
+    }
+    expect += out;
+  }
+  ASSERT_GT(expect, 0u);
+  ProjectOptions o;
+  o.onto = SurfaceKind::Box;
+  o.via = Via::Normal;
+  o.center = Vec3d(0, 0, 0);
+  Mesh a = m;
+  EXPECT_EQ(project_mesh(a, o).box_faces_outside_cell, expect);
+  o.via = Via::Surface;  // the orthographic foot never leaves the side
+  Mesh b = m;
+  EXPECT_EQ(project_mesh(b, o).box_faces_outside_cell, 0u);
+}
+
+}  // namespace
+}  // namespace texmap
