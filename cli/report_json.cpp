@@ -90,6 +90,8 @@ nlohmann::json uv_quality_json(const UVQuality& q) {
   return {{"flipped_faces", q.flipped_faces},
           {"zero_area_faces", q.zero_area_faces},
           {"l2_stretch", q.l2_stretch},
+          {"l2_stretch_median", q.l2_stretch_median},
+          {"l2_stretch_p95", q.l2_stretch_p95},
           {"linf_stretch", q.linf_stretch},
           {"mean_angle_distortion_deg", q.mean_angle_distortion_deg},
           {"area_distortion", q.area_distortion},

@@ -27,7 +27,7 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
   double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
   size_t angle_n = 0;
   struct Tri {
-    double a3, auv;
+    double a3, auv, l2;  // 3-D area, UV area, own L2 stretch (unnormalized)
   };
   std::vector<Tri> tris;
   tris.reserve(om.n_faces());
@@ -69,7 +69,7 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
       gmax = std::max(gmax, G);
       sum3 += a3;
       sumuv += 0.5 * std::abs(auv2);
-      tris.push_back({a3, 0.5 * std::abs(auv2)});
+      tris.push_back({a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))});
       const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
       angle_sum += std::abs(angle3(p2 - p1, p3 - p1) - angle(u1, u2)) + std::abs(angle3(p1 - p2, p3 - p2) - angle(-u1, u3)) +
                    std::abs(angle3(p1 - p3, p2 - p3) - angle(-u2, -u3));
@@ -85,6 +85,19 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
     double ad = 0;
     for (const Tri& t : tris) ad += t.a3 * std::abs(std::log((t.auv / sumuv) / (t.a3 / sum3)));
     q.area_distortion = ad / sum3;
+    // Area-weighted quantiles of the per-triangle stretch.
+    std::vector<Tri> sorted = tris;
+    std::sort(sorted.begin(), sorted.end(), [](const Tri& x, const Tri& y) { return x.l2 < y.l2; });
+    auto quantile = [&](double p) {
+      double acc = 0;
+      for (const Tri& t : sorted) {
+        acc += t.a3;
+        if (acc >= p * sum3) return t.l2 * norm;
+      }
+      return sorted.empty() ? 0.0 : sorted.back().l2 * norm;
+    };
+    q.l2_stretch_median = quantile(0.5);
+    q.l2_stretch_p95 = quantile(0.95);
   }
   if (angle_n) q.mean_angle_distortion_deg = angle_sum / angle_n * 180.0 / M_PI;
   for (auto e : om.edges()) {

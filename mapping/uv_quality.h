@@ -14,6 +14,10 @@ struct UVQuality {
   // Stretch, normalized so that 1 is an isometry up to global scale (Sander's normalization by total areas).
   double l2_stretch = 0;       // sqrt(area-weighted mean of (Gamma^2 + gamma^2) / 2)
   double linf_stretch = 0;     // largest singular value Gamma over triangles
+  // Robust companions of the mean: the area-weighted median and 95th percentile of the triangles' own L2 stretch
+  // (same normalization), so a few slivers (a mean of 4e11) do not hide how the bulk of the surface is mapped.
+  double l2_stretch_median = 0;
+  double l2_stretch_p95 = 0;
   double mean_angle_distortion_deg = 0;  // mean over triangle corners of |angle in 3-D - angle in UV|
   double area_distortion = 0;  // area-weighted mean of |ln(relative UV area / relative 3-D area)|
   double seam_length = 0;      // total 3-D length of edges whose two sides carry different UVs

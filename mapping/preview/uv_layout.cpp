@@ -74,8 +74,11 @@ Image render_uv_layout(const Mesh& mesh, const UVLayoutOptions& opt) {
       for (int c = 0; c < 3; ++c) img.at(x, y, c) = 0.97f;  // the unit square: white
   const std::vector<double> stretch = face_l2_stretch(mesh);
   std::vector<OpenMesh::HalfedgeHandle> hs;
+  // Flipped faces are drawn after the others, so the few that are flipped are not hidden under their neighbours.
+  for (int pass = 0; pass < 2; ++pass)
   for (auto f : om.faces()) {
     const bool flipped = uv_signed_area(om, f) < 0;
+    if (flipped != (pass == 1)) continue;
     const Vec3d col = stretch_colour(stretch[f.idx()]);
     const float rgb[3] = {static_cast<float>(col[0]), static_cast<float>(col[1]), static_cast<float>(col[2])};
     hs.clear();
