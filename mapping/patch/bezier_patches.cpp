@@ -159,7 +159,6 @@ void evaluate_bezier(const BezierPatch& p, double s, double t, Vec3d& P, Vec3d& 
 BezierPatches::BezierPatches(std::vector<BezierPatch> patches) : patches_(std::move(patches)) {
   const size_t nf = patches_.size();
   vertex_.resize(nf), edge_.resize(nf), reversed_.resize(nf), scale_.resize(nf);
-  std::map<Key3, int> vid;
   std::map<std::array<Key3, 4>, int> eid;
   for (size_t f = 0; f < nf; ++f) {
     const BezierPatch& p = patches_[f];
@@ -167,8 +166,6 @@ BezierPatches::BezierPatches(std::vector<BezierPatch> patches) : patches_(std::m
     for (const auto& row : p.cp)
       for (const Vec3d& c : row) lo.minimize(c), hi.maximize(c);
     scale_[f] = std::max((hi - lo).norm(), std::max(lo.norm(), hi.norm()) * 1e-8);
-    const Vec3d corner[4] = {p.cp[0][0], p.cp[0][3], p.cp[3][3], p.cp[3][0]};
-    for (int k = 0; k < 4; ++k) vertex_[f][k] = vid.emplace(key(corner[k]), static_cast<int>(vid.size())).first->second;
     for (int k = 0; k < 4; ++k) {
       const std::array<Vec3d, 4> e = edge_points(p, k);
       const std::array<Key3, 4> fwd = {key(e[0]), key(e[1]), key(e[2]), key(e[3])};
@@ -180,7 +177,40 @@ BezierPatches::BezierPatches(std::vector<BezierPatch> patches) : patches_(std::m
       reversed_[f][k] = r;
     }
   }
-  num_vertices_ = vid.size();
+  // Vertices by welding along shared edges, not by position: two patch corners are one vertex when a chain of shared
+  // (or collapsed) edges joins them. Corners that only touch (the teapot's handle meets its body at one corner) stay
+  // separate vertices; welding them by position made a non-manifold vertex that tore 4 handle triangles away.
+  std::vector<int> parent(4 * nf);
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
+  // The first patch edge seen with each edge id, by its corners in the edge's canonical direction.
+  std::vector<std::array<int, 2>> first(eid.size(), {-1, -1});
+  for (size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 4; ++k) {
+      int a = static_cast<int>(4 * f + k), b = static_cast<int>(4 * f + (k + 1) % 4);
+      if (reversed_[f][k]) std::swap(a, b);
+      const int e = edge_[f][k];
+      if (edge_collapsed_[e]) unite(a, b);  // a collapsed edge is one point of its own patch
+      if (first[e][0] < 0) {
+        first[e] = {a, b};
+      } else {
+        unite(first[e][0], a);
+        unite(first[e][1], b);
+      }
+    }
+  std::vector<int> id(4 * nf, -1);
+  int next = 0;
+  for (size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 4; ++k) {
+      int& r = id[find(static_cast<int>(4 * f + k))];
+      if (r < 0) r = next++;
+      vertex_[f][k] = r;
+    }
+  num_vertices_ = static_cast<size_t>(next);
 }
 
 size_t BezierPatches::collapsed_edges() const { return std::count(edge_collapsed_.begin(), edge_collapsed_.end(), 1); }

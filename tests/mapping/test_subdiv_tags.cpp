@@ -2,11 +2,14 @@
 // boundary) are read, kept through OBJ, and honoured by `texmap patch` exactly as OpenSubdiv defines them: the limit
 // positions of the cage's vertices in the output equal Far's own evaluation (FarPatchEvaluator: adaptive refinement
 // and a PatchTable, a second method) for the same Sdc options, and differ from the untagged surface.
+#include "mapping/patch/bezier_patches.h"
 #include "mapping/patch/far_reference.h"
 #include "mesh/mesh_io.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
+
+#include <tuple>
 
 namespace texmap {
 namespace {
@@ -145,6 +148,43 @@ TEST(SubdivTags, TagsSurviveAnObjRoundTripAndUnsupportedOnesAreCounted) {
   const auto r = test::run(TEXMAP_BINARY, "patch " + d.file("a.obj") + " -o " + d.file("o.obj") + " --scheme catmark --rate 2 --report -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("'t hole'"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// A flat bicubic patch over [x0, x0 + 1] x [y0, y0 + 1] at height z (control points on a uniform grid).
+BezierPatch square(double x0, double y0) {
+  BezierPatch p;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) p.cp[i][j] = Vec3d(x0 + j / 3.0, y0 + i / 3.0, 0);
+  return p;
+}
+
+TEST(BezierWeld, PatchesThatOnlyTouchAtACornerStaySeparate) {
+  // The Utah teapot's handle meets its body at a single corner: welding by position made that point one
+  // non-manifold vertex. Welding along shared edges keeps the two patches apart there.
+  const BezierPatches touching({square(0, 0), square(1, 1)});
+  EXPECT_EQ(touching.num_vertices(), 8u);
+  const BezierPatches sharing({square(0, 0), square(1, 0)});  // one edge in common: 6 vertices, 7 edges
+  EXPECT_EQ(sharing.num_vertices(), 6u);
+  EXPECT_EQ(sharing.num_edges(), 7u);
+  // Through the command: the touching pair tessellates to two components, the sharing pair to one.
+  test::TempDir d;
+  for (const auto& [name, patches, components] :
+       {std::tuple<std::string, std::vector<BezierPatch>, int>{"touch", {square(0, 0), square(1, 1)}, 2},
+        std::tuple<std::string, std::vector<BezierPatch>, int>{"share", {square(0, 0), square(1, 0)}, 1}}) {
+    write_bpt(patches, d.file(name + ".bpt"));
+    auto r = test::run(TEXMAP_BINARY, "patch " + d.file(name + ".bpt") + " -o " + d.file(name + ".obj") + " --rate 3");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = test::run(TEXMAP_BINARY, "info " + d.file(name + ".obj") + " --json -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"components\": " + std::to_string(components)), std::string::npos) << name << r.out.substr(0, 400);
+    EXPECT_EQ(r.err.find("non-manifold"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
