@@ -2,6 +2,7 @@
 #include "cli_common.h"
 #include "io_paths.h"
 
+#include "mesh/file_facts.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_stats.h"
 
@@ -44,6 +45,27 @@ nlohmann::json stats_json(const Mesh& mesh, const MeshStats& s) {
                {"flipped_faces", s.flipped_uv_faces}, {"zero_area_faces", s.zero_uv_faces}};
   }
   return j;
+}
+
+nlohmann::json file_json(const FileFacts& f, const MeshStats& s) {
+  return {{"as_read", {{"vertices", f.vertices}, {"faces", f.faces}, {"corners", f.corners},
+                       {"isolated_vertices", f.isolated_vertices}, {"nonmanifold_edges", f.nonmanifold_edges},
+                       {"nonmanifold_vertices", f.nonmanifold_vertices}, {"duplicate_faces", f.duplicate_faces},
+                       {"faces_with_repeated_vertices", f.faces_with_repeats},
+                       {"manifold", f.nonmanifold_edges == 0 && f.nonmanifold_vertices == 0}}},
+          {"repair", {{"vertices_added", s.vertices > f.vertices ? s.vertices - f.vertices : 0},
+                      {"faces_dropped", f.faces > s.faces ? f.faces - s.faces : 0}}}};
+}
+
+void print_file_text(const FileFacts& f, const MeshStats& s) {
+  std::printf("as read         %zu vertices, %zu faces; %zu isolated vertices, %zu non-manifold edges, %zu non-manifold "
+              "vertices, %zu duplicate faces, %zu faces repeating a vertex\n",
+              f.vertices, f.faces, f.isolated_vertices, f.nonmanifold_edges, f.nonmanifold_vertices, f.duplicate_faces,
+              f.faces_with_repeats);
+  if (s.vertices != f.vertices || s.faces != f.faces)
+    std::printf("repair          %zu vertices added (non-manifold faces given their own copies), %zu faces dropped; "
+                "the counts above are after it\n",
+                s.vertices > f.vertices ? s.vertices - f.vertices : 0, f.faces > s.faces ? f.faces - s.faces : 0);
 }
 
 void print_text(const Mesh& mesh, const MeshStats& s) {
@@ -89,17 +111,21 @@ Runner add_info_command(CLI::App& app) {
   return [opt]() {
     IoPlan().read("mesh", opt->input).write_json("--json", opt->json).check();
     Warnings w;
-    Mesh mesh = read_mesh(opt->input, w);
+    MeshSoup soup = read_soup(opt->input, w);
+    const FileFacts facts = file_facts(soup);  // the file as read, before the repair
+    Mesh mesh = build_mesh(std::move(soup), w);
     print_warnings(w);
     const MeshStats s = compute_stats(mesh);
     if (!opt->json.empty()) {
       nlohmann::json j = stats_json(mesh, s);
+      j["file_as_read"] = file_json(facts, s);
       nlohmann::json warn = nlohmann::json::array();
       for (auto& d : w.items) warn.push_back(d.str());
       j["warnings"] = warn;
       write_json(j, opt->json);
     } else {
       print_text(mesh, s);
+      print_file_text(facts, s);
     }
     return kOk;
   };

@@ -5,6 +5,7 @@ add_library(texmap_mesh STATIC
   normals.cpp
   diagnostics.cpp
   draco_format.cpp
+  file_facts.cpp
   file_bytes.cpp
   mesh.cpp
   mesh_io.cpp

@@ -27,7 +27,7 @@ const char* format_name(MeshFormat f) {
   return "?";
 }
 
-Mesh read_mesh(const std::string& path, Warnings& warnings) {
+MeshSoup read_soup(const std::string& path, Warnings& warnings) {
   const MeshFormat f = format_of(path);
   MeshSoup soup;
   switch (f) {
@@ -38,8 +38,10 @@ Mesh read_mesh(const std::string& path, Warnings& warnings) {
     case MeshFormat::DRC: soup = read_drc_soup(path, warnings); break;
   }
   if (soup.positions.empty()) throw MeshError(path, "the file holds no vertices");
-  return build_mesh(std::move(soup), warnings);
+  return soup;
 }
+
+Mesh read_mesh(const std::string& path, Warnings& warnings) { return build_mesh(read_soup(path, warnings), warnings); }
 
 WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& opt) {
   const MeshFormat f = format_of(path);

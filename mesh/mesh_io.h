@@ -11,6 +11,9 @@ enum class MeshFormat { OBJ, PLY, OFF, STL, DRC };
 MeshFormat format_of(const std::string& path);
 const char* format_name(MeshFormat f);
 
+// Reads a file's soup (no validation or repair); throws MeshError for an unreadable file.
+MeshSoup read_soup(const std::string& path, Warnings& warnings);
+
 // Reads and validates a mesh. Throws MeshError for bad input; warnings are appended to `warnings`.
 Mesh read_mesh(const std::string& path, Warnings& warnings);
 

@@ -249,8 +249,17 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own
       // copies of its vertices (same positions and attributes), as OpenMesh's own OBJ reader does.
       if (nonmanifold++ == 0) first_nonmanifold = source_face(f);
-      for (auto& h : vh) h = add_vertex(source_vertex[h.idx()]);
+      // Copies only of the vertices other faces already use: a vertex no face has yet stays itself, so the repair
+      // never leaves an original vertex isolated that the file's faces used. All copies if that still fails.
+      std::vector<OpenMesh::VertexHandle> orig = vh;
+      for (auto& h : vh)
+        if (!om.is_isolated(h)) h = add_vertex(source_vertex[h.idx()]);
       fh = om.add_face(vh);
+      if (!fh.is_valid()) {
+        for (size_t i = 0; i < vh.size(); ++i)
+          if (vh[i] == orig[i]) vh[i] = add_vertex(source_vertex[orig[i].idx()]);
+        fh = om.add_face(vh);
+      }
       if (!fh.is_valid())
         throw MeshError(s.file, s.line_of_face(source_face(f)), face_prefix(s, source_face(f)) + "face could not be added");
     }

@@ -98,3 +98,40 @@ TEST(CliRealInput, AxisAutoPrintsTheAxisItChose) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(CliRealInput, InfoDescribesTheFileAsRead) {
+  test::TempDir d;
+  // Four triangles on one edge 1-2 (one of them a duplicate of the first), a vertex only the third face uses, and
+  // one vertex no face uses. Counted by hand: 6 vertices, 4 faces, 1 isolated, edges 1-2 (four faces), 2-3 and 3-1
+  // (twice in the same direction) non-manifold, vertices 1, 2, 3 on them, 1 duplicate face.
+  test::write_text(d.file("nm.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 0\nv 5 5 5\n"
+                                     "f 1 2 3\nf 1 2 4\nf 2 1 5\nf 1 2 3\n");
+  auto r = test::run(TEXMAP_BINARY, "info " + d.file("nm.obj") + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto f = j["file_as_read"]["as_read"];
+  EXPECT_EQ(f["vertices"], 6);
+  EXPECT_EQ(f["faces"], 4);
+  EXPECT_EQ(f["isolated_vertices"], 1);
+  EXPECT_EQ(f["nonmanifold_edges"], 3);
+  EXPECT_EQ(f["nonmanifold_vertices"], 3);
+  EXPECT_EQ(f["duplicate_faces"], 1);
+  EXPECT_EQ(f["manifold"], false);
+  // The repair invents no isolated vertex: only the file's own isolated one remains.
+  EXPECT_EQ(j["isolated_vertices"], 1);
+  EXPECT_EQ(j["file_as_read"]["repair"]["vertices_added"].get<int>(), j["vertices"].get<int>() - 6);
+  // A bowtie (two triangles sharing one vertex): one non-manifold vertex, no non-manifold edge.
+  test::write_text(d.file("bow.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+  r = test::run(TEXMAP_BINARY, "info " + d.file("bow.obj") + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto b = nlohmann::json::parse(r.out)["file_as_read"]["as_read"];
+  EXPECT_EQ(b["nonmanifold_vertices"], 1);
+  EXPECT_EQ(b["nonmanifold_edges"], 0);
+  EXPECT_EQ(b["isolated_vertices"], 0);
+}
+
+}  // namespace
+}  // namespace texmap
