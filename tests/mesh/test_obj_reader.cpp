@@ -105,7 +105,10 @@ TEST(ObjReader, NonManifoldEdgeKeptWithWarning) {
   // Three triangles on one edge (1-2).
   Mesh m = read_text_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", &w);
   EXPECT_EQ(m.om.n_faces(), 3u);
-  EXPECT_EQ(m.om.n_vertices(), 8u);  // the third face got its own 3 vertices
+  // The third face got its own copies of vertices 1 and 2 (used by the others); vertex 5, which only it uses, stays
+  // itself, so the repair leaves no vertex isolated (issue 15: it used to copy all three and isolate vertex 5).
+  EXPECT_EQ(m.om.n_vertices(), 7u);
+  for (auto v : m.om.vertices()) EXPECT_FALSE(m.om.is_isolated(v)) << v.idx();
   ASSERT_FALSE(w.items.empty());
   EXPECT_NE(w.items[0].str().find("non-manifold"), std::string::npos);
 }
