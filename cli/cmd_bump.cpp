@@ -61,7 +61,11 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
     write_image(nm, c.normal_map, c.bits == 16);
     print_info("wrote " + c.normal_map);
   }
-  if (!c.preview.empty()) write_preview(mesh, c.preview, PreviewCli{});
+  if (!c.preview.empty()) {
+    PreviewCli p;
+    p.mesh_normals = true;  // show the bumped normals, not flat faces
+    write_preview(mesh, c.preview, p);
+  }
   if (!c.report.empty()) {
     j["input"] = c.input;
     j["output"] = c.output;

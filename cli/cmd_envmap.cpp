@@ -81,7 +81,13 @@ Runner add_envmap_command(CLI::App& app) {
     if (r.zero_normals) print_info("warning: " + std::to_string(r.zero_normals) + " sample(s) have no normal: R = -V");
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     print_write_report(wr, c->output);
-    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
+    if (!c->preview.empty()) {
+      PreviewCli p;
+      if (c->bake == "color") p.vertex_colors = true;  // the baked reflection colours
+      else p.texture = c->map;                          // the environment itself through the baked UVs
+      p.mesh_normals = true;
+      write_preview(mesh, c->preview, p);
+    }
     if (!c->report.empty()) {
       const char* lay = env.layout() == EnvLayout::LatLong ? "latlong" : env.layout() == EnvLayout::CrossH ? "cross-h"
                         : env.layout() == EnvLayout::CrossV ? "cross-v" : "strip";

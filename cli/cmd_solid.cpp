@@ -118,7 +118,12 @@ Runner add_solid_command(CLI::App& app) {
     j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     print_write_report(wr, c->output);
-    if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
+    if (!c->preview.empty()) {
+      PreviewCli p;
+      p.vertex_colors = c->as == "color";  // show the colours just made
+      p.mesh_normals = true;
+      write_preview(mesh, c->preview, p);
+    }
     j["write"] = write_report_json(wr);
     if (!c->report.empty()) write_json(j, c->report);
     return kOk;

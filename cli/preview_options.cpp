@@ -18,6 +18,8 @@ void add_preview_options(CLI::App& sub, PreviewCli& p) {
   sub.add_option("--view", p.views, "X,Y,Z: direction from the mesh's centre to the camera (repeat for views side by side; default: two opposite views)");
   sub.add_option("--checker", p.checker, "Checker squares per unit of u and v")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--supersample", p.supersample, "Samples per pixel along each axis (anti-aliasing)")->capture_default_str()->check(CLI::Range(1, 8));
+  sub.add_flag("--vertex-colors", p.vertex_colors, "Draw the mesh's vertex colours (when it has them) instead of the checker");
+  sub.add_flag("--mesh-normals", p.mesh_normals, "Shade with the mesh's own normals (interpolated) instead of flat faces");
   add_texture_options(sub, p.tex, false);
 }
 
@@ -34,6 +36,8 @@ void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& 
     for (const auto& v : p.views) o.views.push_back(parse_vec3(v, "--view"));
   }
   o.checker_cells = p.checker;
+  o.vertex_colors = p.vertex_colors;
+  o.mesh_normals = p.mesh_normals;
   o.supersample = p.supersample;
   std::unique_ptr<Texture> tex;
   if (p.texture != "checker") {

@@ -19,6 +19,8 @@ struct PreviewCli {
   std::vector<std::string> views;  // empty: two views from opposite sides
   int checker = 8;
   int supersample = 3;
+  bool vertex_colors = false;  // draw the mesh's vertex colours (commands that bake colours set it)
+  bool mesh_normals = false;   // shade with the mesh's own normals (bump sets it)
   TextureCli tex;
 };
 

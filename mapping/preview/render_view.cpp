@@ -51,6 +51,8 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
   const Camera cam = make_camera(mesh, view, w, h, opt.fov_deg);
   const Vec3d light = (-cam.f + 0.35 * cam.u + 0.25 * cam.r).normalized();
   const bool uvs = mesh.attrs.corner_uvs;
+  const bool colors = opt.vertex_colors && mesh.attrs.vertex_colors;
+  const bool normals = opt.mesh_normals && (mesh.attrs.corner_normals || mesh.attrs.vertex_normals);
   std::vector<OpenMesh::HalfedgeHandle> hs;
   for (auto fh : om.faces()) {
     const Vec3d n = newell_normal(om, fh);
@@ -65,6 +67,7 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
       const OpenMesh::HalfedgeHandle tri[3] = {hs[0], hs[k], hs[k + 1]};
       double sx[3], sy[3], iz[3];
       Vec2d tuv[3];
+      Vec3d tcol[3], tn[3];
       bool ok = true;
       for (int i = 0; i < 3; ++i) {
         const Vec3d c = cam.to_camera(om.point(om.to_vertex_handle(tri[i])));
@@ -73,6 +76,11 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
         sx[i] = cam.cx + c[0] * iz[i] * cam.focal;
         sy[i] = cam.cy + c[1] * iz[i] * cam.focal;
         tuv[i] = uvs ? om.texcoord2D(tri[i]) : Vec2d(0, 0);
+        if (colors) {
+          const Vec4uc c8 = om.color(om.to_vertex_handle(tri[i]));
+          tcol[i] = Vec3d(c8[0], c8[1], c8[2]) / 255.0;
+        }
+        if (normals) tn[i] = mesh.attrs.corner_normals ? om.normal(tri[i]) : om.normal(om.to_vertex_handle(tri[i]));
       }
       if (!ok) continue;
       const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
@@ -102,7 +110,17 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
           if (!(z < depth[idx])) continue;
           depth[idx] = static_cast<float>(z);
           Vec3d base(0.72, 0.72, 0.72);
-          if (uvs) {
+          // Perspective-correct weights of the three corners, for colours and normals.
+          const double w0 = l[0] * iz[0] * z, w1 = l[1] * iz[1] * z, w2 = l[2] * iz[2] * z;
+          double px_shade = shade;
+          if (normals) {
+            const Vec3d ni = w0 * tn[0] + w1 * tn[1] + w2 * tn[2];
+            const double len = ni.norm();
+            if (len > 0) px_shade = 0.22 + 0.78 * std::abs(dot(ni / len, light));
+          }
+          if (colors) {
+            base = w0 * tcol[0] + w1 * tcol[1] + w2 * tcol[2];
+          } else if (uvs) {
             if (opt.texture) {
               double zx, zy, lx[3];
               Vec2d ux, uy;
@@ -116,7 +134,7 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
               base = checker(uv[0], uv[1], opt.checker_cells);
             }
           }
-          Vec3d c = base * shade;
+          Vec3d c = base * px_shade;
           if (back) c = Vec3d(c[0], 0.45 * c[1], 0.45 * c[2]);
           color[idx] = c;
         }

@@ -16,11 +16,15 @@ struct RenderOptions {
   int supersample = 3;           // samples per pixel along each axis
   int checker_cells = 8;         // checker squares per unit of u and of v
   const Texture* texture = nullptr;  // a map instead of the checker
+  bool vertex_colors = false;    // draw the mesh's vertex colours (when it has them) instead of the checker or map
+  bool mesh_normals = false;     // shade with the mesh's own normals (per corner or vertex, interpolated; e.g. bumped)
+                                 // instead of each face's flat normal
   Filter filter = Filter::EWA;
   double fov_deg = 35;
 };
 
-// RGB image, row 0 at the bottom (the Image convention). Meshes without UVs are drawn plain grey.
+// RGB image, row 0 at the bottom (the Image convention). Meshes without UVs (and without colours, when asked for) are
+// drawn plain grey.
 Image render_views(const Mesh& mesh, const RenderOptions& opt);
 
 }  // namespace texmap

@@ -105,3 +105,44 @@ TEST(Preview, UVLayoutFillsTheFacesAndPaintsFlippedRed) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// A unit quad in z = 0 with red vertex colours and vertex normals `n`, seen from straight above.
+Mesh red_quad(const Vec3d& n) {
+  Mesh m = shapes::grid(1, 1);
+  m.attrs.vertex_colors = true;
+  m.attrs.vertex_normals = true;
+  request_attributes(m);
+  for (auto v : m.om.vertices()) m.om.set_color(v, Vec4uc(255, 0, 0, 255)), m.om.set_normal(v, n.normalized());
+  return m;
+}
+
+Vec3d centre_pixel(const Mesh& m, bool colors, bool normals) {
+  RenderOptions o;
+  o.width = o.height = 64;
+  o.views = {Vec3d(0, 0, 1)};
+  o.supersample = 1;
+  o.vertex_colors = colors;
+  o.mesh_normals = normals;
+  const Image img = render_views(m, o);
+  return Vec3d(img.at(32, 32, 0), img.at(32, 32, 1), img.at(32, 32, 2));
+}
+
+TEST(Preview, DrawsVertexColoursAndShadesWithTheMeshNormals) {
+  const Mesh flat = red_quad(Vec3d(0, 0, 1));
+  const Vec3d grey = centre_pixel(flat, false, false);
+  EXPECT_NEAR(grey[0], grey[1], 1e-6);  // checker or grey: no red cast
+  const Vec3d red = centre_pixel(flat, true, false);
+  EXPECT_GT(red[0], 0.3);
+  EXPECT_NEAR(red[1], 0.0, 1e-6);
+  EXPECT_NEAR(red[2], 0.0, 1e-6);
+  // Normals equal to the face's normal shade as the flat face does; tilted ones (as a bump makes) shade differently.
+  EXPECT_NEAR(centre_pixel(flat, true, true)[0], red[0], 1e-6);
+  const Vec3d tilted = centre_pixel(red_quad(Vec3d(1, 0, 1)), true, true);
+  EXPECT_GT(std::abs(tilted[0] - red[0]), 0.02);
+}
+
+}  // namespace
+}  // namespace texmap
