@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <cerrno>
 #include <cstring>
+#include <cctype>
+#include <cstdio>
 #include <memory>
 #include <sys/stat.h>
 
@@ -21,6 +23,79 @@ namespace texmap {
 Image read_subimage(OIIO::ImageInput& in, const std::string& path, int sub, const OIIO::ImageSpec& spec);
 
 namespace {
+
+std::string lower_ext(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+// OpenEXR allocates what its header declares before texmap can see the spec: a 615-byte file whose 'string'
+// attribute claims 1.9 GB made it allocate 2 GB over 5 s (found by the fuzzer). The header is walked here first
+// (OpenEXR's layout: magic, version, then per part name\0 type\0 int32 size, value, ..., an empty name ending a
+// header, an empty header ending a multi-part file) and every attribute size is checked against the bytes left, and
+// every data window against what the file can hold, before OpenEXR opens it.
+void check_exr_header(const std::string& path, uint64_t file_bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
+  uint64_t at = 0;
+  auto bytes = [&](void* out, size_t n) {
+    if (std::fread(out, 1, n, f) != n) throw MeshError(path, "not a valid OpenEXR file: the header is truncated");
+    at += n;
+  };
+  auto word = [&](int max) {
+    std::string w;
+    for (int i = 0;; ++i) {
+      char c;
+      bytes(&c, 1);
+      if (c == '\0') return w;
+      if (i >= max) throw MeshError(path, "not a valid OpenEXR file: a header name is longer than " + std::to_string(max));
+      w += c;
+    }
+  };
+  unsigned char head[8];
+  bytes(head, 8);
+  if (!(head[0] == 0x76 && head[1] == 0x2f && head[2] == 0x31 && head[3] == 0x01)) return;  // OpenEXR says what it is
+  const uint32_t flags = (uint32_t(head[5]) | uint32_t(head[6]) << 8 | uint32_t(head[7]) << 16) << 8;
+  const bool multipart = flags & 0x1000;
+  const int max_name = (flags & 0x400) ? 255 : 31;
+  for (int part = 0; part < 100000; ++part) {
+    std::string name = word(max_name);
+    if (name.empty()) {
+      if (part == 0) throw MeshError(path, "not a valid OpenEXR file: an empty header");
+      return;  // the empty header that ends a multi-part file
+    }
+    for (int attr = 0; attr < 100000 && !name.empty(); ++attr) {
+      const std::string type = word(max_name);
+      unsigned char sz[4];
+      bytes(sz, 4);
+      const int32_t size = static_cast<int32_t>(uint32_t(sz[0]) | uint32_t(sz[1]) << 8 | uint32_t(sz[2]) << 16 | uint32_t(sz[3]) << 24);
+      if (size < 0 || static_cast<uint64_t>(size) > file_bytes - at)
+        throw MeshError(path, "OpenEXR header attribute '" + excerpt(name, 40) + "' declares " + std::to_string(size) +
+                                  " bytes, more than the " + std::to_string(file_bytes) + "-byte file holds (corrupt or hostile)");
+      if (type == "box2i" && size == 16) {
+        int32_t b[4];
+        bytes(b, 16);
+        const double w = double(b[2]) - b[0] + 1, h = double(b[3]) - b[1] + 1;
+        if (!(w > 0 && h > 0) || w * h > 4096.0 * double(file_bytes) + 65536.0 || w * h > double(kMaxImageSamples))
+          throw MeshError(path, "OpenEXR header '" + excerpt(name, 40) + "' declares " + std::to_string(int64_t(w)) + " x " +
+                                    std::to_string(int64_t(h)) + " pixels, more than a " + std::to_string(file_bytes) +
+                                    "-byte file can hold (corrupt or hostile)");
+      } else if (std::fseek(f, size, SEEK_CUR) != 0) {
+        throw MeshError(path, "not a valid OpenEXR file: the header is truncated");
+      } else {
+        at += static_cast<uint64_t>(size);
+      }
+      name = word(max_name);
+    }
+    if (!multipart) return;
+  }
+  throw MeshError(path, "OpenEXR file declares too many parts or attributes");
+}
 
 // Opens a map with the one reader its extension names: OpenImageIO's own open() falls back to every other reader when
 // that one fails, which sent IFF data in a file named .png to the IFF reader (heap corruption in OpenImageIO 2.4).
@@ -31,6 +106,7 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path, uint64_t& 
   if (S_ISDIR(st.st_mode)) throw MeshError(path, "cannot read: is a folder");
   if (!S_ISREG(st.st_mode)) throw MeshError(path, "cannot read: not a regular file (a FIFO, device or socket)");
   file_bytes = static_cast<uint64_t>(st.st_size);
+  if (lower_ext(path) == ".exr") check_exr_header(path, file_bytes);
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);  // chosen by the extension only
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
   if (!in->valid_file(path)) throw MeshError(path, std::string("not a valid ") + in->format_name() + " file (corrupt, or named with the wrong extension)");

@@ -233,6 +233,13 @@ TEST(Hostile, Images) {
   // IFF data named .png reached OpenImageIO's IFF reader (heap corruption): only the PNG reader sees it now.
   write_bytes(d.file("iff.png"), std::string("FOR4\0\0\0\x40" "CIMGTBHD\0\0\0\x20", 20) + std::string(64, '\x7f'));
   expect_refused("lookup " + d.file("iff.png") + " --uv 0.5,0.5", d.file("iff.png"), "Not a PNG file");
+  // An OpenEXR header whose string attribute declares 1.9 GB (OpenEXR allocated 2 GB over 5 s; found by the fuzzer).
+  {
+    std::string exr("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);
+    exr += std::string("rSoftware\0string\0", 17) + std::string("\x54\x00\x00\x74", 4) + std::string(64, 'x');
+    write_bytes(d.file("attr.exr"), exr);
+    expect_refused("lookup " + d.file("attr.exr") + " --uv 0.5,0.5", d.file("attr.exr"), "more than the");
+  }
   write_bytes(d.file("map.iff"), "FOR4");
   expect_refused("lookup " + d.file("map.iff") + " --uv 0.5,0.5", d.file("map.iff"), "not an image format texmap reads");
 }
