@@ -2,12 +2,14 @@
 # Builds the libFuzzer targets (clang, AddressSanitizer + UBSan) into build-fuzz/ and runs each for a bounded time;
 # exits non-zero on any finding (crash, sanitizer report, timeout, out-of-memory) and keeps the input that caused it.
 #   tests/fuzz/run_fuzz.sh                  every target, FUZZ_SECONDS each (default 60), FUZZ_JOBS at a time (default 2)
-#   FUZZ_SECONDS=900 tests/fuzz/run_fuzz.sh obj ply      a longer campaign on some targets
+#   FUZZ_SECONDS=900 FUZZ_SEED=0 tests/fuzz/run_fuzz.sh obj ply      a longer campaign on some targets
 # The corpus grows in build-fuzz/corpus/TARGET (seeded from tests/fuzz/corpus/TARGET; the repository copy is never
 # changed). A finding is left in build-fuzz/findings/TARGET/: add it to tests/fuzz/regressions/TARGET/ with the fix.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SECONDS_EACH=${FUZZ_SECONDS:-60}
+# A fixed seed makes the CI run repeatable (the same mutations on the same corpus); FUZZ_SEED=0 lets libFuzzer pick one.
+SEED=${FUZZ_SEED:-1}
 JOBS=${FUZZ_JOBS:-2}
 B=${FUZZ_BUILD_DIR:-build-fuzz}
 TARGETS=("$@")
@@ -25,7 +27,7 @@ run_one() {
   mkdir -p "$B/corpus/$t" "$B/findings/$t" "$B/logs"
   local log="$B/logs/$t.log"
   rm -f "$B/logs/$t.status"
-  if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 \
+  if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10 -seed="$SEED" \
        -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     echo "ok" >"$B/logs/$t.status"
   else
