@@ -20,7 +20,6 @@ FileFacts file_facts(const MeshSoup& s) {
   };
   std::vector<Side> sides;
   sides.reserve(r.corners);
-  std::vector<std::vector<int64_t>> sorted_faces;
   std::vector<int64_t> f_sorted;
   std::unordered_map<std::string, uint32_t> seen_faces;
   for (size_t f = 0; f < r.faces; ++f) {

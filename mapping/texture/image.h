@@ -22,6 +22,14 @@ struct Image {
 //   read:  .png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga
 //   write: .png .jpg .jpeg .exr .tif .tiff .hdr
 bool is_readable_image(const std::string& path);
+// The path's extension in lower case, with its dot ("" if none): the one place maps are told apart by name.
+inline std::string lower_extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  for (char& ch : ext) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+  return ext;
+}
 bool is_writable_image(const std::string& path);
 const char* readable_image_list();
 const char* writable_image_list();

@@ -24,12 +24,6 @@ Image read_subimage(OIIO::ImageInput& in, const std::string& path, int sub, cons
 
 namespace {
 
-std::string lower_ext(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
-
 // OpenEXR allocates what its header declares before texmap can see the spec: a 615-byte file whose 'string'
 // attribute claims 1.9 GB made it allocate 2 GB over 5 s (found by the fuzzer). The header is walked here first
 // (OpenEXR's layout: magic, version, then per part name\0 type\0 int32 size, value, ..., an empty name ending a
@@ -106,7 +100,7 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path, uint64_t& 
   if (S_ISDIR(st.st_mode)) throw MeshError(path, "cannot read: is a folder");
   if (!S_ISREG(st.st_mode)) throw MeshError(path, "cannot read: not a regular file (a FIFO, device or socket)");
   file_bytes = static_cast<uint64_t>(st.st_size);
-  if (lower_ext(path) == ".exr") check_exr_header(path, file_bytes);
+  if (lower_extension(path) == ".exr") check_exr_header(path, file_bytes);
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);  // chosen by the extension only
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
   if (!in->valid_file(path)) throw MeshError(path, std::string("not a valid ") + in->format_name() + " file (corrupt, or named with the wrong extension)");
@@ -188,8 +182,7 @@ Image read_subimage(OIIO::ImageInput& in_ref, const std::string& path, int sub, 
 }
 
 void write_image_oiio(const Image& img, const std::string& path, bool bits16) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = lower_extension(path);
   const bool is_float = ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff";
   const OIIO::TypeDesc type = is_float ? OIIO::TypeDesc::FLOAT : bits16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   AtomicFile af(path);

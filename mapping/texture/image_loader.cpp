@@ -51,12 +51,6 @@ const Module& module() {
   return m;
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
-
 bool listed(const std::string& path, std::initializer_list<const char*> exts) {
   const std::string e = lower_extension(path);
   for (const char* x : exts)

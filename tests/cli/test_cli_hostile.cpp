@@ -48,10 +48,10 @@ TEST(Hostile, Ply) {
   expect_refused("info " + d.file("two_c.ply"), d.file("two_c.ply"), "element 'vertex' twice");
   // An element with no properties and a count of 4e9 (hung), a vertex count of 1e8 from 72 bytes (6 GB).
   write_bytes(d.file("noprop.ply"), head + "element junk 4000000000\nend_header\n0 0 0\n1 0 0\n0 1 0\n");
-  const test::MeasuredRun r = test::run_measured(TEXMAP_BINARY, "info " + d.file("noprop.ply"));
+  const test::MeasuredRun r = test::run_measured(TEXMAP_BINARY, "info " + d.file("noprop.ply") + " --json -");
   EXPECT_EQ(r.exit_code, 0) << r.err;  // the junk element holds no data: the three vertices are read
   EXPECT_LT(r.seconds, 2.0);
-  EXPECT_NE(r.out.find("3"), std::string::npos);
+  EXPECT_NE(r.out.find("\"vertices\": 3,"), std::string::npos) << r.out.substr(0, 300);
   const std::string big = "ply\nformat ascii 1.0\nelement vertex 100000000\nend_header\n";
   write_bytes(d.file("big.ply"), big);
   expect_refused("info " + d.file("big.ply"), d.file("big.ply"), "no properties");
