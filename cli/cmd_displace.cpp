@@ -52,7 +52,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
     // Default tolerance: 1e-3 of the bounding box of the patches' corners.
     Vec3d lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
     for (size_t f = 0; f < lp.set->num_faces(); ++f)
-      for (int k = 0; k < lp.set->face_size(f); ++k) {
+      for (int k = 0; lp.set->face_has_surface(f) && k < lp.set->face_size(f); ++k) {
         double st[2];
         domain_corner(lp.set->scheme(), lp.set->face_size(f), k, st);
         LimitSample s;

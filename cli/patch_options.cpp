@@ -116,11 +116,8 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
   lp.triangles = tags.smooth_triangles == 1 ? "smooth" : "catmark";
   if (tags.smooth_triangles >= 0 && parse_scheme(p.scheme) == SubdivOptions::Scheme::Loop)
     print_info("note: 't smoothtriangles' applies to Catmull-Clark cages only (" + input + ")");
-  if (!tags.hole_faces.empty()) {
-    lp.holes_ignored = tags.hole_faces.size();
-    print_info("warning: " + input + ": " + std::to_string(tags.hole_faces.size()) +
-               " 't hole' face(s) are tessellated as ordinary faces (holes are not supported yet)");
-  }
+  o.hole_faces = tags.hole_faces;
+  lp.holes = tags.hole_faces.size();
   o.approx_level_smooth = p.approx_level;
   o.approx_level_sharp = std::max(p.approx_level_sharp, p.approx_level);
   o.crease_edges = cage.sharpness.crease_edges;
@@ -188,7 +185,8 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
     j["boundary_from"] = lp.boundary_from;
     j["crease_method"] = lp.creasing;
     j["smooth_triangles"] = lp.triangles;
-    j["hole_faces_not_supported"] = lp.holes_ignored;
+    j["hole_faces"] = lp.holes;
+    j["faces_without_surface"] = r.faces_without_surface;  // holes, and boundary faces with --boundary none
     j["irregular_faces"] = lp.irregular_faces;
     j["crease_edges"] = lp.creases;
     j["sharp_corners"] = lp.corners;
@@ -216,6 +214,9 @@ void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r) {
                                                           : " (tolerance NOT reached: raise --max-rate)")
                                 : "");
   print_info(b);
+  if (r.faces_without_surface)
+    print_info(std::to_string(r.faces_without_surface) + " face(s) without a surface (holes" +
+               (lp.boundary == "none" ? ", and boundary faces with --boundary none" : "") + ") left open");
   if (r.degenerate_normals) print_info("warning: " + std::to_string(r.degenerate_normals) + " vertex normal(s) undefined (degenerate derivatives)");
 }
 

@@ -47,7 +47,7 @@ struct LoadedPatches {
   size_t creases = 0, corners = 0;  // subdivision: the cage's crease edges and sharp corners
   std::string boundary, fvar, creasing, triangles;  // subdivision: the options used
   std::string boundary_from, fvar_from;             // "command line", "the cage's tag" or "default"
-  size_t holes_ignored = 0;
+  size_t holes = 0;  // t hole faces (not tessellated)
 };
 LoadedPatches load_patches(const std::string& input, const PatchCli& p);
 

@@ -132,6 +132,7 @@ UniformRefinement far_uniform(const Mesh& cage, const SubdivOptions& opt, int le
     int parent = f;
     for (int l = level; l > 0; --l) parent = refiner.GetLevel(l).GetFaceParentFace(parent);
     u.base_face.push_back(parent);
+    u.hole.push_back(last.IsFaceHole(f) ? 1 : 0);
   }
   return u;
 }

@@ -30,6 +30,7 @@ struct UniformRefinement {
   std::vector<int> offs{0}, cv;    // faces as corner lists into points
   std::vector<Vec2d> corner_st;    // per corner: domain coordinates in the base face
   std::vector<int> base_face;      // per face
+  std::vector<char> hole;          // per face: Far's own hole tag (holes, and boundary faces with boundary none)
 };
 
 // Refines `level` times; limit = true moves every refined point to its limit position (Far's PrimvarRefiner::Limit).

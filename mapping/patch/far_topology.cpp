@@ -92,6 +92,11 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
   desc.numCorners = static_cast<int>(opt.corner_vertices.size());
   desc.cornerVertexIndices = opt.corner_vertices.data();
   desc.cornerWeights = corner_w.data();
+  for (int h : opt.hole_faces)
+    if (h < 0 || h >= desc.numFaces)
+      throw MeshError(cage.source, "hole tag: face " + std::to_string(h) + " out of range (" + std::to_string(desc.numFaces) + " faces)");
+  desc.numHoles = static_cast<int>(opt.hole_faces.size());
+  desc.holeIndices = opt.hole_faces.data();
   Far::TopologyDescriptor::FVarChannel channel;
   if (fvar_any) {
     channel.numValues = static_cast<int>(t.fvar_values.size());

@@ -40,6 +40,9 @@ class PatchSet {
   virtual bool face_edge_reversed(size_t f, int k) const = 0;
   // A collapsed edge (both ends the same point, as at the top of a teapot's lid): its points are all one vertex.
   virtual bool edge_collapsed(size_t e) const { return false; }
+  // False for a face that has no surface (a subdivision hole, or a boundary face with boundary interpolation
+  // none): it is part of the topology and is neither evaluated nor tessellated.
+  virtual bool face_has_surface(size_t f) const { return true; }
   // Thread-safe evaluation at domain coordinates st of face f.
   virtual void evaluate(size_t f, const double st[2], LimitSample& out) const = 0;
   // The face's face-varying UV at st, when the set carries one (subdivision cages with --uv face-varying).

@@ -9,6 +9,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <mutex>
+#include <shared_mutex>
+#include <limits>
 
 namespace texmap {
 
@@ -53,20 +56,25 @@ struct SubdivPatches::Impl {
   std::vector<Bfr::Surface<double>> surf, fvar_surf;
   std::vector<std::vector<double>> points, fvar_points;  // patch points per face (3 or 2 doubles each)
   std::vector<int> first_corner;                           // face -> offset into the level's face-vertex arrays
-  size_t regular = 0;
+  std::vector<char> has_surface;  // per face
+  size_t regular = 0, without_surface = 0;
 };
 
 SubdivPatches::SubdivPatches(const Mesh& cage, const SubdivOptions& opt, bool face_varying_uv) : impl_(new Impl) {
   Impl& m = *impl_;
   m.topo = build_cage_topology(cage, opt, face_varying_uv ? FVarContent::UV : FVarContent::None);
   const Far::TopologyRefiner& refiner = *m.topo.refiner;
-  // Caching off: the factory is then stateless and safe to call from several threads.
+  // Caching on, in Bfr's thread-safe cache: faces whose neighbourhoods have the same topology (all the faces around a
+  // pole, most of a regular grid) share one irregular patch tree. Without it a valence-360 pole's 360 faces each held
+  // their own (1.6 GB for 720 faces).
   Bfr::SurfaceFactory::Options fo;
-  fo.EnableCaching(false);
+  fo.EnableCaching(true);
   fo.SetApproxLevelSmooth(opt.approx_level_smooth);
   fo.SetApproxLevelSharp(std::max(opt.approx_level_sharp, opt.approx_level_smooth));  // Bfr caps smooth at sharp
   if (face_varying_uv) fo.SetDefaultFVarID(0);
-  const Bfr::RefinerSurfaceFactory<> factory(refiner, fo);
+  using Cache = Bfr::SurfaceFactoryCacheThreaded<std::shared_mutex, std::shared_lock<std::shared_mutex>,
+                                                 std::unique_lock<std::shared_mutex>>;
+  const Bfr::RefinerSurfaceFactory<Cache> factory(refiner, fo);
   const size_t nf = cage.om.n_faces();
   m.surf.resize(nf);
   m.points.resize(nf);
@@ -77,9 +85,14 @@ SubdivPatches::SubdivPatches(const Mesh& cage, const SubdivOptions& opt, bool fa
   std::vector<double> UV;
   for (const Vec2d& uv : m.topo.fvar_values) UV.push_back(uv[0]), UV.push_back(uv[1]);
   std::vector<char> failed(nf, 0);
+  m.has_surface.assign(nf, 1);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 64), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t f = r.begin(); f < r.end(); ++f) {
       const int fi = static_cast<int>(f);
+      if (!factory.FaceHasLimitSurface(fi)) {
+        m.has_surface[f] = 0;
+        continue;
+      }
       if (!factory.InitVertexSurface(fi, &m.surf[f])) {
         failed[f] = 1;
         continue;
@@ -100,6 +113,10 @@ SubdivPatches::SubdivPatches(const Mesh& cage, const SubdivOptions& opt, bool fa
     if (failed[f])
       throw MeshError(cage.source, "face " + std::to_string(f) + ": OpenSubdiv has no limit surface for it" +
                                        (failed[f] == 2 ? " (face-varying UVs)" : ""));
+    if (!m.has_surface[f]) {
+      ++m.without_surface;
+      continue;
+    }
     m.regular += m.surf[f].IsRegular();
   }
 }
@@ -126,6 +143,11 @@ bool SubdivPatches::face_edge_reversed(size_t f, int k) const {
 }
 
 void SubdivPatches::evaluate(size_t f, const double st[2], LimitSample& out) const {
+  if (!impl_->has_surface[f]) {  // a hole: no surface to evaluate (callers skip these faces)
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.P = out.Du = out.Dv = Vec3d(nan, nan, nan);
+    return;
+  }
   impl_->surf[f].Evaluate(st, impl_->points[f].data(), 3, out.P.data(), out.Du.data(), out.Dv.data());
 }
 
@@ -145,6 +167,8 @@ Vec2d SubdivPatches::face_varying_uv(size_t f, const double st[2], Vec2d* d_ds, 
 }
 
 size_t SubdivPatches::regular_faces() const { return impl_->regular; }
-size_t SubdivPatches::irregular_faces() const { return num_faces() - impl_->regular; }
+size_t SubdivPatches::irregular_faces() const { return num_faces() - impl_->regular - impl_->without_surface; }
+bool SubdivPatches::face_has_surface(size_t f) const { return impl_->has_surface[f] != 0; }
+size_t SubdivPatches::faces_without_surface() const { return impl_->without_surface; }
 
 }  // namespace texmap

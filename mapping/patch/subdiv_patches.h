@@ -30,6 +30,8 @@ struct SubdivOptions {
   std::vector<double> crease_sharpness;
   std::vector<int> corner_vertices;
   std::vector<double> corner_sharpness;
+  // Faces that are holes (t hole): part of the topology (their neighbours' limit is unchanged) with no surface.
+  std::vector<int> hole_faces;
   // Bfr's approximation of irregular faces (OpenSubdiv's defaults 2 and 6): the refinement level around smooth
   // irregular features (extraordinary vertices, smooth boundary corners) and around sharp ones, below which a
   // Gregory patch stands in for the exact limit. Higher is closer to the limit and slower to set up.
@@ -66,6 +68,9 @@ class SubdivPatches final : public PatchSet {
 
   size_t regular_faces() const;    // faces that are a single regular patch
   size_t irregular_faces() const;
+  // Faces without a limit surface: holes, and with --boundary none the faces on the boundary.
+  bool face_has_surface(size_t f) const override;
+  size_t faces_without_surface() const;
 
  private:
   struct Impl;

@@ -243,6 +243,7 @@ int distinct_corners(const std::vector<size_t>& id, const Pattern& p, size_t q, 
 double estimated_faces(const PatchSet& set, const std::vector<int>& edge, const std::vector<std::array<int, 2>>& inner) {
   double n = 0;
   for (size_t f = 0; f < set.num_faces(); ++f) {
+    if (!set.face_has_surface(f)) continue;
     const int k = set.face_size(f);
     double outer = 0;
     for (int j = 0; j < k; ++j) outer += edge[set.face_edge(f, j)];
@@ -270,6 +271,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   TessellateReport rep;
   std::vector<int> out_base_face;
   rep.faces_in = nf;
+  for (size_t f = 0; f < nf; ++f) rep.faces_without_surface += !set.face_has_surface(f);
   rep.tolerance = opt.tolerance;
   const Tessellator tz(set, opt);
   Rates r;
@@ -283,7 +285,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
       size_t local = 0;
       for (size_t f = b.begin(); f < b.end(); ++f)
-        if (dirty[f]) {
+        if (dirty[f] && set.face_has_surface(f)) {
           err[f] = tz.measure(f, r);
           local += err[f].evaluations;
         }
@@ -365,7 +367,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   };
   std::vector<FaceOut> fo(nf);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16), [&](const tbb::blocked_range<size_t>& b) {
-    for (size_t f = b.begin(); f < b.end(); ++f) fo[f].p = tz.pattern(f, r);
+    for (size_t f = b.begin(); f < b.end(); ++f)
+      if (set.face_has_surface(f)) fo[f].p = tz.pattern(f, r);  // a hole keeps an empty pattern: no points, no facets
   });
   std::vector<size_t> face_base(nf + 1, 0), coord_base(nf + 1, 0), facet_base(nf + 1, 0), corner_base(nf + 1, 0);
   for (size_t f = 0; f < nf; ++f) {
@@ -378,6 +381,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       FaceOut& o = fo[f];
       const Pattern& p = o.p;
       const size_t nc = p.st.size() / 2;
+      if (nc == 0) continue;  // a face without surface
       o.id.resize(nc);
       int i = 0;
       for (int k = 0; k < p.n; ++k) {
@@ -428,6 +432,7 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
       const FaceOut& o = fo[f];
       const Pattern& p = o.p;
       const size_t nc = p.st.size() / 2;
+      if (nc == 0) continue;  // a face without surface
       const double spacing = opt.displacement ? tz.uv_spacing(f, p, r) : 0;
       for (size_t c = 0; c < nc; ++c) {
         LimitSample s;
@@ -477,7 +482,22 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
     for (size_t id = 0; id < nout; ++id)
       if (count[id] > 1) soup.positions[id] = shared_sum[id] / count[id];
   }
-  for (size_t id = 0; id < nout; ++id) rep.degenerate_normals += soup.vertex_normals[id] == Vec3d(0, 0, 0);
+  // Points no face with a surface has (cage vertices and edge points of holes only): dropped, the rest renumbered.
+  if (std::find(owner.begin(), owner.end(), std::numeric_limits<uint32_t>::max()) != owner.end()) {
+    std::vector<int64_t> new_id(nout, -1);
+    size_t n = 0;
+    for (size_t id = 0; id < nout; ++id)
+      if (owner[id] != std::numeric_limits<uint32_t>::max()) {
+        new_id[id] = static_cast<int64_t>(n);
+        soup.positions[n] = soup.positions[id];
+        soup.vertex_normals[n] = soup.vertex_normals[id];
+        ++n;
+      }
+    soup.positions.resize(n);
+    soup.vertex_normals.resize(n);
+    for (int64_t& v : soup.corner_vertex) v = new_id[static_cast<size_t>(v)];
+  }
+  for (const Vec3d& n : soup.vertex_normals) rep.degenerate_normals += n == Vec3d(0, 0, 0);
   fo.clear();
   fo.shrink_to_fit();
   // Corner attributes per halfedge afterwards: keep each corner's face coordinate and position to match them.

@@ -44,7 +44,8 @@ struct TessellateOptions {
 };
 
 struct TessellateReport {
-  size_t faces_in = 0, faces_out = 0, vertices_out = 0;  // faces out: triangles, or quads (and triangles) with quads
+  size_t faces_in = 0, faces_out = 0, vertices_out = 0;
+  size_t faces_without_surface = 0;  // holes (and boundary faces with boundary interpolation none): not tessellated  // faces out: triangles, or quads (and triangles) with quads
   int rounds = 0;
   double tolerance = 0;
   double max_error = 0;          // largest distance at the test points (object units)

@@ -144,10 +144,10 @@ TEST(SubdivTags, TagsSurviveAnObjRoundTripAndUnsupportedOnesAreCounted) {
   EXPECT_EQ(b.sharpness.smooth_triangles, 1);
   EXPECT_EQ(b.sharpness.hole_faces, std::vector<int>{5});
   EXPECT_EQ(b.sharpness.crease_edges, m.sharpness.crease_edges);
-  // A hole is not tessellated yet: said, not silent.
+  // The hole is left open, and said (test_subdiv_holes.cpp checks the surface against Far).
   const auto r = test::run(TEXMAP_BINARY, "patch " + d.file("a.obj") + " -o " + d.file("o.obj") + " --scheme catmark --rate 2 --report -");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("'t hole'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 face(s) without a surface (holes) left open"), std::string::npos) << r.err;
 }
 
 }  // namespace
