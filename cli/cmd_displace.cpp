@@ -180,6 +180,13 @@ Runner add_displace_command(CLI::App& app) {
     if (c->uniform >= 0 && r.stop_reason == "face limit")
       print_info("warning: --uniform " + std::to_string(c->uniform) + " stopped after " + std::to_string(r.rounds) +
                  " level(s): the next would pass --max-faces " + std::to_string(c->max_faces));
+    if (r.seam_gap > r.tolerance) {
+      char b[320];
+      std::snprintf(b, sizeof b, "note: at %zu seam position(s) the UVs on the two sides sample the map differently, by up "
+                    "to %.3g (object units; next to a pole, where each face has its own u): the output takes their mean there",
+                    r.seam_positions, r.seam_gap);
+      print_info(b);
+    }
     if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
     const WriteReport wr = write_mesh(mesh, c->output, c->write);
     print_write_report(wr, c->output);
@@ -195,7 +202,7 @@ Runner add_displace_command(CLI::App& app) {
                        {"tolerance_reached", c->uniform >= 0 ? nlohmann::json() : nlohmann::json(r.tolerance_reached)},
                        {"stop_reason", r.stop_reason}, {"max_faces", c->max_faces},
                        {"estimated_largest_error", r.estimated_error}, {"faces_in", r.faces_in}, {"faces_out", r.faces_out},
-                       {"vertices_out", r.vertices_out}, {"rounds", r.rounds}, {"seam_positions", r.seam_positions},
+                       {"vertices_out", r.vertices_out}, {"rounds", r.rounds}, {"seam_positions", r.seam_positions}, {"largest_seam_gap", r.seam_gap},
                        {"flipped_faces", r.flipped_faces}};
       auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"displace", sec(t1, t2)}};

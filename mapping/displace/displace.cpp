@@ -20,8 +20,11 @@ double displacement(const HeightSource& src, const DisplaceOptions& opt, const V
 
 // Per vertex: the displacement (mean over its corners' samples; seams) and the local UV spacing (mean UV edge length
 // of its corners).
+// Also per corner (`dc`): the sample at the corner's own UV, which is d at a vertex with one UV; and the largest
+// difference between the samples of one position (`seam_gap`: what UVs that disagree across a seam leave undefined).
 void vertex_displacements(const Polygons& g, const HeightSource& src, const DisplaceOptions& opt, std::vector<double>& d,
-                          std::vector<double>& spacing, std::vector<double>& obj_spacing, size_t* seam_positions) {
+                          std::vector<double>& dc, std::vector<double>& spacing, std::vector<double>& obj_spacing,
+                          size_t* seam_positions, double* seam_gap) {
   const size_t nv = g.nv;
   std::vector<double> sum(nv, 0), len(nv, 0), len3(nv, 0);
   std::vector<int> cnt(nv, 0);
@@ -52,17 +55,35 @@ void vertex_displacements(const Polygons& g, const HeightSource& src, const Disp
     if (std::find(list.begin(), list.end(), g.old_uv[k]) == list.end()) list.push_back(g.old_uv[k]);
   }
   d.assign(nv, 0);
+  std::vector<std::vector<double>> samples(nv);
+  std::vector<double> gap(nv, 0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t v = r.begin(); v < r.end(); ++v) {
-      double s = 0;
-      for (const Vec2d& uv : uvs[v]) s += displacement(src, opt, g.P[v], uv, spacing[v], obj_spacing[v]);
+      double s = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Vec2d& uv : uvs[v]) {
+        const double x = displacement(src, opt, g.P[v], uv, spacing[v], obj_spacing[v]);
+        s += x, lo = std::min(lo, x), hi = std::max(hi, x);
+        if (uvs[v].size() > 1) samples[v].push_back(x);
+      }
       d[v] = uvs[v].empty() ? 0 : s / uvs[v].size();
+      gap[v] = uvs[v].size() > 1 ? hi - lo : 0;
     }
   });
+  dc.resize(g.cv.size());
+  for (size_t k = 0; k < g.cv.size(); ++k) {
+    const size_t v = static_cast<size_t>(g.cv[k]);
+    if (samples[v].empty()) {
+      dc[k] = d[v];
+      continue;
+    }
+    const auto& list = uvs[v];
+    dc[k] = samples[v][std::find(list.begin(), list.end(), g.old_uv[k]) - list.begin()];
+  }
   if (seam_positions) {
     *seam_positions = 0;
     for (size_t v = 0; v < nv; ++v) *seam_positions += uvs[v].size() > 1;
   }
+  if (seam_gap) *seam_gap = nv ? *std::max_element(gap.begin(), gap.end()) : 0;
 }
 
 // Displacement at an interior point given the UVs it has in each face around it (one for a face interior, two for
@@ -72,9 +93,9 @@ struct Tester {
   const HeightSource& src;
   const DisplaceOptions& opt;
   const std::vector<double>& d;
+  const std::vector<double>& dc;  // per corner: the sample at the corner's own UV
   const std::vector<double>& spacing;
   const std::vector<double>& obj_spacing;
-  Vec3d displaced(int v) const { return g.P[v] + d[v] * g.N[v]; }
 };
 
 double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double tol) {
@@ -83,6 +104,7 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
   // Edge midpoints: collect each edge's UV midpoints from both sides first, then test once per edge.
   struct EdgeSample {
     Vec2d uv[2];
+    uint32_t ca[2], cb[2];  // per side: the corners at the edge's ends a and b
     int n = 0;
     int a, b;
   };
@@ -93,8 +115,12 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
     for (uint32_t k = b; k < e; ++k) {
       const uint32_t k2 = k + 1 < e ? k + 1 : b;
       auto& es = edges[EdgeKey::of(g.cv[k], g.cv[k2])];
-      es.a = g.cv[k], es.b = g.cv[k2];
-      if (es.n < 2) es.uv[es.n++] = 0.5 * (g.old_uv[k] + g.old_uv[k2]);
+      if (es.n == 0) es.a = g.cv[k], es.b = g.cv[k2];
+      if (es.n < 2) {
+        const bool same = g.cv[k] == es.a;
+        es.ca[es.n] = same ? k : k2, es.cb[es.n] = same ? k2 : k;
+        es.uv[es.n++] = 0.5 * (g.old_uv[k] + g.old_uv[k2]);
+      }
     }
   }
   std::vector<std::pair<uint64_t, EdgeSample>> list(edges.begin(), edges.end());
@@ -106,12 +132,15 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
       const Vec3d n = unit_or_zero(g.N[es.a] + g.N[es.b]);
       const double sp = 0.5 * (t.spacing[es.a] + t.spacing[es.b]);
       const double sp3 = 0.5 * (t.obj_spacing[es.a] + t.obj_spacing[es.b]);
-      double dm = 0;
-      for (int k = 0; k < es.n; ++k) dm += displacement(t.src, t.opt, m, es.uv[k], 0.5 * sp, 0.5 * sp3);
-      dm /= es.n;
-      const Vec3d exact = m + dm * n;
-      const Vec3d chord = 0.5 * (t.displaced(es.a) + t.displaced(es.b));
-      err[i] = (exact - chord).norm();
+      // Each side against its own samples at the ends (where the sides' UVs disagree, the mean the output takes
+      // differs from both by what no split changes: the seam gap, reported on its own).
+      double e = 0;
+      for (int k = 0; k < es.n; ++k) {
+        const Vec3d exact = m + displacement(t.src, t.opt, m, es.uv[k], 0.5 * sp, 0.5 * sp3) * n;
+        const Vec3d chord = 0.5 * (g.P[es.a] + t.dc[es.ca[k]] * g.N[es.a] + g.P[es.b] + t.dc[es.cb[k]] * g.N[es.b]);
+        e = std::max(e, (exact - chord).norm());
+      }
+      err[i] = e;
     }
   });
   double worst = 0;
@@ -132,7 +161,11 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
         const double sp = (t.spacing[v0] + t.spacing[v1] + t.spacing[v2]) / 3.0;
         const double sp3 = (t.obj_spacing[v0] + t.obj_spacing[v1] + t.obj_spacing[v2]) / 3.0;
         const Vec3d exact = m + displacement(t.src, t.opt, m, uv, 0.5 * sp, 0.5 * sp3) * n;
-        const Vec3d lin = (t.displaced(v0) + t.displaced(v1) + t.displaced(v2)) / 3.0;
+        // Against the face's own samples at its corners: at a seam whose sides sample different values (UVs that
+        // disagree, as next to a pole) the mean the output takes there is not this face's surface, and no split
+        // brings them closer; that gap is reported on its own (seam_gap), the face's own interpolation is tested.
+        auto own = [&](uint32_t c) { return g.P[g.cv[c]] + t.dc[c] * g.N[g.cv[c]]; };
+        const Vec3d lin = (own(b) + own(k) + own(k + 1)) / 3.0;
         ferr[f] = std::max(ferr[f], (exact - lin).norm());
       }
     }
@@ -188,15 +221,15 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
   Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t v = 0; v < g.nv; ++v) lo.minimize(g.P[v]), hi.maximize(g.P[v]);
   rep.tolerance = opt.tolerance > 0 ? opt.tolerance : 1e-3 * (hi - lo).norm();
-  std::vector<double> d, spacing, obj_spacing;
+  std::vector<double> d, dc, spacing, obj_spacing;
   if (opt.uniform > 0) g = fan_triangulate(g);  // so that every round is a clean 1-to-4 split of every triangle
   while (true) {
-    vertex_displacements(g, src, opt, d, spacing, obj_spacing, nullptr);
+    vertex_displacements(g, src, opt, d, dc, spacing, obj_spacing, nullptr, nullptr);
     std::unordered_map<uint64_t, int> marks;
     if (opt.uniform >= 0) {
       if (rep.rounds >= opt.uniform) {
         rep.stop_reason = "uniform level reached";
-        const Tester t{g, src, opt, d, spacing, obj_spacing};
+        const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
         std::unordered_map<uint64_t, int> none;
         rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
         break;
@@ -205,7 +238,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
         for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k)
           marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < g.offs[f + 1] ? k + 1 : g.offs[f]]), -1);
     } else {
-      const Tester t{g, src, opt, d, spacing, obj_spacing};
+      const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
       rep.estimated_error = measure(t, marks, rep.tolerance);
       if (marks.empty()) {
         rep.stop_reason = "tolerance reached";
@@ -223,7 +256,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
       rep.tolerance_reached = opt.uniform >= 0 ? rep.tolerance_reached : false;
       rep.stop_reason = "face limit";
       if (opt.uniform >= 0) {
-        const Tester t{g, src, opt, d, spacing, obj_spacing};
+        const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
         std::unordered_map<uint64_t, int> none;
         rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
       }
@@ -233,8 +266,8 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
     ++rep.rounds;
     if (opt.progress) opt.progress(rep.rounds, g.faces());
   }
-  vertex_displacements(g, src, opt, d, spacing, obj_spacing, &rep.seam_positions);
-  if (!had_uv) rep.seam_positions = 0;
+  vertex_displacements(g, src, opt, d, dc, spacing, obj_spacing, &rep.seam_positions, &rep.seam_gap);
+  if (!had_uv) rep.seam_positions = 0, rep.seam_gap = 0;
   // Move the points; the output mesh keeps its corner UVs.
   std::vector<Vec3d> before(g.P, g.P + g.nv);
   g.P_own.assign(g.P, g.P + g.nv);

@@ -10,7 +10,10 @@
 // detail finer than the spacing is averaged into what the facets can carry, rather than aliased or missed.
 //
 // Crack-free at UV seams: a position with several corner UVs is displaced once, by the mean of its corners' samples,
-// with the same normal for all of them.
+// with the same normal for all of them. The tests are made per face, against the face's own samples at its corners:
+// where the two sides of a seam sample the map differently (next to a pole, where each face has its own u), the mean
+// differs from both sides by an amount no split reduces, which would keep the refinement going to the face limit.
+// That gap is measured and reported on its own (DisplaceReport::seam_gap).
 #pragma once
 
 #include "mapping/texture/texture.h"
@@ -41,6 +44,7 @@ struct DisplaceReport {
   bool tolerance_reached = true;
   std::string stop_reason;       // "tolerance reached", "face limit", "round limit", "uniform level reached"
   size_t seam_positions = 0;     // positions whose corners carry different UVs (displaced by their mean sample)
+  double seam_gap = 0;           // the largest difference between the displacements sampled at one seam position
   size_t flipped_faces = 0;      // faces whose normal turned by more than 90 degrees
 };
 

@@ -1,5 +1,6 @@
 // Poles and the axis on meshes built the way real files are: decimals rounded by the writer (so a fitted centre is
 // off the axis by more than rounding of the arithmetic), and closed scans whose pole falls inside a face.
+#include "mapping/displace/displace.h"
 #include "mapping/project_mesh.h"
 #include "mapping/uv_quality.h"
 #include "mapping/fit_surface.h"
@@ -161,6 +162,51 @@ TEST(Poles, SplitPoleFansConvergeUnderMaxUVError) {
   EXPECT_EQ(r.stop_reason, "tolerance reached");
   EXPECT_LE(r.max_uv_error, 0.002);
   EXPECT_LT(r.refine_rounds, 20);
+}
+
+// A height map whose content differs between longitudes near the poles (as the Earth's does: land and sea at 80 N),
+// equirectangular, periodic in u.
+Texture polar_map(int w, int h) {
+  Image img;
+  img.width = w, img.height = h, img.channels = 1;
+  img.texels.resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double u = (x + 0.5) / w, v = (y + 0.5) / h, near_pole = std::max(0.0, 1 - std::min(v, 1 - v) / 0.3);
+      img.at(x, y, 0) = static_cast<float>(0.5 + 0.5 * near_pole * std::sin(2 * M_PI * 3 * u) + 0.1 * std::sin(2 * M_PI * 4 * v));
+    }
+  return Texture(img, WrapMode{Wrap::Periodic, Wrap::Clamp});
+}
+
+TEST(Poles, DisplacementNextToAPoleVertexConverges) {
+  // CGAL's sphere.off with an Earth height map ran to the face limit (3.1M faces, error stuck above the tolerance):
+  // next to a pole vertex each face has its own u, so the faces on both sides of an edge from the pole sample the map
+  // at different longitudes, and the face-centroid test compared each face with the mean of both, a gap no split
+  // closes. Each face is now tested against its own samples (the gap is reported on its own). The same map on a
+  // latitude-longitude sphere of the same size (whose pole faces are fans too) is the reference for the face count.
+  const Texture map = polar_map(512, 256);
+  auto run = [&](Mesh m) {
+    ProjectOptions po;
+    po.onto = SurfaceKind::Sphere;
+    project_mesh(m, po);
+    DisplaceOptions o;
+    o.scale = 0.05;
+    o.tolerance = 0.001;
+    o.max_faces = 400000;
+    return displace_mesh(m, map, o);
+  };
+  const DisplaceReport ico = run(octasphere(3, 1.0, [](const Vec3d& p) { return p; }, 4));  // 512 faces, 4 decimals
+  const DisplaceReport uvs = run(shapes::uv_sphere(32, 16));
+  EXPECT_TRUE(uvs.tolerance_reached);
+  EXPECT_TRUE(ico.tolerance_reached) << ico.stop_reason << " " << ico.faces_out << " " << ico.estimated_error;
+  EXPECT_EQ(ico.stop_reason, "tolerance reached");
+  EXPECT_LE(ico.estimated_error, 0.001);
+  EXPECT_GT(uvs.faces_out, 4 * 512u);  // the map asks for refinement
+  EXPECT_LT(ico.faces_out, 3 * uvs.faces_out) << uvs.faces_out;
+  EXPECT_EQ(ico.flipped_faces, 0u);
+  // The gap at the poles is there and said: the samples of one position differ by at most the map's range there.
+  EXPECT_GT(ico.seam_gap, 0.001);
+  EXPECT_LE(ico.seam_gap, 0.05 * 1.2 + 1e-9);
 }
 
 }  // namespace
