@@ -26,6 +26,13 @@ void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
   }
 }
 
+
+void check_positive(double x, const char* what) {
+  if (!(x > 0) || !std::isfinite(x)) throw UsageError(std::string(what) + " must be positive and finite");
+}
+
+}  // namespace
+
 // The resolution of the input's coordinates: the largest spacing of the grid its numbers lie on, read from the numbers
 // themselves. A coordinate that is a float32 value resolves to float's ulp; one written with 6 decimals to 1e-6; a
 // full double to its own ulp. A centre fitted from such data (centroid, lowest point) can be off by about this much
@@ -61,12 +68,6 @@ double coordinate_resolution(const PolyMesh& om) {
   if (all_float && float_ulp > 0) return float_ulp;  // float32 data (binary PLY, STL, Draco)
   return std::isfinite(decimal) ? std::max(decimal, double_ulp) : double_ulp;
 }
-
-void check_positive(double x, const char* what) {
-  if (!(x > 0) || !std::isfinite(x)) throw UsageError(std::string(what) + " must be positive and finite");
-}
-
-}  // namespace
 
 const char* to_string(SurfaceKind k) {
   switch (k) {

@@ -14,4 +14,8 @@ Vec3d principal_axis(const PolyMesh& om);
 // Throws UsageError for inconsistent options (zero radius, empty bounds, bad angle ranges).
 Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& centroid);
 
+// The resolution of the input's coordinates: the spacing of the grid its numbers lie on (1e-6 for a file written with
+// 6 decimals, float's ulp for float32 data), read from the numbers themselves.
+double coordinate_resolution(const PolyMesh& om);
+
 }  // namespace texmap

@@ -96,6 +96,7 @@ struct Context {
   const ProjectOptions* opt;
   Vec3d centroid_local;
   const Frame* frame;
+  double min_width = 0;  // --max-uv-error: faces narrower than this (the input's own resolution) are not tested
 };
 
 // The exact mapping of one point (world coordinates) with its normal; side only for the box.
@@ -349,6 +350,20 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
       auto normal = [&](uint32_t k) { return !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]]; };
       double worst = 0;
       bool all = false;
+      // A face narrower than the input's own coordinate resolution (twice its area over its longest edge) has no
+      // surface to texture that the input could tell from a line: not tested (its edges are, from the faces beside
+      // it). Splits of such a sliver next to the axis make slivers as narrow, one more every round, and the
+      // refinement never ends (nefertiti's split pole: widths of 1e-8 in a 6-decimal file, stuck at 0.0015).
+      {
+        Vec3d area(0, 0, 0);
+        double longest = 0;
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t k2 = k + 1 < e ? k + 1 : b;
+          area += cross(g.P[g.cv[k]] - g.P[g.cv[b]], g.P[g.cv[k2]] - g.P[g.cv[b]]);
+          longest = std::max(longest, (g.P[g.cv[k]] - g.P[g.cv[k2]]).norm());
+        }
+        if (area.norm() <= cx.min_width * longest) continue;
+      }
       for (uint32_t k = b; k < e; ++k) {
         const uint32_t k2 = k + 1 < e ? k + 1 : b;
         const Vec3d m = 0.5 * (g.P[g.cv[k]] + g.P[g.cv[k2]]);
@@ -442,6 +457,11 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   rep.centroid_is_volume = !opt.centroid && cen.volume;
   rep.surface = fit_surface(mesh.om, opt, cen.point);
   Context cx{&rep.surface, &opt, frame_of(rep.surface).local(rep.centroid), &frame_of(rep.surface)};
+  if (opt.max_uv_error > 0) {
+    Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (auto v : mesh.om.vertices()) lo.minimize(mesh.om.point(v)), hi.maximize(mesh.om.point(v));
+    cx.min_width = std::min(coordinate_resolution(mesh.om), 1e-6 * (hi - lo).norm());
+  }
 
   Polygons g = from_mesh(mesh);
   prepare_normals(mesh, opt, g, rep.normals_used);

@@ -164,6 +164,32 @@ TEST(Poles, SplitPoleFansConvergeUnderMaxUVError) {
   EXPECT_LT(r.refine_rounds, 20);
 }
 
+TEST(Poles, EdgeNextToTheAxisConvergesUnderMaxUVError) {
+  // One triangle of CGAL's nefertiti.off (its file's 6 decimals), with the centre fitted to the whole mesh: its edge
+  // from the first corner to the third passes 0.0013 from the axis, so u sweeps half a turn along it. Splits there
+  // made slivers 1e-8 wide (below the file's resolution) and one more of them every round: the whole mesh stopped at
+  // the round limit with 0.0015 left of --max-uv-error 0.001 (this triangle alone: the same). Faces narrower than
+  // the input's resolution are not tested now; the refinement converges.
+  MeshSoup s;
+  s.file = "nefertiti-face";
+  s.positions = {{-0.013028, -0.0897, 0.47098}, {-0.10595, 0.20633, 0.17771}, {0.103299, 0.40905, 0.21137}};
+  s.corner_vertex = {2, 1, 0};
+  s.face_offsets = {0, 3};
+  for (double tol : {0.001, 0.0003}) {
+    MeshSoup copy = s;
+    Warnings w;
+    Mesh m = build_mesh(std::move(copy), w);
+    ProjectOptions o;
+    o.onto = SurfaceKind::Sphere;
+    o.center = Vec3d(0.00415469259, -0.0187317757, -0.544118978);
+    o.max_uv_error = tol;
+    const ProjectReport r = project_mesh(m, o);
+    EXPECT_EQ(r.stop_reason, "tolerance reached") << tol << " " << r.max_uv_error << " after " << r.refine_rounds;
+    EXPECT_LE(r.max_uv_error, tol);
+    EXPECT_LT(r.refine_rounds, 30);
+  }
+}
+
 // A height map whose content differs between longitudes near the poles (as the Earth's does: land and sea at 80 N),
 // equirectangular, periodic in u.
 Texture polar_map(int w, int h) {
