@@ -94,7 +94,8 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
     return lp;
   }
   Warnings w;
-  Mesh cage = read_mesh(input, w);
+  // Faces repeating a vertex are accepted, as OpenSubdiv accepts them; Far gets the file's topology either way.
+  Mesh cage = read_mesh(input, w, BuildOptions{true});
   print_warnings(w);
   if (cage.attrs.vertex_colors) print_info("note: the cage's vertex colours are not carried to the limit surface");
   SubdivOptions o;

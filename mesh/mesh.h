@@ -62,6 +62,16 @@ struct Mesh {
   // with respect to its parameters (s, t). Any change of topology must clear them.
   std::vector<Vec3d> corner_du, corner_dv;
   SharpnessTags sharpness;
+  // When reading gave faces their own copies of vertices (non-manifold edges or vertices; a face repeating a vertex,
+  // when asked for): per vertex, the file's vertex it copies (the file's vertices keep their indices, copies follow).
+  // Empty when every vertex is the file's own. Only the reader sets it; anything that changes topology drops it.
+  std::vector<int> source_vertex;
+  size_t file_vertices() const {  // how many vertices the file has (the originals, before any copies)
+    if (source_vertex.empty()) return om.n_vertices();
+    size_t n = 0;
+    while (n < source_vertex.size() && source_vertex[n] == static_cast<int>(n)) ++n;
+    return n;
+  }
 };
 
 // Requests the OpenMesh properties that `attrs` names (idempotent).

@@ -41,7 +41,9 @@ MeshSoup read_soup(const std::string& path, Warnings& warnings) {
   return soup;
 }
 
-Mesh read_mesh(const std::string& path, Warnings& warnings) { return build_mesh(read_soup(path, warnings), warnings); }
+Mesh read_mesh(const std::string& path, Warnings& warnings, const BuildOptions& options) {
+  return build_mesh(read_soup(path, warnings), warnings, options);
+}
 
 WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& opt) {
   const MeshFormat f = format_of(path);

@@ -15,7 +15,7 @@ const char* format_name(MeshFormat f);
 MeshSoup read_soup(const std::string& path, Warnings& warnings);
 
 // Reads and validates a mesh. Throws MeshError for bad input; warnings are appended to `warnings`.
-Mesh read_mesh(const std::string& path, Warnings& warnings);
+Mesh read_mesh(const std::string& path, Warnings& warnings, const BuildOptions& options = {});
 
 // Writes atomically (temporary file + rename). Refuses (MeshError) to drop attributes the format cannot hold
 // unless opt.drop_attributes; the caller refuses an output equal to the input (see same_file()).

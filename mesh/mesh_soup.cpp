@@ -3,6 +3,7 @@
 #include "silence_openmesh.h"
 
 #include <algorithm>
+#include <unordered_set>
 #include <cmath>
 #include <string>
 
@@ -81,7 +82,7 @@ void check_sizes(const MeshSoup& s) {
 
 }  // namespace
 
-Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
+Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   silence_openmesh();
   check_sizes(s);
   check_values(s);
@@ -93,6 +94,8 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
 
   // ---- Per-face checks: sizes, indices, repeated vertices; compacted in place (no copy of a large mesh) ----
   size_t removed_repeats = 0, dropped_faces = 0, first_repeat_face = 0;
+  size_t repeating_faces = 0, first_repeating_face = 0;  // faces repeating a vertex (options.copy_repeated_vertices)
+  std::vector<uint32_t> repeating;                        // those faces, ascending
   std::vector<int64_t>& cv = s.corner_vertex;
   std::vector<int64_t>& cuv = s.corner_uv;
   std::vector<int64_t>& cn = s.corner_normal;
@@ -147,7 +150,10 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       const auto it = std::adjacent_find(sorted.begin(), sorted.end());
       if (it != sorted.end()) repeated = *it;
     }
-    if (repeated >= 0)
+    if (repeated >= 0 && options.copy_repeated_vertices) {
+      if (repeating_faces++ == 0) first_repeating_face = f;
+      repeating.push_back(static_cast<uint32_t>(fo));  // its index among the kept faces
+    } else if (repeated >= 0)
       throw MeshError(s.file, s.line_of_face(f),
                       face_prefix(s, f) + "vertex " + std::to_string(repeated + vbase) + " appears twice in the face");
     for (uint32_t k : keep) {  // w <= k always: moving down in place is safe
@@ -228,10 +234,17 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
   size_t nonmanifold = 0, first_nonmanifold = 0;
   size_t zero_area = 0, first_zero_area = 0;
   std::vector<OpenMesh::VertexHandle> vh;
+  size_t next_repeating = 0;
   for (size_t f = 0; f + 1 < offsets.size(); ++f) {
     const uint32_t b = offsets[f], e = offsets[f + 1];
     vh.clear();
     for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(cv[k]));
+    if (next_repeating < repeating.size() && repeating[next_repeating] == f) {  // the later corners get copies
+      ++next_repeating;
+      std::unordered_set<int> seen;
+      for (auto& h : vh)
+        if (!seen.insert(h.idx()).second) h = add_vertex(source_vertex[h.idx()]);
+    }
     // Newell's normal: zero for a face with no area.
     Vec3d nrm(0, 0, 0);
     double scale = 0;
@@ -282,6 +295,14 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings) {
       }
       if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
     }
+  }
+  if (repeating_faces > 0)
+    warnings.add(s.file, s.line_of_face(first_repeating_face),
+                 std::to_string(repeating_faces) + " face(s) repeating a vertex were given their own copies of it (first: face " +
+                     std::to_string(first_repeating_face) + ")");
+  if (om.n_vertices() > nv) {
+    mesh.source_vertex.resize(om.n_vertices());
+    for (size_t v = 0; v < source_vertex.size(); ++v) mesh.source_vertex[v] = static_cast<int>(source_vertex[v]);
   }
   if (nonmanifold > 0)
     warnings.add(s.file, s.line_of_face(first_nonmanifold),

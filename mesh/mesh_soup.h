@@ -51,6 +51,12 @@ struct MeshSoup {
 
 // Validates the soup and builds the mesh. Errors throw MeshError naming the file and line or element;
 // problems that can be repaired without losing data are warnings.
-Mesh build_mesh(MeshSoup&& soup, Warnings& warnings);
+struct BuildOptions {
+  // A face that repeats a vertex (not consecutively: a bow-tie) is an error by default; with this it gets its own
+  // copy of the repeated vertex, as a face on a non-manifold edge does, and Mesh::source_vertex records the file's
+  // topology (a subdivision cage: OpenSubdiv accepts such faces, as its regression shape catmark_nonman_edges has).
+  bool copy_repeated_vertices = false;
+};
+Mesh build_mesh(MeshSoup&& soup, Warnings& warnings, const BuildOptions& options = {});
 
 }  // namespace texmap

@@ -52,7 +52,9 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
   for (auto f : om.faces()) {
     int n = 0;
     for (auto h : om.fh_range(f)) {
-      const int v = om.to_vertex_handle(h).idx();
+      // The file's own vertex: Far sees the cage's topology as written, not the copies OpenMesh needed for faces on
+      // non-manifold edges or faces repeating a vertex.
+      const int v = cage.source_vertex.empty() ? om.to_vertex_handle(h).idx() : cage.source_vertex[om.to_vertex_handle(h).idx()];
       verts.push_back(v);
       ++n;
       if (fvar == FVarContent::DomainCorners) {
@@ -74,7 +76,7 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
       }
   }
   Far::TopologyDescriptor desc;
-  desc.numVertices = static_cast<int>(om.n_vertices());
+  desc.numVertices = static_cast<int>(cage.file_vertices());
   desc.numFaces = static_cast<int>(om.n_faces());
   desc.numVertsPerFace = nverts.data();
   desc.vertIndicesPerFace = verts.data();

@@ -145,3 +145,51 @@ TEST(SubdivHoles, TheCommandHonoursTheTagAndOpensTheHole) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// The cage's topology as the file writes it reaches OpenSubdiv, not OpenMesh's repair of it: a face repeating a
+// vertex (a bow-tie, as OpenSubdiv's regression shape catmark_nonman_edges has) and faces on a non-manifold edge
+// (loop_val2_interior's) get vertex copies in the OpenMesh mesh, and Far's level 0 still has the file's vertices and
+// each face's corners as written.
+TEST(CageTopology, FarSeesTheFilesVerticesNotTheRepairsCopies) {
+  test::TempDir d;
+  // A 2 x 2 grid of quads (vertices 1..9), a bow-tie face 9 10 9 11 on its corner, and two triangles hinged on the
+  // grid's edge 1-2 from both sides (three faces on one edge: non-manifold).
+  std::string obj;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) obj += "v " + std::to_string(0.3 + i) + " " + std::to_string(j - 0.7) + " " + std::to_string(0.05 * i * j) + "\n";
+  obj += "v 3.1 2.4 0.2\nv 2.5 3.2 -0.1\nv 0.9 -1.6 0.8\n";
+  obj += "f 1 2 5 4\nf 2 3 6 5\nf 4 5 8 7\nf 5 6 9 8\nf 9 10 9 11\nf 2 1 12\n";
+  test::write_text(d.file("cage.obj"), obj);
+  Warnings w;
+  EXPECT_THROW(read_mesh(d.file("cage.obj"), w), MeshError);  // other commands still refuse the bow-tie
+  const Mesh cage = read_mesh(d.file("cage.obj"), w, BuildOptions{true});
+  EXPECT_GT(cage.om.n_vertices(), 12u);  // OpenMesh needed copies
+  EXPECT_EQ(cage.file_vertices(), 12u);
+  SubdivOptions opt;
+  opt.scheme = SubdivOptions::Scheme::Catmark;
+  const SubdivPatches set(cage, opt, false);
+  EXPECT_EQ(set.num_vertices(), 12u);
+  // Each face's corners, as a cyclic sequence, are the file's.
+  const std::vector<std::vector<int>> file_faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}, {8, 9, 8, 10}, {1, 0, 11}};
+  ASSERT_EQ(set.num_faces(), file_faces.size());
+  for (size_t f = 0; f < file_faces.size(); ++f) {
+    std::vector<int> got;
+    for (int k = 0; k < set.face_size(f); ++k) got.push_back(set.face_vertex(f, k));
+    bool match = false;
+    for (size_t r = 0; r < got.size() && !match; ++r) {
+      std::vector<int> rot(got.begin() + r, got.end());
+      rot.insert(rot.end(), got.begin(), got.begin() + r);
+      match = rot == file_faces[f];
+    }
+    EXPECT_TRUE(match) << "face " << f;
+  }
+  // And the command tessellates it (before: "vertex 9 appears twice in the face").
+  const auto r = test::run(TEXMAP_BINARY, "patch " + d.file("cage.obj") + " -o " + d.file("out.obj") + " --rate 3");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace texmap
