@@ -253,11 +253,28 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
         return strings[0] == a ? 0 : 1;
       };
       if (tag == "crease") {
-        if (ints.size() < 2 || (floats.size() != 1 && floats.size() != ints.size() - 1))
-          fail("tag 'crease': expected at least 2 vertices and 1 sharpness (or one per edge)");
-        for (size_t i = 0; i + 1 < ints.size(); ++i) {
-          s.sharpness.crease_edges.emplace_back(static_cast<int>(ints[i]), static_cast<int>(ints[i + 1]));
-          s.sharpness.crease_sharpness.push_back(floats.size() == 1 ? floats[0] : floats[i]);
+        // OpenSubdiv's own reader (regression/common/far_utils.h) takes the vertices in pairs, one edge each; RenderMan's
+        // crease tag is a chain. The counts decide where they can: one sharpness per pair, or one per chain edge; with
+        // one sharpness for more than two vertices, an even count is read as OpenSubdiv reads it (pairs), an odd one
+        // can only be a chain. Either guess is said.
+        const size_t ni = ints.size(), nfl = floats.size();
+        const bool pairs_fit = ni % 2 == 0 && (nfl == 1 || nfl == ni / 2), chain_fit = nfl == 1 || nfl == ni - 1;
+        if (ni < 2 || (!pairs_fit && !chain_fit))
+          fail("tag 'crease': expected vertex pairs with one sharpness each (or one for all), or a chain with one per edge");
+        const bool pairs = nfl == 1 ? ni % 2 == 0 : pairs_fit;
+        if (ni > 2 && nfl == 1)
+          warnings.add(path, line, std::string("tag 'crease' with ") + std::to_string(ni) + " vertices and one sharpness: read as " +
+                                       (pairs ? "vertex pairs, as OpenSubdiv's shape reader does" : "a chain (an odd count cannot be pairs)"));
+        if (pairs) {
+          for (size_t i = 0; i + 1 < ni; i += 2) {
+            s.sharpness.crease_edges.emplace_back(static_cast<int>(ints[i]), static_cast<int>(ints[i + 1]));
+            s.sharpness.crease_sharpness.push_back(nfl == 1 ? floats[0] : floats[i / 2]);
+          }
+        } else {
+          for (size_t i = 0; i + 1 < ni; ++i) {
+            s.sharpness.crease_edges.emplace_back(static_cast<int>(ints[i]), static_cast<int>(ints[i + 1]));
+            s.sharpness.crease_sharpness.push_back(nfl == 1 ? floats[0] : floats[i]);
+          }
         }
       } else if (tag == "corner") {
         if (ints.empty() || (floats.size() != 1 && floats.size() != ints.size())) fail("tag 'corner': expected vertices and sharpness");

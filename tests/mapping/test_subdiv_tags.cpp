@@ -125,6 +125,32 @@ TEST(SubdivTags, SmoothTrianglesTagIsHonoured) {
   EXPECT_GT(largest_difference(tagged, patch_vertices(cage_obj(""), "", nv)), 1e-5);
 }
 
+TEST(SubdivTags, CreaseVertexListsReadAsPairsOrChainsByTheirCounts) {
+  // OpenSubdiv's shape reader takes a crease tag's vertices in pairs (j += 2); RenderMan's crease is a chain. The
+  // sharpness count decides where it can; one sharpness over an even count is read as OpenSubdiv reads it.
+  test::TempDir d;
+  using E = std::vector<std::pair<int, int>>;
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  for (const auto& [tag, edges, sharp, warned] :
+       {std::tuple<std::string, E, std::vector<double>, bool>{"t crease 2/1/0 0 1 2", {{0, 1}}, {2}, false},
+        {"t crease 4/2/0 0 1 2 3 1 2", {{0, 1}, {2, 3}}, {1, 2}, false},
+        {"t crease 4/3/0 0 1 2 3 1 2 3", {{0, 1}, {1, 2}, {2, 3}}, {1, 2, 3}, false},
+        {"t crease 4/1/0 0 1 2 3 5", {{0, 1}, {2, 3}}, {5, 5}, true},
+        {"t crease 3/1/0 0 1 2 5", {{0, 1}, {1, 2}}, {5, 5}, true}}) {
+    test::write_text(d.file("c.obj"), tri + tag + "\n");
+    Warnings w;
+    const Mesh m = read_mesh(d.file("c.obj"), w);
+    EXPECT_EQ(m.sharpness.crease_edges, edges) << tag;
+    EXPECT_EQ(m.sharpness.crease_sharpness, sharp) << tag;
+    bool said = false;
+    for (const auto& x : w.items) said = said || x.message.find("tag 'crease' with") != std::string::npos;
+    EXPECT_EQ(said, warned) << tag;
+  }
+  test::write_text(d.file("bad.obj"), tri + "t crease 6/4/0 0 1 1 2 2 3 1 2 3 4\n");  // pairs need 3, a chain 5
+  Warnings w;
+  EXPECT_THROW(read_mesh(d.file("bad.obj"), w), MeshError);
+}
+
 TEST(SubdivTags, TagsSurviveAnObjRoundTripAndUnsupportedOnesAreCounted) {
   test::TempDir d;
   test::write_text(d.file("a.obj"), cage_obj("t interpolateboundary 1/0/0 2\nt facevaryinginterpolateboundary 1/0/0 4\n"
