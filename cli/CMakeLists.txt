@@ -21,4 +21,4 @@ add_executable(texmap
   write_options.cpp
   io_paths.cpp
 )
-target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_patch texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_patch texmap_mapping texmap_mesh CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)

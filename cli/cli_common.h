@@ -18,6 +18,7 @@ enum ExitCode { kOk = 0, kBadInput = 1, kUsage = 2 };
 
 struct Globals {
   bool quiet = false;  // no warnings or progress on stderr
+  int threads = 0;     // --threads: worker threads (0: all cores)
 };
 Globals& globals();
 

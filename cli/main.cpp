@@ -2,11 +2,15 @@
 #include "cli_common.h"
 #include "huge_pages.h"
 
+#include "mapping/texture/image.h"
+
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <optional>
 
 int main(int argc, char** argv) {
   texmap::reexec_with_huge_pages(argv);
@@ -18,6 +22,11 @@ int main(int argc, char** argv) {
                "texmap"};
   app.set_version_flag("--version", "texmap 0.1.0");
   app.add_flag("-q,--quiet", globals().quiet, "No warnings or progress on stderr (errors are still printed)");
+  app.add_option("--threads", globals().threads,
+                 "Worker threads (oneTBB's and OpenImageIO's pools), e.g. a farm slot's cores; 0 = every core. Outputs "
+                 "are bit-identical for every count")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
   app.require_subcommand(1);
   app.fallthrough();
   std::map<CLI::App*, Runner> runners;
@@ -58,6 +67,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "Run 'texmap --help' or 'texmap <command> --help' for usage.\n");
     return kUsage;
   }
+  // The cap holds for the whole job: every parallel loop runs inside it.
+  std::optional<tbb::global_control> threads;
+  if (globals().threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(globals().threads));
+  texmap::set_image_threads(globals().threads);
   try {
     for (CLI::App* sub : app.get_subcommands())
       if (runners.count(sub)) return runners[sub]();

@@ -49,4 +49,7 @@ std::vector<Image> read_image_pages(const std::string& path);
 // top of the file; atomically (temporary file + rename).
 void write_image(const Image& img, const std::string& path, bool bits16 = false);
 
+// Threads OpenImageIO may use for decoding and encoding (its own pool, and OpenEXR's); 0 = its default (all cores).
+void set_image_threads(int threads);
+
 }  // namespace texmap

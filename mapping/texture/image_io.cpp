@@ -227,6 +227,10 @@ __attribute__((visibility("default"))) int texmap_module_read_pages(const char* 
                                                                      std::string* error) {
   return guarded(error, [&] { *out = texmap::read_pages_oiio(path); });
 }
+__attribute__((visibility("default"))) void texmap_module_set_threads(int threads) {
+  OIIO::attribute("threads", threads);
+  OIIO::attribute("exr_threads", threads);
+}
 __attribute__((visibility("default"))) int texmap_module_write_image(const texmap::Image* img, const char* path, int bits16,
                                                                       std::string* error) {
   return guarded(error, [&] { texmap::write_image_oiio(*img, path, bits16 != 0); });

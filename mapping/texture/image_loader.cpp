@@ -5,6 +5,7 @@
 
 #include <dlfcn.h>
 #include <filesystem>
+#include <atomic>
 #include <mutex>
 
 namespace texmap {
@@ -13,11 +14,16 @@ namespace {
 using ReadFn = int (*)(const char*, Image*, std::string*);
 using WriteFn = int (*)(const Image*, const char*, int, std::string*);
 using PagesFn = int (*)(const char*, std::vector<Image>*, std::string*);
+using ThreadsFn = void (*)(int);
+
+std::atomic<int> image_threads{0};              // set_image_threads(): applied when the module loads,
+std::atomic<ThreadsFn> loaded_threads{nullptr};  // and at once once it has
 
 struct Module {
   ReadFn read = nullptr;
   WriteFn write = nullptr;
   PagesFn pages = nullptr;
+  ThreadsFn threads = nullptr;
   std::string error;
 };
 
@@ -46,7 +52,12 @@ const Module& module() {
     m.read = reinterpret_cast<ReadFn>(dlsym(h, "texmap_module_read_image"));
     m.write = reinterpret_cast<WriteFn>(dlsym(h, "texmap_module_write_image"));
     m.pages = reinterpret_cast<PagesFn>(dlsym(h, "texmap_module_read_pages"));
-    if (!m.read || !m.write || !m.pages) m.error = "libtexmap_imageio.so lacks its entry points";
+    m.threads = reinterpret_cast<ThreadsFn>(dlsym(h, "texmap_module_set_threads"));
+    if (!m.read || !m.write || !m.pages || !m.threads) m.error = "libtexmap_imageio.so lacks its entry points";
+    else {
+      if (image_threads > 0) m.threads(image_threads);
+      loaded_threads = m.threads;
+    }
   });
   return m;
 }
@@ -73,6 +84,11 @@ bool is_writable_image(const std::string& path) {
 }
 const char* readable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga"; }
 const char* writable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr"; }
+
+void set_image_threads(int threads) {
+  image_threads = threads;
+  if (ThreadsFn f = loaded_threads.load()) f(threads);  // else applied when the module loads (on first use)
+}
 
 Image read_image(const std::string& path) {
   const Module& m = module();

@@ -1,0 +1,49 @@
+// Farm use: --threads caps every pool, and the outputs do not depend on it (byte for byte, for 1, 2 and 4 threads,
+// on the commands whose work runs in parallel loops).
+#include "tests/support/test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace texmap {
+namespace {
+
+const std::string kData = TEXMAP_DATA_DIR;
+
+TEST(CliFarm, OutputsAreBitIdenticalForEveryThreadCount) {
+  test::TempDir d;
+  struct Job {
+    std::string name, args, outputs;  // outputs: the files compared, space-separated, with %N for the thread count
+  };
+  const std::vector<Job> jobs = {
+      {"project", "project " + kData + "/torus.off --onto sphere --max-uv-error 0.002 -o " + d.file("p%N.obj"), "p%N.obj"},
+      {"displace", "displace " + kData + "/sphere.obj --onto sphere --map " + kData + "/height.png --scale 0.05 --tolerance 0.003 -o " +
+                       d.file("d%N.ply"),
+       "d%N.ply"},
+      {"patch", "patch " + kData + "/creased_cube.obj --tolerance 0.001 -o " + d.file("s%N.obj"), "s%N.obj"},
+      {"bump", "bump " + kData + "/sphere.obj --onto sphere --map " + kData + "/height.png --size 256 --normal-map " + d.file("n%N.png") +
+                   " -o " + d.file("b%N.obj"),
+       "n%N.png b%N.obj"}};
+  auto with = [](std::string s, int n) {
+    for (size_t p; (p = s.find("%N")) != std::string::npos;) s.replace(p, 2, std::to_string(n));
+    return s;
+  };
+  for (const Job& j : jobs) {
+    for (int n : {1, 2, 4}) {
+      const auto r = test::run(TEXMAP_BINARY, with(j.args, n) + " --threads " + std::to_string(n));
+      ASSERT_EQ(r.exit_code, 0) << j.name << " --threads " << n << ": " << r.err;
+    }
+    std::string files = j.outputs + " ";
+    for (size_t b = 0, e; (e = files.find(' ', b)) != std::string::npos; b = e + 1) {
+      const std::string f = files.substr(b, e - b);
+      if (f.empty()) continue;
+      const std::string one = test::read_text(d.file(with(f, 1)));
+      ASSERT_FALSE(one.empty()) << f;
+      for (int n : {2, 4}) EXPECT_TRUE(test::read_text(d.file(with(f, n))) == one) << j.name << ": " << with(f, n) << " differs";
+    }
+  }
+  const auto bad = test::run(TEXMAP_BINARY, "info " + kData + "/cube.obj --threads -1");
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace texmap
