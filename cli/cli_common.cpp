@@ -2,6 +2,9 @@
 
 #include "mesh/atomic_file.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -24,19 +27,68 @@ void print_info(const std::string& message) {
   if (!globals().quiet) std::fprintf(stderr, "texmap: %s\n", message.c_str());
 }
 
-Progress::Progress(std::string what) : what_(std::move(what)), active_(!globals().quiet && isatty(2)) {}
-Progress::~Progress() { finish(); }
-std::function<void(int, size_t)> Progress::callback() {
-  if (!active_) return {};
-  return [this](int round, size_t faces) {
-    std::fprintf(stderr, "\rtexmap: %s: round %d, %zu faces   ", what_.c_str(), round, faces);
-    std::fflush(stderr);
-    shown_ = true;
-  };
+namespace {
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-void Progress::finish() {
+bool json_progress() { return globals().progress == "json"; }
+bool bar_progress() {
+  return !globals().quiet && (globals().progress == "bar" || (globals().progress == "auto" && isatty(2)));
+}
+}  // namespace
+
+Stage::Stage(std::string name, double total) : name_(std::move(name)), total_(total), start_(now()) {
+  emit(0, nullptr, true);
+}
+Stage::~Stage() { finish(); }
+
+void Stage::update(double done, const nlohmann::json& extra) { emit(done, extra, false); }
+
+void Stage::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (last_done_ < total_ && total_ > 1) total_ = last_done_;  // rounds that stopped early: the work is all done
+  emit(total_, nullptr, true);
   if (shown_) std::fprintf(stderr, "\n");
   shown_ = false;
+}
+
+void Stage::emit(double done, const nlohmann::json& extra, bool force) {
+  const double t = now();
+  last_done_ = std::max(last_done_, done);
+  if (!force && last_ >= 0 && t - last_ < 0.25) return;
+  last_ = t;
+  if (json_progress()) {  // --progress json is asked for: shown even with --quiet
+    nlohmann::ordered_json j = {{"stage", name_}, {"done", done}, {"total", total_ >= 0 ? nlohmann::ordered_json(total_) : nlohmann::ordered_json()},
+                                {"seconds", std::round((t - start_) * 1e4) / 1e4}};
+    if (extra.is_object())
+      for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
+    const std::string line = j.dump() + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    std::fflush(stderr);
+  } else if (bar_progress() && extra.is_object() && extra.contains("faces")) {
+    std::fprintf(stderr, "\rtexmap: %s: round %.0f, %s faces   ", name_.c_str(), done, extra["faces"].dump().c_str());
+    std::fflush(stderr);
+    shown_ = true;
+  }
+}
+
+Progress::Progress(std::string what, int max_rounds) : stage_(std::move(what), max_rounds) {}
+std::function<void(int, size_t)> Progress::callback() {
+  return [this](int round, size_t faces) { stage_.update(round, {{"faces", faces}}); };
+}
+
+Mesh read_mesh_staged(const std::string& path, Warnings& w, const BuildOptions& options) {
+  Stage s("read");
+  return read_mesh(path, w, options);
+}
+Image read_image_staged(const std::string& path) {
+  Stage s("read image");
+  return read_image(path);
+}
+WriteReport write_mesh_staged(const Mesh& mesh, const std::string& path, const WriteOptions& opt) {
+  Stage s("write");
+  return write_mesh(mesh, path, opt);
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {

@@ -2,6 +2,9 @@
 #pragma once
 
 #include "mesh/diagnostics.h"
+#include "mesh/mesh_io.h"
+#include "mesh/mesh_soup.h"
+#include "mapping/texture/image.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +22,7 @@ enum ExitCode { kOk = 0, kBadInput = 1, kUsage = 2 };
 struct Globals {
   bool quiet = false;  // no warnings or progress on stderr
   int threads = 0;     // --threads: worker threads (0: all cores)
+  std::string progress = "auto";  // --progress: auto (a bar on a terminal), bar, json, none
 };
 Globals& globals();
 
@@ -26,17 +30,40 @@ void print_warnings(const Warnings& w);
 void print_error(const std::string& message);
 void print_info(const std::string& message);  // stderr, unless --quiet
 
-// A progress line on stderr for refinement rounds, shown only on a terminal and without --quiet; finish() ends it.
-struct Progress {
-  explicit Progress(std::string what);
-  ~Progress();
-  std::function<void(int, size_t)> callback();
-  void finish();
+// One stage of a job (reading, projection, refinement, tessellation, baking, writing) as --progress shows it:
+// with --progress json, one JSON object per line on stderr, {"stage", "done", "total", "seconds"} (seconds since the
+// stage began; "total" null when unknown, negative), when the stage begins, at most 4 times a second while it runs, and when it
+// ends; with a bar (a terminal, or --progress bar), one line rewritten in place for stages that report rounds.
+class Stage {
+ public:
+  explicit Stage(std::string name, double total = 1);
+  ~Stage();
+  void update(double done, const nlohmann::json& extra = nullptr);  // rate-limited
+  void finish();                                                    // done = total (once; the destructor calls it)
+  void set_total(double total) { total_ = total; }
 
  private:
-  std::string what_;
-  bool shown_ = false, active_ = false;
+  void emit(double done, const nlohmann::json& extra, bool force);
+  std::string name_;
+  double total_;
+  double start_, last_ = -1, last_done_ = 0;
+  bool finished_ = false, shown_ = false;
 };
+
+// A stage whose work comes in refinement rounds: the callback the mapping library calls after each round.
+struct Progress {
+  explicit Progress(std::string what, int max_rounds = 0);
+  std::function<void(int, size_t)> callback();
+  void finish() { stage_.finish(); }
+
+ private:
+  Stage stage_;
+};
+
+// Reading and writing meshes as stages.
+Mesh read_mesh_staged(const std::string& path, Warnings& w, const BuildOptions& options = {});
+WriteReport write_mesh_staged(const Mesh& mesh, const std::string& path, const WriteOptions& opt);
+Image read_image_staged(const std::string& path);
 
 // Writes JSON to a file atomically ("-" for stdout).
 void write_json(const nlohmann::json& j, const std::string& path);

@@ -36,7 +36,7 @@ struct BumpCli {
 ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, WrapMode default_wrap,
                         nlohmann::json& j, Filter filter, std::chrono::steady_clock::time_point t0) {
   const WrapMode wrap = parse_wrap(c.tex, default_wrap);
-  Texture map(read_image(c.map), wrap);
+  Texture map(read_image_staged(c.map), wrap);
   BumpOptions bo;
   bo.scale = c.scale;
   bo.filter = filter;
@@ -49,13 +49,16 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
     no.size = c.size;
     no.gutter = c.gutter;
     no.green_up = c.green == "up";
-    nm = bake_normal_map(mesh, map, bo, no, nr);  // from the input's own normals, before they are replaced
+    {
+      Stage bake("bake normal map");
+      nm = bake_normal_map(mesh, map, bo, no, nr);
+    }  // from the input's own normals, before they are replaced
   }
   const BumpReport br = frames ? bump_normals(mesh, *frames, map, bo) : bump_normals(mesh, map, bo);
   const auto t2 = std::chrono::steady_clock::now();
   if (br.faces_without_uv_area)
     print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
-  const WriteReport wr = write_mesh(mesh, c.output, c.write);
+  const WriteReport wr = write_mesh_staged(mesh, c.output, c.write);
   print_write_report(wr, c.output);
   if (!c.normal_map.empty()) {
     write_image(nm, c.normal_map, c.bits == 16);
@@ -162,7 +165,7 @@ Runner add_bump_command(CLI::App& app) {
     }
     if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
     return bump_and_write(*c, mesh, nullptr, default_wrap, j, filter, t0);

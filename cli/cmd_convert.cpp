@@ -32,9 +32,9 @@ Runner add_convert_command(CLI::App& app) {
         .write_json("--report", opt->report)
         .check();  // before reading a large input
     Warnings w;
-    Mesh mesh = read_mesh(opt->input, w);
+    Mesh mesh = read_mesh_staged(opt->input, w);
     print_warnings(w);
-    const WriteReport r = write_mesh(mesh, opt->output, opt->write);
+    const WriteReport r = write_mesh_staged(mesh, opt->output, opt->write);
     print_write_report(r, opt->output);
     if (!opt->report.empty()) {
       nlohmann::json j = write_report_json(r);

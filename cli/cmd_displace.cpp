@@ -43,7 +43,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   PatchCli pc = c.patch;
   pc.max_faces = c.max_faces;  // displace's own --max-faces bounds the limit surface's tessellation too
   const LoadedPatches lp = load_patches(c.input, pc);
-  Texture map(read_image(c.map), parse_wrap(c.tex, WrapMode{}));
+  Texture map(read_image_staged(c.map), parse_wrap(c.tex, WrapMode{}));
   const int channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   if (channel >= map.channels())
     throw UsageError("--channel " + std::to_string(channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
@@ -72,7 +72,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   PatchTessellation t = tessellate(lp, pc, tolerance, atlas, c.input, KeepPerCorner{}, displacement);
   const auto t2 = std::chrono::steady_clock::now();
   print_patch_summary(lp, t.report);
-  const WriteReport wr = write_mesh(t.mesh, c.output, c.write);
+  const WriteReport wr = write_mesh_staged(t.mesh, c.output, c.write);
   print_write_report(wr, c.output);
   if (!c.preview.empty()) write_preview(t.mesh, c.preview, PreviewCli{});
   if (!c.report.empty()) {
@@ -146,12 +146,12 @@ Runner add_displace_command(CLI::App& app) {
       throw UsageError("--uniform LEVEL splits every face LEVEL times whatever the error: it takes no --tolerance");
     if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     nlohmann::json j;
     c->proj.max_faces = c->max_faces;
     const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
-    Texture map(read_image(c->map), parse_wrap(c->tex, default_wrap));
+    Texture map(read_image_staged(c->map), parse_wrap(c->tex, default_wrap));
     DisplaceOptions o;
     o.scale = c->scale;
     o.midlevel = c->midlevel;
@@ -161,7 +161,7 @@ Runner add_displace_command(CLI::App& app) {
     o.filter = filter;
     o.channel = c->tex.channel < 0 ? 0 : c->tex.channel;
     const auto t1 = std::chrono::steady_clock::now();
-    Progress progress("displace");
+    Progress progress("displace", o.max_rounds);
     o.progress = progress.callback();
     const DisplaceReport r = displace_mesh(mesh, map, o);
     progress.finish();
@@ -188,7 +188,7 @@ Runner add_displace_command(CLI::App& app) {
       print_info(b);
     }
     if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
-    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
     if (!c->report.empty()) {

@@ -71,15 +71,15 @@ Runner add_envmap_command(CLI::App& app) {
     const auto conv = latlong_from_string(c->convention);
     const auto layout = env_layout_from_string(c->layout);
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     const auto t0 = std::chrono::steady_clock::now();
-    const Environment env(read_image(c->map), layout, conv, c->map);
+    const Environment env(read_image_staged(c->map), layout, conv, c->map);
     const EnvBakeReport r = bake_environment(mesh, env, o);
     const auto t1 = std::chrono::steady_clock::now();
     if (r.facing_away) print_info(std::to_string(r.facing_away) + " sample(s) face away from the eye (N.V < 0)");
     if (r.zero_normals) print_info("warning: " + std::to_string(r.zero_normals) + " sample(s) have no normal: R = -V");
-    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) {
       PreviewCli p;

@@ -70,7 +70,7 @@ Runner add_hypertexture_command(CLI::App& app) {
     else {
       Warnings w;
       o.base = HyperBase::Mesh;
-      o.mesh = std::make_shared<const Mesh>(read_mesh(c->base, w));
+      o.mesh = std::make_shared<const Mesh>(read_mesh_staged(c->base, w));
       print_warnings(w);
     }
     o.radius = c->radius;
@@ -84,7 +84,7 @@ Runner add_hypertexture_command(CLI::App& app) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     print_info("hypertexture: " + std::to_string(r.faces) + " triangles, " + std::to_string(r.components) + " component(s), " +
                (r.closed ? "closed" : "NOT closed") + (r.self_intersecting ? ", SELF-INTERSECTING" : ", no self-intersections"));
-    const WriteReport wr = write_mesh(m, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(m, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) write_preview(m, c->preview, PreviewCli{});
     if (!c->report.empty()) {

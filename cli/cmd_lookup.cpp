@@ -41,7 +41,7 @@ Runner add_lookup_command(CLI::App& app) {
     const Footprint fp{fp4[0], fp4[1], fp4[2], fp4[3]};
     std::vector<std::vector<double>> uvs;
     for (const auto& s : c->uv) uvs.push_back(parse_list(s, 2, ',', "--uv", "U,V"));
-    Texture tex(read_image(c->map), w);
+    Texture tex(read_image_staged(c->map), w);
     if (c->tex.channel >= tex.channels()) throw UsageError("--channel " + std::to_string(c->tex.channel) + ": the map has " + std::to_string(tex.channels()) + " channel(s)");
     nlohmann::json j = nlohmann::json::array();
     for (const auto& uv : uvs) {

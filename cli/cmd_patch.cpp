@@ -70,7 +70,7 @@ Runner add_patch_command(CLI::App& app) {
     PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
     const auto t2 = std::chrono::steady_clock::now();
     print_patch_summary(lp, t.report);
-    const WriteReport wr = write_mesh(t.mesh, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(t.mesh, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) write_preview(t.mesh, c->preview, PreviewCli{});
     if (!c->uv_layout.empty()) write_uv_layout(t.mesh, c->uv_layout, 1024);

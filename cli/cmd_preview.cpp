@@ -40,7 +40,7 @@ Runner add_preview_command(CLI::App& app) {
         .write_image("--uv-layout", c->uv_layout)
         .check();
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     write_preview(mesh, c->output, c->p);
     if (!c->uv_layout.empty()) write_uv_layout(mesh, c->uv_layout, c->layout_size);

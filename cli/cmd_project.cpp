@@ -63,19 +63,19 @@ Runner add_project_command(CLI::App& app) {
         .write_image("--uv-layout", c->uv_layout)
         .check();
     ProjectOptions opt = to_options(c->proj);
-    Progress progress("--max-uv-error");
-    opt.progress = progress.callback();
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     const auto t1 = std::chrono::steady_clock::now();
+    Progress progress("project", opt.max_uv_error > 0 ? opt.max_rounds : 0);  // rounds of --max-uv-error
+    opt.progress = progress.callback();
     const ProjectReport rep = project_mesh(mesh, opt);
     progress.finish();
     const auto t2 = std::chrono::steady_clock::now();
     print_info(describe_surface(rep.surface));
     print_projection_warnings(rep, opt);
-    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     const auto t3 = std::chrono::steady_clock::now();
     print_write_report(wr, c->output);
     if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});

@@ -89,7 +89,7 @@ Runner add_solid_command(CLI::App& app) {
     if (!c->volume.empty()) so.volume = std::make_shared<const Volume>(read_volume(c->volume));
     const SolidTexture tex(so);
     Warnings w;
-    Mesh mesh = read_mesh(c->input, w);
+    Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json j = {{"input", c->input}, {"output", c->output}, {"noise", c->volume.empty() ? c->noise : "volume"}, {"as", c->as},
@@ -105,7 +105,7 @@ Runner add_solid_command(CLI::App& app) {
       o.midlevel = c->midlevel;
       o.tolerance = c->tolerance;
       o.max_faces = c->max_faces;
-      Progress progress("solid displace");
+      Progress progress("displace", o.max_rounds);
       o.progress = progress.callback();
       const HeightSource src = [&tex](const Vec3d& p, const Vec2d&, double, double h) { return tex.value(p, h); };
       const DisplaceReport r = displace_mesh(mesh, src, false, o);
@@ -116,7 +116,7 @@ Runner add_solid_command(CLI::App& app) {
                        {"flipped_faces", r.flipped_faces}};
     }
     j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const WriteReport wr = write_mesh(mesh, c->output, c->write);
+    const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) {
       PreviewCli p;

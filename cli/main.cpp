@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
                  "are bit-identical for every count")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
+  app.add_option("--progress", globals().progress,
+                 "auto: a progress line on a terminal; bar: always; json: one JSON object per line on stderr "
+                 "({\"stage\", \"done\", \"total\", \"seconds\"}) for each stage's start, end, and up to 4 times a "
+                 "second between (farm logs); none")
+      ->check(CLI::IsMember({"auto", "bar", "json", "none"}))
+      ->capture_default_str();
   app.require_subcommand(1);
   app.fallthrough();
   std::map<CLI::App*, Runner> runners;

@@ -95,7 +95,7 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
   }
   Warnings w;
   // Faces repeating a vertex are accepted, as OpenSubdiv accepts them; Far gets the file's topology either way.
-  Mesh cage = read_mesh(input, w, BuildOptions{true});
+  Mesh cage = read_mesh_staged(input, w, BuildOptions{true});
   print_warnings(w);
   if (cage.attrs.vertex_colors) print_info("note: the cage's vertex colours are not carried to the limit surface");
   SubdivOptions o;
@@ -153,7 +153,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
     o.atlas = &atlas;
   }
   o.displacement = std::move(displacement);
-  Progress progress("tessellate");
+  Progress progress("tessellate", 40);
   o.progress = progress.callback();
   PatchTessellation t = tessellate_patches(*lp.set, o, input);
   progress.finish();

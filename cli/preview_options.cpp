@@ -24,6 +24,7 @@ void add_preview_options(CLI::App& sub, PreviewCli& p) {
 }
 
 void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& p) {
+  Stage stage("preview");
   RenderOptions o;
   const size_t x = p.size.find('x');
   if (x == std::string::npos) throw UsageError("--size expects WxH, got '" + p.size + "'");
@@ -41,7 +42,7 @@ void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& 
   o.supersample = p.supersample;
   std::unique_ptr<Texture> tex;
   if (p.texture != "checker") {
-    tex = std::make_unique<Texture>(read_image(p.texture), parse_wrap(p.tex, WrapMode{Wrap::Periodic, Wrap::Clamp}));
+    tex = std::make_unique<Texture>(read_image_staged(p.texture), parse_wrap(p.tex, WrapMode{Wrap::Periodic, Wrap::Clamp}));
     o.texture = tex.get();
     o.filter = parse_filter(p.tex);
   }

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 namespace texmap {
 namespace {
 
@@ -43,6 +47,35 @@ TEST(CliFarm, OutputsAreBitIdenticalForEveryThreadCount) {
   }
   const auto bad = test::run(TEXMAP_BINARY, "info " + kData + "/cube.obj --threads -1");
   EXPECT_EQ(bad.exit_code, 2);
+}
+
+TEST(CliFarm, ProgressJsonGivesEveryStageOnAnyStderr) {
+  // stderr is a pipe here, not a terminal: the bar stays off, and --progress json still reports.
+  test::TempDir d;
+  auto r = test::run(TEXMAP_BINARY, "--progress json project " + kData + "/torus.off --onto sphere --max-uv-error 0.002 -o " +
+                                        d.file("o.obj"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, int> starts, ends;
+  std::istringstream in(r.err);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] != '{') continue;
+    const auto j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j.contains("stage") && j.contains("done") && j.contains("total") && j.contains("seconds")) << line;
+    EXPECT_GE(j["seconds"].get<double>(), 0.0);
+    const std::string s = j["stage"];
+    if (j["done"].get<double>() == 0) ++starts[s];
+    if (j["total"].is_number() && j["done"] == j["total"]) ++ends[s];
+  }
+  for (const char* s : {"read", "project", "write"}) {
+    EXPECT_EQ(starts[s], 1) << s << "\n" << r.err;
+    EXPECT_EQ(ends[s], 1) << s;
+  }
+  // Without it, a pipe gets no progress at all.
+  r = test::run(TEXMAP_BINARY, "project " + kData + "/torus.off --onto sphere --max-uv-error 0.002 -o " + d.file("o.obj"));
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err.find("\"stage\""), std::string::npos);
+  EXPECT_EQ(r.err.find("round"), std::string::npos) << r.err;
+  EXPECT_EQ(test::run(TEXMAP_BINARY, "--progress yes info " + kData + "/cube.obj").exit_code, 2);
 }
 
 }  // namespace
