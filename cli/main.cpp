@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
                  "second between (farm logs); none")
       ->check(CLI::IsMember({"auto", "bar", "json", "none"}))
       ->capture_default_str();
+  // A studio preset: TOML (CLI11's reader), the command's options under [command] (e.g. [project] onto = "sphere");
+  // the command line wins over the file.
+  app.set_config("--config", "", "Read options from this TOML file first (the command line wins)")->check(CLI::ExistingFile);
+  bool print_config = false;
+  app.add_flag("--print-config", print_config, "Print the effective options (file, command line, defaults) as TOML to stdout, and do nothing else");
   app.require_subcommand(1);
   app.fallthrough();
   std::map<CLI::App*, Runner> runners;
@@ -72,6 +77,13 @@ int main(int argc, char** argv) {
     print_error(e.what());
     std::fprintf(stderr, "Run 'texmap --help' or 'texmap <command> --help' for usage.\n");
     return kUsage;
+  }
+  if (print_config) {  // the job's own options only: the globals, then the command's section
+    std::string text = "quiet=" + std::string(globals().quiet ? "true" : "false") + "\nthreads=" + std::to_string(globals().threads) +
+                       "\nprogress=\"" + globals().progress + "\"\n";
+    for (CLI::App* sub : app.get_subcommands()) text += "\n[" + sub->get_name() + "]\n" + sub->config_to_str(true, false);
+    std::fputs(text.c_str(), stdout);
+    return kOk;
   }
   // The cap holds for the whole job: every parallel loop runs inside it.
   std::optional<tbb::global_control> threads;

@@ -78,5 +78,30 @@ TEST(CliFarm, ProgressJsonGivesEveryStageOnAnyStderr) {
   EXPECT_EQ(test::run(TEXMAP_BINARY, "--progress yes info " + kData + "/cube.obj").exit_code, 2);
 }
 
+TEST(CliFarm, ConfigPresetsApplyAndTheCommandLineWins) {
+  test::TempDir d;
+  test::write_text(d.file("studio.toml"), "threads = 2\n[project]\nonto = \"cylinder\"\nmax-uv-error = 0.01\n");
+  const std::string in = kData + "/sphere.obj";
+  auto kind = [](const std::string& report) { return nlohmann::json::parse(report)["projection"]["surface"]["kind"].get<std::string>(); };
+  auto r = test::run(TEXMAP_BINARY, "--config " + d.file("studio.toml") + " project " + in + " -o " + d.file("a.obj") + " --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(kind(r.out), "cylinder");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["projection"]["refine"]["max_uv_error"].get<double>(), 0.01);
+  r = test::run(TEXMAP_BINARY, "--config " + d.file("studio.toml") + " project " + in + " -o " + d.file("b.obj") + " --onto sphere --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(kind(r.out), "sphere");
+  // --print-config writes the effective options; run from them alone, the job makes the same file.
+  r = test::run(TEXMAP_BINARY, "--config " + d.file("studio.toml") + " project " + in + " -o " + d.file("c.obj") + " --print-config");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(test::file_exists(d.file("c.obj")));  // printing does no work
+  EXPECT_NE(r.out.find("[project]"), std::string::npos);
+  EXPECT_NE(r.out.find("threads=2"), std::string::npos) << r.out;
+  test::write_text(d.file("effective.toml"), r.out);
+  r = test::run(TEXMAP_BINARY, "--config " + d.file("effective.toml") + " project");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::read_text(d.file("c.obj")) == test::read_text(d.file("a.obj")));
+  EXPECT_EQ(test::run(TEXMAP_BINARY, "--config " + d.file("missing.toml") + " info " + in).exit_code, 2);
+}
+
 }  // namespace
 }  // namespace texmap
