@@ -17,6 +17,7 @@ Globals& globals() {
 }
 
 void print_warnings(const Warnings& w) {
+  for (const auto& d : w.items) globals().warnings.push_back(d.str());
   if (globals().quiet) return;
   for (const auto& d : w.items) std::fprintf(stderr, "texmap: warning: %s\n", d.str().c_str());
 }
@@ -24,7 +25,28 @@ void print_warnings(const Warnings& w) {
 void print_error(const std::string& message) { std::fprintf(stderr, "texmap: error: %s\n", message.c_str()); }
 
 void print_info(const std::string& message) {
+  if (message.rfind("warning: ", 0) == 0) globals().warnings.push_back(message.substr(9));
   if (!globals().quiet) std::fprintf(stderr, "texmap: %s\n", message.c_str());
+}
+
+void write_report(nlohmann::json j, const std::string& path) {
+  j["schema"] = 1;
+  j["command"] = globals().command;
+  j["exit_code"] = 0;
+  j["warnings"] = globals().warnings;
+  write_json(j, path);
+  if (path == globals().report_path) globals().report_written = true;
+}
+
+void write_failure_report(int exit_code, const std::string& message) {
+  Globals& g = globals();
+  if (g.report_path.empty() || g.report_written) return;
+  const nlohmann::json j = {{"schema", 1}, {"command", g.command}, {"exit_code", exit_code}, {"error", message}, {"warnings", g.warnings}};
+  try {
+    write_json(j, g.report_path);
+    g.report_written = true;
+  } catch (const std::exception&) {  // the failure's own message is already printed; this one would hide it
+  }
 }
 
 namespace {

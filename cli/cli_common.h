@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -23,7 +24,17 @@ struct Globals {
   bool quiet = false;  // no warnings or progress on stderr
   int threads = 0;     // --threads: worker threads (0: all cores)
   std::string progress = "auto";  // --progress: auto (a bar on a terminal), bar, json, none
+  // The job's report: its path once the command's paths passed their checks, the warnings said so far, the command.
+  std::string report_path, command;
+  std::vector<std::string> warnings;
+  bool report_written = false;
 };
+
+// Writes the command's report (--report): j with "schema": 1, the command, "exit_code" 0 and the warnings.
+void write_report(nlohmann::json j, const std::string& path);
+// After a failure: a report with the exit code, the message and the warnings, when the command has a --report
+// whose path passed its checks and no report was written yet (never over an input: the checks came first).
+void write_failure_report(int exit_code, const std::string& message);
 Globals& globals();
 
 void print_warnings(const Warnings& w);

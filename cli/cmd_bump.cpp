@@ -88,7 +88,7 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
     j["write"] = write_report_json(wr);
     auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"bump", sec(t1, t2)}};
-    write_json(j, c.report);
+    write_report(j, c.report);
   }
   return kOk;
 }

@@ -40,7 +40,7 @@ Runner add_convert_command(CLI::App& app) {
       nlohmann::json j = write_report_json(r);
       j["input"] = opt->input;
       j["output"] = opt->output;
-      write_json(j, opt->report);
+      write_report(j, opt->report);
     }
     return kOk;
   };

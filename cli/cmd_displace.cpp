@@ -90,7 +90,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
     j["seconds"] = {{"read_and_setup", sec(t0, t1)}, {"displace", sec(t1, t2)}};
     j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;
     j["write"] = write_report_json(wr);
-    write_json(j, c.report);
+    write_report(j, c.report);
   }
   return kOk;
 }
@@ -208,7 +208,7 @@ Runner add_displace_command(CLI::App& app) {
       j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"displace", sec(t1, t2)}};
       j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;
       j["write"] = write_report_json(wr);
-      write_json(j, c->report);
+      write_report(j, c->report);
     }
     return kOk;
   };

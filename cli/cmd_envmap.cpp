@@ -97,7 +97,7 @@ Runner add_envmap_command(CLI::App& app) {
                           {"eye_at_point", r.eye_at_point}, {"seam_faces", r.seam_faces}, {"pole_corners", r.pole_corners},
                           {"faces_across_cube_edges", r.faces_across_cube_edges}, {"mean_cone_deg", r.mean_cone_deg},
                           {"seconds", std::chrono::duration<double>(t1 - t0).count()}, {"write", write_report_json(wr)}};
-      write_json(j, c->report);
+      write_report(j, c->report);
     }
     return kOk;
   };

@@ -90,7 +90,7 @@ Runner add_hypertexture_command(CLI::App& app) {
     if (!c->report.empty()) {
       struct rusage ru {};
       getrusage(RUSAGE_SELF, &ru);
-      write_json({{"output", c->output}, {"base", c->base}, {"vertices", r.vertices}, {"faces", r.faces},
+      write_report({{"output", c->output}, {"base", c->base}, {"vertices", r.vertices}, {"faces", r.faces},
                   {"components", r.components}, {"seeds", r.seeds}, {"closed", r.closed},
                   {"self_intersecting", r.self_intersecting}, {"seconds", secs}, {"peak_memory_mb", ru.ru_maxrss / 1024.0},
                   {"write", write_report_json(wr)}},

@@ -122,7 +122,7 @@ Runner add_info_command(CLI::App& app) {
       nlohmann::json warn = nlohmann::json::array();
       for (auto& d : w.items) warn.push_back(d.str());
       j["warnings"] = warn;
-      write_json(j, opt->json);
+      write_report(j, opt->json);
     } else {
       print_text(mesh, s);
       print_file_text(facts, s);

@@ -85,7 +85,7 @@ Runner add_patch_command(CLI::App& app) {
       j["seconds"] = {{"read_and_setup", sec(t0, t1)}, {"tessellate", sec(t1, t2)}};
       j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;
       j["write"] = write_report_json(wr);
-      write_json(j, c->report);
+      write_report(j, c->report);
     }
     return kOk;
   };

@@ -89,7 +89,7 @@ Runner add_project_command(CLI::App& app) {
       j["write"] = write_report_json(wr);
       auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       j["seconds"] = {{"read", sec(t0, t1)}, {"project", sec(t1, t2)}, {"write", sec(t2, t3)}};
-      write_json(j, c->report);
+      write_report(j, c->report);
     }
     return kOk;
   };

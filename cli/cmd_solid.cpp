@@ -125,7 +125,7 @@ Runner add_solid_command(CLI::App& app) {
       write_preview(mesh, c->preview, p);
     }
     j["write"] = write_report_json(wr);
-    if (!c->report.empty()) write_json(j, c->report);
+    if (!c->report.empty()) write_report(j, c->report);
     return kOk;
   };
 }

@@ -1,5 +1,7 @@
 #include "io_paths.h"
 
+#include "cli_common.h"
+
 #include "mapping/texture/image.h"
 #include "mesh/mesh_io.h"
 
@@ -84,6 +86,9 @@ void IoPlan::check() const {
     if (o.kind == Entry::Image && !is_writable_image(o.path))
       throw UsageError(named(o.option, o.path) + ": not an image format texmap writes (" + writable_image_list() + ")");
   }
+  // The report may now be written whatever happens next (a failure gets one too, with its exit code and message).
+  for (const Entry& o : outputs_)
+    if (o.kind == Entry::Json && o.option == "--report" && !o.path.empty()) globals().report_path = o.path;
 }
 
 }  // namespace texmap::cli

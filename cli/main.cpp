@@ -89,22 +89,26 @@ int main(int argc, char** argv) {
   std::optional<tbb::global_control> threads;
   if (globals().threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(globals().threads));
   texmap::set_image_threads(globals().threads);
+  auto fail = [](int code, const std::string& message) {
+    print_error(message);
+    write_failure_report(code, message);
+    return code;
+  };
   try {
     for (CLI::App* sub : app.get_subcommands())
-      if (runners.count(sub)) return runners[sub]();
+      if (runners.count(sub)) {
+        globals().command = sub->get_name();
+        return runners[sub]();
+      }
     print_error("no command given");
     return kUsage;
   } catch (const texmap::UsageError& e) {
-    print_error(e.what());
-    return kUsage;
+    return fail(kUsage, e.what());
   } catch (const texmap::MeshError& e) {
-    print_error(e.what());
-    return kBadInput;
+    return fail(kBadInput, e.what());
   } catch (const std::bad_alloc&) {
-    print_error("out of memory");
-    return kBadInput;
+    return fail(kBadInput, "out of memory");
   } catch (const std::exception& e) {
-    print_error(e.what());
-    return kBadInput;
+    return fail(kBadInput, e.what());
   }
 }

@@ -103,5 +103,38 @@ TEST(CliFarm, ConfigPresetsApplyAndTheCommandLineWins) {
   EXPECT_EQ(test::run(TEXMAP_BINARY, "--config " + d.file("missing.toml") + " info " + in).exit_code, 2);
 }
 
+TEST(CliFarm, ReportsCarrySchemaExitCodeAndWarningsAlsoOnFailure) {
+  test::TempDir d;
+  // A quad with a repeated corner: read with a warning.
+  test::write_text(d.file("q.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\n");
+  auto r = test::run(TEXMAP_BINARY, "project " + d.file("q.obj") + " --onto plane -o " + d.file("o.obj") + " --report " + d.file("r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(test::read_text(d.file("r.json")));
+  EXPECT_EQ(j["schema"], 1);
+  EXPECT_EQ(j["command"], "project");
+  EXPECT_EQ(j["exit_code"], 0);
+  ASSERT_EQ(j["warnings"].size(), 1u) << j.dump();
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("repeated consecutive corner"), std::string::npos);
+  // A failure after the paths were checked: the report says so, with the message.
+  r = test::run(TEXMAP_BINARY, "displace " + kData + "/sphere.obj --onto sphere --map " + kData + "/height.png --channel 3 -o " +
+                                   d.file("x.obj") + " --report " + d.file("f.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  j = nlohmann::json::parse(test::read_text(d.file("f.json")));
+  EXPECT_EQ(j["exit_code"], 2);
+  EXPECT_EQ(j["command"], "displace");
+  EXPECT_NE(j["error"].get<std::string>().find("--channel 3"), std::string::npos);
+  EXPECT_FALSE(test::file_exists(d.file("x.obj")));
+  // A bad input file: exit 1, reported.
+  test::write_text(d.file("bad.obj"), "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  r = test::run(TEXMAP_BINARY, "project " + d.file("bad.obj") + " --onto plane -o " + d.file("y.obj") + " --report " + d.file("b.json"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(d.file("b.json")))["exit_code"], 1);
+  // A report path that is an input is refused before anything is written: the input stays as it was.
+  const std::string before = test::read_text(d.file("q.obj"));
+  r = test::run(TEXMAP_BINARY, "project " + d.file("q.obj") + " --onto plane -o " + d.file("z.obj") + " --report " + d.file("q.obj"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(test::read_text(d.file("q.obj")) == before);
+}
+
 }  // namespace
 }  // namespace texmap
