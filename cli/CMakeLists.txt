@@ -1,6 +1,7 @@
 add_executable(texmap
   main.cpp
   cli_common.cpp
+  cmd_batch.cpp
   cmd_bump.cpp
   cmd_convert.cpp
   cmd_hypertexture.cpp

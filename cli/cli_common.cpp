@@ -12,7 +12,7 @@
 namespace texmap::cli {
 
 Globals& globals() {
-  static Globals g;
+  static thread_local Globals g;  // per thread: texmap batch --jobs K runs jobs side by side
   return g;
 }
 

@@ -28,7 +28,21 @@ struct Globals {
   std::string report_path, command;
   std::vector<std::string> warnings;
   bool report_written = false;
+  // texmap batch: jobs run inside it; plan_only asks a job only for its paths (IoPlan::check records them in
+  // `planned` and throws PlanOnly instead of returning).
+  bool in_batch = false, plan_only = false;
+  struct PlannedPath {
+    std::string option, path;
+    bool output;
+  };
+  std::vector<PlannedPath> planned;
+  std::string last_error;  // the message of the last failure
 };
+struct PlanOnly {};
+
+// The whole command line of one job (argv[0] is the program's name): parse, run, exit code. texmap batch runs its
+// jobs through it, each with a fresh set of options.
+int run_texmap(int argc, const char* const* argv);
 
 // Writes the command's report (--report): j with "schema": 1, the command, "exit_code" 0 and the warnings.
 void write_report(nlohmann::json j, const std::string& path);
@@ -92,5 +106,6 @@ Runner add_displace_command(CLI::App& app);
 Runner add_solid_command(CLI::App& app);
 Runner add_hypertexture_command(CLI::App& app);
 Runner add_patch_command(CLI::App& app);
+Runner add_batch_command(CLI::App& app);
 
 }  // namespace texmap::cli

@@ -1,5 +1,6 @@
 // texmap lookup MAP --uv U,V [--uv U,V ...] [--footprint DUDX,DVDX,DUDY,DVDY] [--filter F] [--wrap W] [--json]
 #include "cli_common.h"
+#include "io_paths.h"
 #include "parse_values.h"
 #include "texture_options.h"
 
@@ -35,6 +36,7 @@ Runner add_lookup_command(CLI::App& app) {
   sub->add_flag("--json", c->json, "Print JSON on stdout instead of one line per lookup");
   add_texture_options(*sub, c->tex, true);
   return [c]() {
+    IoPlan().read("map", c->map).check();
     const Filter f = parse_filter(c->tex);
     const WrapMode w = parse_wrap(c->tex, WrapMode{});
     const auto fp4 = parse_list(c->footprint, 4, ',', "--footprint", "DUDX,DVDX,DUDY,DVDY");

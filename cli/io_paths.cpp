@@ -86,6 +86,11 @@ void IoPlan::check() const {
     if (o.kind == Entry::Image && !is_writable_image(o.path))
       throw UsageError(named(o.option, o.path) + ": not an image format texmap writes (" + writable_image_list() + ")");
   }
+  if (globals().plan_only) {
+    for (const Entry& in : inputs_) globals().planned.push_back({in.option, in.path, false});
+    for (const Entry& o : outputs_) globals().planned.push_back({o.option, o.path, true});
+    throw PlanOnly{};
+  }
   // The report may now be written whatever happens next (a failure gets one too, with its exit code and message).
   for (const Entry& o : outputs_)
     if (o.kind == Entry::Json && o.option == "--report" && !o.path.empty()) globals().report_path = o.path;

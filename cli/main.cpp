@@ -6,15 +6,17 @@
 
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <cstdio>
 #include <exception>
 #include <map>
 #include <optional>
 
-int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
-  using namespace texmap::cli;
+namespace texmap::cli {
+
+int run_texmap(int argc, const char* const* argv) {
+  using namespace texmap;
   CLI::App app{"texmap: mesh texturing and UV parameterization.\n"
                "Meshes: .obj .ply .off .stl .drc (chosen by extension).\n"
                "Exit codes: 0 success, 1 bad input or a failure while working, 2 wrong usage.\n"
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
   reg(add_hypertexture_command);
   reg(add_patch_command);
   reg(add_envmap_command);
+  reg(add_batch_command);
   // The top-level list shows each command's first line; the rest of its description is the footer of its own --help.
   for (CLI::App* sub : app.get_subcommands({})) {
     const std::string d = sub->get_description();
@@ -75,6 +78,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     print_error(e.what());
+    globals().last_error = e.what();
     std::fprintf(stderr, "Run 'texmap --help' or 'texmap <command> --help' for usage.\n");
     return kUsage;
   }
@@ -85,30 +89,46 @@ int main(int argc, char** argv) {
     std::fputs(text.c_str(), stdout);
     return kOk;
   }
-  // The cap holds for the whole job: every parallel loop runs inside it.
+  // The cap holds for the whole job: every parallel loop runs inside it (a batch's jobs each in their own arena).
   std::optional<tbb::global_control> threads;
-  if (globals().threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(globals().threads));
-  texmap::set_image_threads(globals().threads);
+  if (globals().threads > 0 && !globals().in_batch)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(globals().threads));
+  if (!globals().in_batch) texmap::set_image_threads(globals().threads);
+  std::optional<tbb::task_arena> arena;
+  if (globals().threads > 0) arena.emplace(globals().threads);
   auto fail = [](int code, const std::string& message) {
     print_error(message);
+    globals().last_error = message;
     write_failure_report(code, message);
     return code;
   };
-  try {
-    for (CLI::App* sub : app.get_subcommands())
-      if (runners.count(sub)) {
-        globals().command = sub->get_name();
-        return runners[sub]();
-      }
-    print_error("no command given");
-    return kUsage;
-  } catch (const texmap::UsageError& e) {
-    return fail(kUsage, e.what());
-  } catch (const texmap::MeshError& e) {
-    return fail(kBadInput, e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(kBadInput, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(kBadInput, e.what());
-  }
+  auto run = [&]() -> int {
+    try {
+      for (CLI::App* sub : app.get_subcommands())
+        if (runners.count(sub)) {
+          globals().command = sub->get_name();
+          return runners[sub]();
+        }
+      print_error("no command given");
+      return kUsage;
+    } catch (const PlanOnly&) {  // texmap batch asked only for the job's paths: they are in globals().planned
+      return kOk;
+    } catch (const texmap::UsageError& e) {
+      return fail(kUsage, e.what());
+    } catch (const texmap::MeshError& e) {
+      return fail(kBadInput, e.what());
+    } catch (const std::bad_alloc&) {
+      return fail(kBadInput, "out of memory");
+    } catch (const std::exception& e) {
+      return fail(kBadInput, e.what());
+    }
+  };
+  return arena ? arena->execute(run) : run();
+}
+
+}  // namespace texmap::cli
+
+int main(int argc, char** argv) {
+  texmap::reexec_with_huge_pages(argv);
+  return texmap::cli::run_texmap(argc, argv);
 }
