@@ -67,9 +67,24 @@ if(TEXMAP_FUZZ)
   return()
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(mesh)
 add_subdirectory(mapping)
 add_subdirectory(cli)
+
+# ---- Install: the libraries, their headers, the image module, the executable, and find_package(texmap CONFIG) ----
+include(CMakePackageConfigHelpers)
+set(TEXMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/texmap)
+install(TARGETS texmap_mesh texmap_mapping texmap_patch texmap_hypertexture EXPORT texmapTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texmap)
+install(TARGETS texmap_imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texmap)
+install(TARGETS texmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY mesh mapping DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texmap FILES_MATCHING PATTERN "*.h")
+install(EXPORT texmapTargets NAMESPACE texmap:: DESTINATION ${TEXMAP_CMAKE_DIR})
+configure_package_config_file(cmake/texmapConfig.cmake.in ${PROJECT_BINARY_DIR}/texmapConfig.cmake INSTALL_DESTINATION ${TEXMAP_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/texmapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/texmapConfig.cmake ${PROJECT_BINARY_DIR}/texmapConfigVersion.cmake DESTINATION ${TEXMAP_CMAKE_DIR})
 
 if(TEXMAP_BUILD_TESTS)
   enable_testing()

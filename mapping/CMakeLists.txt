@@ -24,7 +24,8 @@ add_library(texmap_mapping STATIC
   texture/summed_area_table.cpp
   texture/texture.cpp
 )
-target_include_directories(texmap_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(texmap_mapping PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
+set_target_properties(texmap_mapping PROPERTIES EXPORT_NAME mapping)
 target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # OpenImageIO lives in a module loaded on first use (see texture/image_io.cpp), next to the texmap executable.
@@ -32,13 +33,15 @@ add_library(texmap_imageio MODULE texture/image_io.cpp)
 target_include_directories(texmap_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(texmap_imageio PRIVATE texmap_mesh OpenImageIO::OpenImageIO)
 set_target_properties(texmap_imageio PROPERTIES POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
-target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_BUILD_PATH="$<TARGET_FILE:texmap_imageio>")
+target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_BUILD_PATH="$<TARGET_FILE:texmap_imageio>"
+  TEXMAP_IMAGEIO_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/texmap/$<TARGET_FILE_NAME:texmap_imageio>")
 add_dependencies(texmap_mapping texmap_imageio)
 
 # CGAL in one translation unit of its own library (it adds -frounding-math to every file it touches, and its headers
 # are slow to compile).
 add_library(texmap_hypertexture STATIC hypertexture/hypertexture_cgal.cpp)
-target_include_directories(texmap_hypertexture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(texmap_hypertexture PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
+set_target_properties(texmap_hypertexture PROPERTIES EXPORT_NAME hypertexture)
 target_link_libraries(texmap_hypertexture PUBLIC texmap_mapping texmap_mesh PRIVATE CGAL::CGAL)
 
 # Bicubic patches: OpenSubdiv (Far topology, Bfr surfaces and tessellation) and Bezier patch sets; OpenSubdiv types
@@ -53,5 +56,6 @@ add_library(texmap_patch STATIC
   patch/subdiv_patches.cpp
   patch/tessellate_patches.cpp
 )
-target_include_directories(texmap_patch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(texmap_patch PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
+set_target_properties(texmap_patch PROPERTIES EXPORT_NAME patch)
 target_link_libraries(texmap_patch PUBLIC texmap_mapping texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)

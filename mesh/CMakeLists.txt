@@ -17,6 +17,7 @@ add_library(texmap_mesh STATIC
   silence_openmesh.cpp
 )
 set_target_properties(texmap_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(texmap_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(texmap_mesh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
+set_target_properties(texmap_mesh PROPERTIES EXPORT_NAME mesh)
 target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco)

@@ -59,3 +59,7 @@ target_include_directories(texmap_bench_patch PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_patch_smoke COMMAND texmap_bench_patch --quick)
 
 add_subdirectory(fuzz)
+
+# find_package(texmap) from another project: install into a temporary prefix, build tests/consumer against it, run it.
+add_test(NAME consumer_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)

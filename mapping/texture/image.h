@@ -52,4 +52,15 @@ void write_image(const Image& img, const std::string& path, bool bits16 = false)
 // Threads OpenImageIO may use for decoding and encoding (its own pool, and OpenEXR's); 0 = its default (all cores).
 void set_image_threads(int threads);
 
+// The OpenImageIO module (libtexmap_imageio.so) is loaded on first use from: $TEXMAP_IMAGEIO_MODULE, next to the
+// executable, the path registered here (a program built against an installed texmap gets the installed module's
+// path from texmapConfig.cmake, below), the install path texmap was configured with, and the build tree.
+void set_image_module_path(const std::string& path);
+std::string image_module_path();  // the module loaded (loading it if needed), or "" if none loads
+#ifdef TEXMAP_IMAGEIO_MODULE_PATH
+namespace {  // every file of the program that includes this header registers the same path (a static's side effect)
+[[maybe_unused]] const bool texmap_image_module_registered = (set_image_module_path(TEXMAP_IMAGEIO_MODULE_PATH), true);
+}  // namespace
+#endif
+
 }  // namespace texmap

@@ -19,7 +19,14 @@ using ThreadsFn = void (*)(int);
 std::atomic<int> image_threads{0};              // set_image_threads(): applied when the module loads,
 std::atomic<ThreadsFn> loaded_threads{nullptr};  // and at once once it has
 
+std::mutex registered_mu;
+std::string& registered_path() {
+  static std::string p;
+  return p;
+}
+
 struct Module {
+  std::string path;
   ReadFn read = nullptr;
   WriteFn write = nullptr;
   PagesFn pages = nullptr;
@@ -31,18 +38,27 @@ const Module& module() {
   static Module m;
   static std::once_flag once;
   std::call_once(once, [] {
-    // TEXMAP_IMAGEIO_MODULE, then next to the executable, then where the build put it.
+    // TEXMAP_IMAGEIO_MODULE, then next to the executable, then where `cmake --install` put it beside the libraries
+    // (a program linked against the installed texmap libraries finds it there), then where the build put it.
     std::vector<std::string> candidates;
     if (const char* env = std::getenv("TEXMAP_IMAGEIO_MODULE")) candidates.push_back(env);
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) candidates.push_back((exe.parent_path() / "libtexmap_imageio.so").string());
+    {
+      std::lock_guard<std::mutex> lock(registered_mu);
+      if (!registered_path().empty()) candidates.push_back(registered_path());
+    }
+    candidates.push_back(TEXMAP_IMAGEIO_INSTALL_PATH);
     candidates.push_back(TEXMAP_IMAGEIO_BUILD_PATH);
     void* h = nullptr;
     for (const auto& c : candidates) {
       if (!std::filesystem::exists(c, ec)) continue;
       h = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (h) break;
+      if (h) {
+        m.path = c;
+        break;
+      }
       m.error = dlerror();
     }
     if (!h) {
@@ -84,6 +100,15 @@ bool is_writable_image(const std::string& path) {
 }
 const char* readable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr .pfm .ppm .pgm .pnm .bmp .tga"; }
 const char* writable_image_list() { return ".png .jpg .jpeg .exr .tif .tiff .hdr"; }
+
+void set_image_module_path(const std::string& path) {
+  std::lock_guard<std::mutex> lock(registered_mu);
+  registered_path() = path;
+}
+std::string image_module_path() {
+  const Module& m = module();
+  return m.read ? m.path : std::string();
+}
 
 void set_image_threads(int threads) {
   image_threads = threads;
