@@ -63,3 +63,7 @@ add_subdirectory(fuzz)
 # find_package(texmap) from another project: install into a temporary prefix, build tests/consumer against it, run it.
 add_test(NAME consumer_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+
+# The Snakemake workflow of tests/workflow on the samples in data/, with one broken asset (snakemake --cores 2).
+add_test(NAME workflow_snakemake COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow/run_test.sh $<TARGET_FILE:texmap>)
+set_tests_properties(workflow_snakemake PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
