@@ -2,10 +2,14 @@
 
 #include "mesh/atomic_file.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <iostream>
 #include <unistd.h>
 
@@ -16,17 +20,52 @@ Globals& globals() {
   return g;
 }
 
-void print_warnings(const Warnings& w) {
-  for (const auto& d : w.items) globals().warnings.push_back(d.str());
-  if (globals().quiet) return;
-  for (const auto& d : w.items) std::fprintf(stderr, "texmap: warning: %s\n", d.str().c_str());
+namespace {
+std::mutex fields_mu;
+std::map<std::string, std::map<std::string, std::string>>& field_flags() {  // command -> field -> flag
+  static std::map<std::string, std::map<std::string, std::string>> m;
+  return m;
+}
+}  // namespace
+
+void name_fields(const CLI::App& sub, std::initializer_list<std::pair<const char*, std::string>> fields) {
+  std::lock_guard<std::mutex> lock(fields_mu);
+  auto& m = field_flags()[sub.get_name()];
+  for (const auto& [f, flag] : fields) m[f] = flag;
 }
 
-void print_error(const std::string& message) { std::fprintf(stderr, "texmap: error: %s\n", message.c_str()); }
+std::string translate_fields(const std::string& message) {
+  if (message.find("{{") == std::string::npos) return message;
+  std::lock_guard<std::mutex> lock(fields_mu);
+  const auto cmd = field_flags().find(globals().command);
+  std::string out;
+  size_t i = 0;
+  while (true) {
+    const size_t b = message.find("{{", i);
+    const size_t e = b == std::string::npos ? b : message.find("}}", b + 2);
+    if (e == std::string::npos) break;
+    const std::string f = message.substr(b + 2, e - b - 2);
+    out += message.substr(i, b - i);
+    std::string flag;
+    if (cmd != field_flags().end() && cmd->second.count(f)) flag = cmd->second.at(f);
+    out += flag.empty() ? f : flag;  // a field no flag of this command sets: named as the library names it
+    i = e + 2;
+  }
+  return out + message.substr(i);
+}
+
+void print_warnings(const Warnings& w) {
+  for (const auto& d : w.items) globals().warnings.push_back(translate_fields(d.str()));
+  if (globals().quiet) return;
+  for (const auto& d : w.items) std::fprintf(stderr, "texmap: warning: %s\n", translate_fields(d.str()).c_str());
+}
+
+void print_error(const std::string& message) { std::fprintf(stderr, "texmap: error: %s\n", translate_fields(message).c_str()); }
 
 void print_info(const std::string& message) {
-  if (message.rfind("warning: ", 0) == 0) globals().warnings.push_back(message.substr(9));
-  if (!globals().quiet) std::fprintf(stderr, "texmap: %s\n", message.c_str());
+  const std::string m = translate_fields(message);
+  if (m.rfind("warning: ", 0) == 0) globals().warnings.push_back(m.substr(9));
+  if (!globals().quiet) std::fprintf(stderr, "texmap: %s\n", m.c_str());
 }
 
 void write_report(nlohmann::json j, const std::string& path) {
@@ -41,7 +80,7 @@ void write_report(nlohmann::json j, const std::string& path) {
 void write_failure_report(int exit_code, const std::string& message) {
   Globals& g = globals();
   if (g.report_path.empty() || g.report_written) return;
-  const nlohmann::json j = {{"schema", 1}, {"command", g.command}, {"exit_code", exit_code}, {"error", message}, {"warnings", g.warnings}};
+  const nlohmann::json j = {{"schema", 1}, {"command", g.command}, {"exit_code", exit_code}, {"error", translate_fields(message)}, {"warnings", g.warnings}};
   try {
     write_json(j, g.report_path);
     g.report_written = true;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <initializer_list>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,11 @@ void write_report(nlohmann::json j, const std::string& path);
 // whose path passed its checks and no report was written yet (never over an input: the checks came first).
 void write_failure_report(int exit_code, const std::string& message);
 Globals& globals();
+
+// The library names settings by field ({{Struct::field}} markers, see field() in mesh/diagnostics.h); each command
+// names the flag it exposes for each field, and every message printed or reported says the flag.
+void name_fields(const CLI::App& sub, std::initializer_list<std::pair<const char*, std::string>> fields);
+std::string translate_fields(const std::string& message);  // for the running command (globals().command)
 
 void print_warnings(const Warnings& w);
 void print_error(const std::string& message);

@@ -128,6 +128,7 @@ Runner add_bump_command(CLI::App& app) {
   sub->add_flag("--limit", c->limit, "Bump the limit surface of the input's patches (the patch options below apply)");
   add_patch_options(*sub, c->patch, true, "--atlas-gutter", "--limit-max-faces");
   add_write_options(*sub, c->write, c->in_place);
+  name_fields(*sub, {{"NormalMapOptions::size", "--size"}});
   return [c]() {
     IoPlan()
         .read("input", c->input)

@@ -56,6 +56,7 @@ Runner add_envmap_command(CLI::App& app) {
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
+  name_fields(*sub, {{"EnvLayout", "--layout"}});
   return [c]() {
     IoPlan()
         .read("input", c->input)

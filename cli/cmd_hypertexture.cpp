@@ -56,6 +56,10 @@ Runner add_hypertexture_command(CLI::App& app) {
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
+  name_fields(*sub, {{"HyperOptions::soft", "--soft"}, {"HyperOptions::size", "--size"}, {"HyperOptions::distance", "--distance"},
+                     {"HyperOptions::radius", "--radius"}, {"HyperOptions::bias", "--bias"}, {"HyperOptions::gain", "--gain"},
+                     {"NoiseParams::frequency", "--frequency"}, {"NoiseParams::lacunarity", "--lacunarity"},
+                     {"NoiseParams::octaves", "--octaves"}, {"NoiseParams::gain", "--persistence"}});
   return [c]() {
     const bool base_file = c->base != "sphere" && c->base != "box";
     IoPlan()

@@ -70,6 +70,9 @@ Runner add_solid_command(CLI::App& app) {
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
+  name_fields(*sub, {{"NoiseParams::frequency", "--frequency"}, {"NoiseParams::lacunarity", "--lacunarity"},
+                     {"NoiseParams::octaves", "--octaves"}, {"NoiseParams::gain", "--gain"}, {"SolidOptions::volume", "--volume"},
+                     {"SolidOptions::frame", "--frame"}});
   return [c]() {
     IoPlan()
         .read("input", c->input)

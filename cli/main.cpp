@@ -98,7 +98,7 @@ int run_texmap(int argc, const char* const* argv) {
   if (globals().threads > 0) arena.emplace(globals().threads);
   auto fail = [](int code, const std::string& message) {
     print_error(message);
-    globals().last_error = message;
+    globals().last_error = translate_fields(message);
     write_failure_report(code, message);
     return code;
   };

@@ -18,6 +18,11 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
                        const std::string& max_faces_name) {
   // Listed under their own heading in --help; in displace and bump they apply with --limit.
   const std::string group = sub.get_name() == "patch" ? "Patch options" : "Patch options (with --limit)";
+  name_fields(sub, {{"TessellateOptions::rate", "--rate"}, {"TessellateOptions::min_rate", "--min-rate"},
+                    {"TessellateOptions::max_rate", "--max-rate"}, {"TessellateOptions::face_varying_uv", "--uv face-varying"},
+                    {"TessellateOptions::max_faces", max_faces_name.empty() ? "--max-faces" : max_faces_name},
+                    {"SubdivOptions::scheme", "--scheme"}, {"SubdivOptions::boundary", "--boundary"}, {"SubdivOptions::fvar", "--fvar-linear"},
+                    {"PatchAtlas::size", "--atlas-size"}, {"PatchAtlas::gutter", gutter_name}});
   const size_t first = sub.get_options().size();
   sub.add_option("--scheme", p.scheme,
                  "Subdivision scheme of a mesh cage: catmark (Catmull-Clark), loop (triangles only), bilinear, or auto "

@@ -13,6 +13,7 @@
 namespace texmap::cli {
 
 void add_preview_options(CLI::App& sub, PreviewCli& p) {
+  name_fields(sub, {{"RenderOptions::views", "--view"}, {"RenderOptions::size", "--size"}});
   sub.add_option("--size", p.size, "WxH of the picture in pixels (views share it side by side)")->capture_default_str();
   sub.add_option("--texture", p.texture, "checker, or an image file to texture the surface with through --filter")->capture_default_str();
   sub.add_option("--view", p.views, "X,Y,Z: direction from the mesh's centre to the camera (repeat for views side by side; default: two opposite views)");

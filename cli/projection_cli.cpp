@@ -14,6 +14,10 @@
 namespace texmap::cli {
 
 void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces) {
+  name_fields(sub, {{"ProjectOptions::onto", "--onto"}, {"ProjectOptions::axis", "--axis"}, {"ProjectOptions::axis_auto", "--axis auto"},
+                    {"ProjectOptions::ref", "--ref"}, {"ProjectOptions::radius", "--radius"}, {"ProjectOptions::height", "--height"},
+                    {"ProjectOptions::bounds", "--bounds"}, {"ProjectOptions::theta_deg", "--theta"}, {"ProjectOptions::phi_deg", "--phi"},
+                    {"ProjectOptions::on_miss", "--on-miss"}});
   CLI::Option* onto = sub.add_option("--onto", c.onto, "Intermediate surface")->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
   if (onto_required) onto->required();
   sub.add_option("--via", c.via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));

@@ -1,5 +1,7 @@
 #include "texture_options.h"
 
+#include "cli_common.h"
+
 #include "mesh/diagnostics.h"
 
 #include <CLI/CLI.hpp>
@@ -13,6 +15,7 @@ const char* const kFilterHelp =
     "anisotropic footprints (under 0.05 of the map's deviation) at 1-2x trilinear's cost";
 
 void add_texture_options(CLI::App& sub, TextureCli& t, bool with_channel) {
+  if (with_channel) name_fields(sub, {{"channel", "--channel"}});
   sub.add_option("--filter", t.filter, kFilterHelp)->capture_default_str()->check(CLI::IsMember({"nearest", "bilinear", "trilinear", "sat", "ewa"}));
   sub.add_option("--wrap", t.wrap,
                  "Wrap mode past the map's edges, MODE or U_MODE,V_MODE, each periodic | clamp | mirror | black "

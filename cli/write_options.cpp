@@ -10,6 +10,9 @@
 namespace texmap::cli {
 
 void add_write_options(CLI::App& sub, WriteOptions& w, bool& in_place) {
+  name_fields(sub, {{"WriteOptions::draco_position_bits", "--draco-position-bits"}, {"WriteOptions::draco_texcoord_bits", "--draco-texcoord-bits"},
+                    {"WriteOptions::draco_normal_bits", "--draco-normal-bits"}, {"WriteOptions::draco_speed", "--draco-speed"},
+                    {"WriteOptions::drop_attributes", "--drop-attributes"}});
   sub.add_flag("--in-place", in_place, "Allow the output to be the input file (it is replaced only when complete)");
   sub.add_flag("--drop-attributes", w.drop_attributes,
                "Allow OFF/STL output to drop UVs, normals and colours (refused otherwise)");

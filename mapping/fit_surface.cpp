@@ -28,7 +28,7 @@ void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
 
 
 void check_positive(double x, const char* what) {
-  if (!(x > 0) || !std::isfinite(x)) throw UsageError(std::string(what) + " must be positive and finite");
+  if (!(x > 0) || !std::isfinite(x)) throw UsageError(field(what) + " must be positive and finite");
 }
 
 }  // namespace
@@ -110,7 +110,7 @@ Vec3d principal_axis(const PolyMesh& om) {
       area += A;
     }
   }
-  if (!(area > 0)) throw MeshError("", "--axis auto: the mesh has no surface area to take a principal axis from");
+  if (!(area > 0)) throw MeshError("", field("ProjectOptions::axis_auto") + ": the mesh has no surface area to take a principal axis from");
   const Eigen::Vector3d m = S / area;
   const Eigen::Matrix3d C = M / area - m * m.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
@@ -158,7 +158,7 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
       if (opt.bounds) {
         const auto& b = *opt.bounds;
         p.ul = b[0], p.ur = b[1], p.vl = b[2], p.vr = b[3];
-        if (!(p.ur != p.ul) || !(p.vr != p.vl)) throw UsageError("--bounds: UL:UR and VL:VR must be non-empty ranges");
+        if (!(p.ur != p.ul) || !(p.vr != p.vl)) throw UsageError(field("ProjectOptions::bounds") + ": UL:UR and VL:VR must be non-empty ranges");
       } else {
         p.ul = lo[0], p.ur = hi[0], p.vl = lo[1], p.vr = hi[1];
         // A mesh that is a line (or a point) seen along the axis: give the empty direction the other's size.
@@ -191,8 +191,8 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
       s.axis_eps = pole_eps;
       s.noise = noise;
       s.H = opt.height.value_or(hi[2] - lo[2] > 0 ? hi[2] - std::min(0.0, lo[2]) : size);
-      check_positive(s.R, "--radius");
-      check_positive(s.H, "--height");
+      check_positive(s.R, "ProjectOptions::radius");
+      check_positive(s.H, "ProjectOptions::height");
       return s;
     }
     case SurfaceKind::Sphere: {
@@ -203,16 +203,16 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
       s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
       s.axis_eps = pole_eps;
       s.noise = noise;
-      check_positive(s.R, "--radius");
+      check_positive(s.R, "ProjectOptions::radius");
       if (opt.theta_deg) {
         s.t0 = (*opt.theta_deg)[0] * M_PI / 180, s.t1 = (*opt.theta_deg)[1] * M_PI / 180;
         if (!(s.t1 > s.t0) || s.t1 - s.t0 > 2 * M_PI + 1e-12)
-          throw UsageError("--theta T0:T1 needs T0 < T1 and T1 - T0 <= 360 degrees");
+          throw UsageError(field("ProjectOptions::theta_deg") + " T0:T1 needs T0 < T1 and T1 - T0 <= 360 degrees");
       }
       if (opt.phi_deg) {
         s.f0 = (*opt.phi_deg)[0] * M_PI / 180, s.f1 = (*opt.phi_deg)[1] * M_PI / 180;
         if (!(s.f1 > s.f0) || s.f0 < 0 || s.f1 > M_PI + 1e-12)
-          throw UsageError("--phi F0:F1 needs 0 <= F0 < F1 <= 180 degrees");
+          throw UsageError(field("ProjectOptions::phi_deg") + " F0:F1 needs 0 <= F0 < F1 <= 180 degrees");
       }
       return s;
     }

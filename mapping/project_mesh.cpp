@@ -153,7 +153,7 @@ Sample sample_point(const Context& cx, const Vec3d& p, const Vec3d& n, int side,
     case OnMiss::Error:
       throw MeshError("", std::string(per_corner ? "corner " : "vertex ") + std::to_string(element) + ": the line along " +
                               (cx.opt->via == Via::Normal ? "its normal" : "the centroid direction") +
-                              " misses the intermediate surface (use --on-miss surface or keep)");
+                              " misses the intermediate surface (set " + field("ProjectOptions::on_miss") + " to surface or keep)");
     case OnMiss::Keep: s.miss = true; break;
   }
   return s;
@@ -417,7 +417,7 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
 
 void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, std::string& used) {
   if (opt.via != Via::Normal) {
-    used = "not used (--via " + std::string(to_string(opt.via)) + ")";
+    used = "not used (via " + std::string(to_string(opt.via)) + ")";
     return;  // only the normal O-mapping reads normals
   }
   const bool input_ok = opt.normals == NormalSource::Input && (mesh.attrs.vertex_normals || mesh.attrs.corner_normals);

@@ -37,6 +37,12 @@ class MeshError : public std::runtime_error {
   Diagnostic diag_;
 };
 
+// A library message names a caller's setting by its field, never by a command-line flag: field("WriteOptions::
+// draco_speed") is the marker "{{WriteOptions::draco_speed}}", which the texmap command line replaces with its own
+// flag for that field (each command maps the fields it exposes; cli::translate_fields), and a library caller reads as
+// the field it set.
+inline std::string field(const char* name) { return std::string("{{") + name + "}}"; }
+
 // Thrown for wrong use of an option (exit code 2 in the CLI).
 class UsageError : public std::runtime_error {
  public:

@@ -496,16 +496,16 @@ void check_float_range(const Mesh& mesh, const std::string& path, const WriteOpt
     for (int d = 0; d < n; ++d)
       if (bits > 0 && hi[d] - lo[d] > kFloatMax / 2)
         throw MeshError(path, std::string("the ") + what + " span " + std::to_string(hi[d] - lo[d]) +
-                                  ", too wide for Draco's quantization (write with " + option + " 0, or another format)");
+                                  ", too wide for Draco's quantization (write with " + field(option) + " 0, or another format)");
   };
   double plo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, phi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (auto v : om.vertices()) check(om.point(v).data(), 3, plo, phi, "vertex " + std::to_string(v.idx()));
-  check_span(plo, phi, 3, opt.draco_position_bits, "positions", "--draco-position-bits");
+  check_span(plo, phi, 3, opt.draco_position_bits, "positions", "WriteOptions::draco_position_bits");
   if (mesh.attrs.corner_uvs) {
     double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
     for (auto h : om.halfedges())
       if (!om.is_boundary(h)) check(om.texcoord2D(h).data(), 2, lo, hi, "texture coordinate of corner " + std::to_string(h.idx()));
-    check_span(lo, hi, 2, opt.draco_texcoord_bits, "texture coordinates", "--draco-texcoord-bits");
+    check_span(lo, hi, 2, opt.draco_texcoord_bits, "texture coordinates", "WriteOptions::draco_texcoord_bits");
   }
   double nlo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, nhi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   if (mesh.attrs.corner_normals)
@@ -527,12 +527,12 @@ void configure(draco::Encoder& enc, const WriteOptions& opt) {
 
 void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
   auto check_bits = [&](int bits, const char* what) {
-    if (bits < 0 || bits > 30) throw UsageError(std::string("--draco-") + what + "-bits must be 0 (off) or 1..30");
+    if (bits < 0 || bits > 30) throw UsageError(field(("WriteOptions::draco_" + std::string(what) + "_bits").c_str()) + " must be 0 (off) or 1..30");
   };
   check_bits(opt.draco_position_bits, "position");
   check_bits(opt.draco_texcoord_bits, "texcoord");
   check_bits(opt.draco_normal_bits, "normal");
-  if (opt.draco_speed < 0 || opt.draco_speed > 10) throw UsageError("--draco-speed must be 0..10");
+  if (opt.draco_speed < 0 || opt.draco_speed > 10) throw UsageError(field("WriteOptions::draco_speed") + " must be 0..10");
   const PolyMesh& om = mesh.om;
   check_float_range(mesh, path, opt);
   size_t extra = 0;

@@ -226,7 +226,7 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
     for (size_t k = 0; k < lost.size(); ++k) what += (k ? ", " : "") + lost[k];
     if (!opt.drop_attributes)
       throw MeshError(path, std::string(is_stl ? "STL" : "OFF") + " holds geometry only: writing it would drop " + what +
-                                " (pass --drop-attributes to allow, or write .obj, .ply or .drc)");
+                                " (set " + field("WriteOptions::drop_attributes") + " to allow, or write .obj, .ply or .drc)");
     report.notes.push_back("dropped " + what);
   }
   if (is_stl && mesh.om.n_faces() == 0)

@@ -17,7 +17,8 @@ target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_hypertextur
 target_compile_definitions(texmap_tests PRIVATE
   TEXMAP_BINARY="$<TARGET_FILE:texmap>"
   TEXMAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  TEXMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TEXMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(texmap_tests texmap)
 gtest_discover_tests(texmap_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

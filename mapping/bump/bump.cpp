@@ -44,9 +44,9 @@ Vec3d perturbed_normal(const Vec3d& N, const Vec3d& Ou, const Vec3d& Ov, double 
 }
 
 BumpReport bump_normals(Mesh& mesh, const Texture& map, const BumpOptions& opt) {
-  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give it UVs first: " + field("ProjectOptions::onto") + ")");
   if (opt.channel < 0 || opt.channel >= map.channels())
-    throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+    throw UsageError(field("channel") + " " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
   const FaceDerivatives fd = face_derivatives(mesh.om);
   BumpReport rep = bump_normals(mesh, corner_frames(mesh, fd), map, opt);
   rep.faces_without_uv_area = fd.invalid;
@@ -54,9 +54,9 @@ BumpReport bump_normals(Mesh& mesh, const Texture& map, const BumpOptions& opt) 
 }
 
 BumpReport bump_normals(Mesh& mesh, const std::vector<CornerFrame>& frames, const Texture& map, const BumpOptions& opt) {
-  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give it UVs first: " + field("ProjectOptions::onto") + ")");
   if (opt.channel < 0 || opt.channel >= map.channels())
-    throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+    throw UsageError(field("channel") + " " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
   PolyMesh& om = mesh.om;
   BumpReport rep;
   const size_t nh = om.n_halfedges();

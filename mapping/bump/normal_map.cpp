@@ -37,8 +37,8 @@ Vec3d decode_tangent_normal(const Vec3d& t, const Vec3d N[3], const Vec3d T[3], 
 
 Image bake_normal_map(const Mesh& mesh, const Texture& map, const BumpOptions& bump, const NormalMapOptions& opt,
                       NormalMapReport& report) {
-  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
-  if (opt.size < 1 || opt.size > 32768) throw UsageError("--size must be 1..32768");
+  if (!mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give it UVs first: " + field("ProjectOptions::onto") + ")");
+  if (opt.size < 1 || opt.size > 32768) throw UsageError(field("NormalMapOptions::size") + " must be 1..32768");
   const PolyMesh& om = mesh.om;
   const int S = opt.size;
   const FaceDerivatives fd = face_derivatives(om);

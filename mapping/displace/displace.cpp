@@ -184,7 +184,7 @@ double measure(const Tester& t, std::unordered_map<uint64_t, int>& marks, double
 
 DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptions& opt) {
   if (opt.channel < 0 || opt.channel >= map.channels())
-    throw UsageError("--channel " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
+    throw UsageError(field("channel") + " " + std::to_string(opt.channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
   const HeightSource src = [&map, &opt](const Vec3d&, const Vec2d& uv, double sp, double) {
     float v[4];
     map.lookup(opt.filter, uv[0], uv[1], Footprint{sp, 0, 0, sp}, v);
@@ -194,7 +194,7 @@ DisplaceReport displace_mesh(Mesh& mesh, const Texture& map, const DisplaceOptio
 }
 
 DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv, const DisplaceOptions& opt) {
-  if (needs_uv && !mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give --onto to assign them)");
+  if (needs_uv && !mesh.attrs.corner_uvs) throw MeshError(mesh.source, "the mesh has no UVs (give it UVs first: " + field("ProjectOptions::onto") + ")");
   const bool had_uv = mesh.attrs.corner_uvs;
   DisplaceReport rep;
   rep.faces_in = mesh.om.n_faces();

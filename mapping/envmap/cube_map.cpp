@@ -48,7 +48,7 @@ CubeLayout detect_cube_layout(int w, int h, const std::string& file) {
   if (w * 4 == h * 3) return CubeLayout::CrossV;
   if (w == h * 6) return CubeLayout::Strip;
   throw MeshError(file, "cannot tell the cube-map layout from " + std::to_string(w) + " x " + std::to_string(h) +
-                            " (4:3 cross-h, 3:4 cross-v, 6:1 strip, or 2:1 latlong); give --layout");
+                            " (4:3 cross-h, 3:4 cross-v, 6:1 strip, or 2:1 latlong); give " + field("EnvLayout"));
 }
 const char* to_string(CubeLayout l) {
   switch (l) {

@@ -72,8 +72,8 @@ double hyper_density(const HyperOptions& opt, const PerlinNoise& n, const Vec3d&
 
 Mesh hypertexture(const HyperOptions& opt, HyperReport& rep) {
   if (!(opt.soft > 0) || !(opt.size > 0) || !(opt.distance > 0) || !(opt.radius > 0))
-    throw UsageError("hypertexture: --soft, --size, --distance and --radius must be positive");
-  if (!(opt.bias > 0 && opt.bias < 1) || !(opt.gain > 0 && opt.gain < 1)) throw UsageError("--bias and --gain must be in (0, 1)");
+    throw UsageError("hypertexture: " + field("HyperOptions::soft") + ", " + field("HyperOptions::size") + ", " + field("HyperOptions::distance") + " and " + field("HyperOptions::radius") + " must be positive");
+  if (!(opt.bias > 0 && opt.bias < 1) || !(opt.gain > 0 && opt.gain < 1)) throw UsageError(field("HyperOptions::bias") + " and " + field("HyperOptions::gain") + " must be in (0, 1)");
   const PerlinNoise noise(opt.seed);
   // Base shape and its bounds.
   Vec3d lo(-opt.radius), hi(opt.radius);

@@ -28,7 +28,7 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
   const PolyMesh& om = cage.om;
   if (om.n_faces() == 0) throw MeshError(cage.source, "the cage has no faces");
   if (fvar_uv && !cage.attrs.corner_uvs)
-    throw MeshError(cage.source, "--uv face-varying needs UVs on the cage, and it has none (use --uv patch)");
+    throw MeshError(cage.source, "face-varying UVs (" + field("TessellateOptions::face_varying_uv") + ") need UVs on the cage, and it has none (use patch UVs)");
   CageTopology t;
   bool all_tris = true;
   for (auto f : om.faces()) all_tris = all_tris && om.valence(f) == 3;
@@ -42,7 +42,7 @@ CageTopology build_cage_topology(const Mesh& cage, const SubdivOptions& opt, FVa
     for (auto f : om.faces())
       if (om.valence(f) != 3)
         throw MeshError(cage.source, "face " + std::to_string(f.idx()) + " has " + std::to_string(om.valence(f)) +
-                                         " vertices: --scheme loop needs triangles only (use catmark or bilinear)");
+                                         " vertices: " + field("SubdivOptions::scheme") + " loop needs triangles only (use catmark or bilinear)");
   }
   std::vector<int> nverts(om.n_faces()), verts;
   std::vector<int> fvar_idx;

@@ -8,8 +8,8 @@
 namespace texmap {
 
 PatchAtlas layout_atlas(size_t faces, int size, int gutter) {
-  if (size < 1) throw UsageError("--atlas-size must be at least 1");
-  if (gutter < 0) throw UsageError("--gutter must not be negative");
+  if (size < 1) throw UsageError(field("PatchAtlas::size") + " must be at least 1");
+  if (gutter < 0) throw UsageError(field("PatchAtlas::gutter") + " must not be negative");
   PatchAtlas a;
   a.size = size;
   a.gutter = gutter;
@@ -20,9 +20,9 @@ PatchAtlas layout_atlas(size_t faces, int size, int gutter) {
   a.tile_texels = a.cell_texels - gutter;
   if (a.tile_texels < 1) {
     const long need = static_cast<long>(a.columns) * (gutter + 1);
-    throw UsageError("--atlas-size " + std::to_string(size) + " with --gutter " + std::to_string(gutter) + " has no room for " +
+    throw UsageError(field("PatchAtlas::size") + " " + std::to_string(size) + " with " + field("PatchAtlas::gutter") + " " + std::to_string(gutter) + " has no room for " +
                      std::to_string(faces) + " tiles (" + std::to_string(a.columns) + " x " + std::to_string(a.rows) +
-                     "): use --atlas-size " + std::to_string(need) + " or more, or a smaller --gutter");
+                     "): use " + field("PatchAtlas::size") + " " + std::to_string(need) + " or more, or a smaller " + field("PatchAtlas::gutter"));
   }
   const int lead = gutter / 2;  // texels before the tile in its cell; gutter - lead after it
   a.tiles.resize(faces);

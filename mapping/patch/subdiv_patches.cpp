@@ -23,14 +23,14 @@ SubdivOptions::Scheme parse_scheme(const std::string& s) {
   if (s == "catmark") return SubdivOptions::Scheme::Catmark;
   if (s == "loop") return SubdivOptions::Scheme::Loop;
   if (s == "bilinear") return SubdivOptions::Scheme::Bilinear;
-  throw UsageError("--scheme " + s + ": expected catmark, loop, bilinear or auto");
+  throw UsageError(field("SubdivOptions::scheme") + " " + s + ": expected catmark, loop, bilinear or auto");
 }
 
 SubdivOptions::Boundary parse_boundary(const std::string& s) {
   if (s == "edge-only") return SubdivOptions::Boundary::EdgeOnly;
   if (s == "edge-and-corner") return SubdivOptions::Boundary::EdgeAndCorner;
   if (s == "none") return SubdivOptions::Boundary::None;
-  throw UsageError("--boundary " + s + ": expected edge-only, edge-and-corner or none");
+  throw UsageError(field("SubdivOptions::boundary") + " " + s + ": expected edge-only, edge-and-corner or none");
 }
 
 static const char* const kFVarNames[] = {"none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all"};
@@ -38,7 +38,7 @@ static const char* const kFVarNames[] = {"none", "corners-only", "corners-plus1"
 SubdivOptions::FVarLinear parse_fvar_linear(const std::string& s) {
   for (int i = 0; i < 6; ++i)
     if (s == kFVarNames[i]) return static_cast<SubdivOptions::FVarLinear>(i);
-  throw UsageError("--fvar-linear " + s + ": expected none, corners-only, corners-plus1, corners-plus2, boundaries or all");
+  throw UsageError(field("SubdivOptions::fvar") + " " + s + ": expected none, corners-only, corners-plus1, corners-plus2, boundaries or all");
 }
 
 const char* to_string(SubdivOptions::Boundary b) {

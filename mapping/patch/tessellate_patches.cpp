@@ -263,11 +263,11 @@ int grown(int r, double err, double tol, int max_rate) {
 PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOptions& opt, const std::string& source) {
   const size_t nf = set.num_faces();
   if (!opt.face_varying_uv && (!opt.atlas || opt.atlas->tiles.size() != nf))
-    throw UsageError("internal: --uv patch needs one atlas tile per face");
+    throw UsageError("internal: patch UVs need one atlas tile per face");
   if (opt.face_varying_uv && !set.has_face_varying_uv()) throw MeshError(source, "the input has no face-varying UVs");
-  if (opt.tolerance <= 0 && opt.rate < 1) throw UsageError("--rate must be at least 1");
+  if (opt.tolerance <= 0 && opt.rate < 1) throw UsageError(field("TessellateOptions::rate") + " must be at least 1");
   if (opt.tolerance > 0 && (opt.min_rate < 1 || opt.max_rate < opt.min_rate))
-    throw UsageError("--min-rate must be at least 1 and at most --max-rate");
+    throw UsageError(field("TessellateOptions::min_rate") + " must be at least 1 and at most " + field("TessellateOptions::max_rate"));
   TessellateReport rep;
   std::vector<int> out_base_face;
   rep.faces_in = nf;
@@ -294,9 +294,9 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   };
   const double estimate = opt.tolerance <= 0 ? estimated_faces(set, r.edge, r.inner) : 0;
   if (estimate > static_cast<double>(opt.max_faces))
-    throw UsageError("--rate " + std::to_string(opt.rate) + " would make about " +
+    throw UsageError(field("TessellateOptions::rate") + " " + std::to_string(opt.rate) + " would make about " +
                      std::to_string(static_cast<long long>(estimate)) + " faces, more than the limit of " +
-                     std::to_string(opt.max_faces) + " (raise --max-faces, or --limit-max-faces in bump, if you mean it)");
+                     std::to_string(opt.max_faces) + " (raise " + field("TessellateOptions::max_faces") + " if you mean it)");
   const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();
   if (opt.tolerance > 0) {

@@ -25,7 +25,7 @@ Camera make_camera(const Mesh& mesh, Vec3d view, int w, int h, double fov_deg) {
   for (auto v : mesh.om.vertices()) lo.minimize(mesh.om.point(v)), hi.maximize(mesh.om.point(v));
   const Vec3d target = 0.5 * (lo + hi);
   const double radius = std::max(0.5 * (hi - lo).norm(), 1e-300);
-  if (!(view.norm() > 0)) throw UsageError("--view must be a non-zero direction");
+  if (!(view.norm() > 0)) throw UsageError(field("RenderOptions::views") + " must be a non-zero direction");
   view.normalize();
   const double half = 0.5 * fov_deg * M_PI / 180;
   Camera c;
@@ -145,7 +145,7 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
 }  // namespace
 
 Image render_views(const Mesh& mesh, const RenderOptions& opt) {
-  if (opt.width < 8 || opt.height < 8) throw UsageError("--size must be at least 8x8");
+  if (opt.width < 8 || opt.height < 8) throw UsageError(field("RenderOptions::size") + " must be at least 8x8");
   if (opt.views.empty()) throw UsageError("no view to render");
   if (mesh.om.n_vertices() == 0) throw MeshError(mesh.source, "nothing to render: the mesh has no vertices");
   const int ss = std::max(1, opt.supersample);

@@ -24,13 +24,13 @@ const char* to_string(NoiseKind k) {
 
 SolidTexture::SolidTexture(const SolidOptions& o) : opt_(o), noise_(o.seed) {
   if (!(o.params.frequency > 0) || !(o.params.lacunarity > 1) || o.params.octaves < 1 || o.params.octaves > 32 || !(o.params.gain > 0))
-    throw UsageError("noise needs --frequency > 0, --lacunarity > 1, 1 <= --octaves <= 32 and --gain > 0");
+    throw UsageError("noise needs " + field("NoiseParams::frequency") + " > 0, " + field("NoiseParams::lacunarity") + " > 1, 1 <= " + field("NoiseParams::octaves") + " <= 32 and " + field("NoiseParams::gain") + " > 0");
   if (opt_.kind == NoiseKind::Perlin) opt_.params.octaves = 1;
   double s = 0, a = 1;
   for (int i = 0; i < opt_.params.octaves; ++i, a *= opt_.params.gain) s += a;
   amplitude_sum_ = s;
   texture_scale_ = std::max({std::abs(o.scale[0]), std::abs(o.scale[1]), std::abs(o.scale[2])});
-  if (!(texture_scale_ > 0)) throw UsageError("--frame: the scale must not be zero");
+  if (!(texture_scale_ > 0)) throw UsageError(field("SolidOptions::frame") + ": the scale must not be zero");
 }
 
 double SolidTexture::value(const Vec3d& p, double h) const {

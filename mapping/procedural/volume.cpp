@@ -80,7 +80,7 @@ std::vector<std::string> volume_files(const std::string& spec) {
   size_t q = p + 1;
   while (q < spec.size() && std::isdigit(static_cast<unsigned char>(spec[q]))) ++q;
   if (q >= spec.size() || spec[q] != 'd' || spec.find('%', q) != std::string::npos || q - p > 4)
-    throw UsageError("--volume '" + spec + "': a numbered pattern takes exactly one %d, %3d or %03d");
+    throw UsageError(field("SolidOptions::volume") + " '" + spec + "': a numbered pattern takes exactly one %d, %3d or %03d");
   auto name = [&](int i) {
     char b[4096];
     std::snprintf(b, sizeof b, spec.c_str(), i);
