@@ -76,7 +76,9 @@ Runner add_envmap_command(CLI::App& app) {
     print_warnings(w);
     const auto t0 = std::chrono::steady_clock::now();
     const Environment env(read_image_staged(c->map), layout, conv, c->map);
+    Stage bake_stage("bake environment");
     const EnvBakeReport r = bake_environment(mesh, env, o);
+    bake_stage.finish();
     const auto t1 = std::chrono::steady_clock::now();
     if (r.facing_away) print_info(std::to_string(r.facing_away) + " sample(s) face away from the eye (N.V < 0)");
     if (r.zero_normals) print_info("warning: " + std::to_string(r.zero_normals) + " sample(s) have no normal: R = -V");

@@ -84,7 +84,9 @@ Runner add_hypertexture_command(CLI::App& app) {
     o.amplitude = c->amplitude, o.bias = c->bias, o.gain = c->gain, o.soft = c->soft, o.size = c->size, o.distance = c->distance;
     const auto t0 = std::chrono::steady_clock::now();
     HyperReport r;
+    Stage mesh_stage("mesh hypertexture");  // CGAL's surface mesher
     Mesh m = hypertexture(o, r);
+    mesh_stage.finish();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     print_info("hypertexture: " + std::to_string(r.faces) + " triangles, " + std::to_string(r.components) + " component(s), " +
                (r.closed ? "closed" : "NOT closed") + (r.self_intersecting ? ", SELF-INTERSECTING" : ", no self-intersections"));
