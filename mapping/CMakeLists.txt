@@ -48,7 +48,6 @@ target_link_libraries(texmap_hypertexture PUBLIC texmap_mapping texmap_mesh PRIV
 # stay inside these files.
 add_library(texmap_patch STATIC
   patch/bezier_patches.cpp
-  patch/far_reference.cpp
   patch/far_topology.cpp
   patch/ngon_layout.cpp
   patch/patch_atlas.cpp

@@ -1,6 +1,7 @@
 // Draco (.drc) reading and writing. Draco meshes are triangle meshes with float32 attributes: polygons are
 // fan-triangulated on write (counted in the report), and positions, UVs and normals are quantized as the options say.
 #include "formats.h"
+#include "mesh/numeric.h"
 
 #include "atomic_file.h"
 #include "file_bytes.h"
@@ -585,8 +586,7 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
             Vec3d a(n[0], n[1], n[2]);
             Vec3d b = mesh.attrs.corner_normals ? om.normal(h) : om.normal(v);
             if (a.norm() > 0 && b.norm() > 0) {
-              const double c = std::clamp(dot(a.normalized(), b.normalized()), -1.0, 1.0);
-              dn = std::max(dn, std::acos(c) * 180.0 / M_PI);
+              dn = std::max(dn, angle_between(a, b) * 180.0 / M_PI);
             }
           }
         }

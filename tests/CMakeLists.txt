@@ -2,9 +2,11 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/patch_distance.cpp)
+# far_reference: OpenSubdiv Far's own evaluation (adaptive PatchTable, uniform refinement), the tests' and
+# benchmarks' second method against Bfr; test-only, so not in the product.
+add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/patch_distance.cpp support/far_reference.cpp)
 target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh)
+target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)
 
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)

@@ -1,4 +1,5 @@
 #include "bump.h"
+#include "mesh/numeric.h"
 
 #include "mesh/diagnostics.h"
 
@@ -98,8 +99,7 @@ BumpReport bump_normals(Mesh& mesh, const std::vector<CornerFrame>& frames, cons
       ++rep.corners_unperturbed;
       continue;
     }
-    const double c = std::clamp(dot(frames[h.idx()].N, result[h.idx()]), -1.0, 1.0);
-    const double t = std::acos(c) * 180 / M_PI;
+    const double t = angle_between(frames[h.idx()].N, result[h.idx()]) * 180 / M_PI;
     rep.max_tilt_deg = std::max(rep.max_tilt_deg, t);
     tilt_sum += t;
   }

@@ -1,4 +1,5 @@
 #include "envmap_bake.h"
+#include "mesh/numeric.h"
 
 #include "mesh/normals.h"
 
@@ -70,7 +71,7 @@ EnvBakeReport bake_environment(Mesh& mesh, const Environment& env, const EnvBake
     request_attributes(mesh);
     std::vector<double> cone(om.n_vertices(), 0);
     for (auto v : om.vertices())
-      for (auto w : om.vv_range(v)) cone[v.idx()] = std::max(cone[v.idx()], std::acos(std::clamp(dot(R[v.idx()], R[w.idx()]), -1.0, 1.0)));
+      for (auto w : om.vv_range(v)) cone[v.idx()] = std::max(cone[v.idx()], angle_between(R[v.idx()], R[w.idx()]));
     tbb::parallel_for(tbb::blocked_range<size_t>(0, om.n_vertices(), 1024), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t i = r.begin(); i < r.end(); ++i) {
         float c[4] = {0, 0, 0, 1};

@@ -151,11 +151,6 @@ void SubdivPatches::evaluate(size_t f, const double st[2], LimitSample& out) con
   impl_->surf[f].Evaluate(st, impl_->points[f].data(), 3, out.P.data(), out.Du.data(), out.Dv.data());
 }
 
-void SubdivPatches::evaluate2(size_t f, const double st[2], LimitSample& out, Vec3d& Duu, Vec3d& Duv, Vec3d& Dvv) const {
-  impl_->surf[f].Evaluate(st, impl_->points[f].data(), 3, out.P.data(), out.Du.data(), out.Dv.data(), Duu.data(),
-                          Duv.data(), Dvv.data());
-}
-
 bool SubdivPatches::has_face_varying_uv() const { return !impl_->fvar_surf.empty(); }
 
 Vec2d SubdivPatches::face_varying_uv(size_t f, const double st[2], Vec2d* d_ds, Vec2d* d_dt) const {
@@ -166,7 +161,6 @@ Vec2d SubdivPatches::face_varying_uv(size_t f, const double st[2], Vec2d* d_ds, 
   return uv;
 }
 
-size_t SubdivPatches::regular_faces() const { return impl_->regular; }
 size_t SubdivPatches::irregular_faces() const { return num_faces() - impl_->regular - impl_->without_surface; }
 bool SubdivPatches::face_has_surface(size_t f) const { return impl_->has_surface[f] != 0; }
 size_t SubdivPatches::faces_without_surface() const { return impl_->without_surface; }

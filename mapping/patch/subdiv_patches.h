@@ -61,13 +61,10 @@ class SubdivPatches final : public PatchSet {
   int face_edge(size_t f, int k) const override;
   bool face_edge_reversed(size_t f, int k) const override;
   void evaluate(size_t f, const double st[2], LimitSample& out) const override;
-  // Second derivatives too (for tests and error bounds).
-  void evaluate2(size_t f, const double st[2], LimitSample& out, Vec3d& Duu, Vec3d& Duv, Vec3d& Dvv) const;
   bool has_face_varying_uv() const override;
   Vec2d face_varying_uv(size_t f, const double st[2], Vec2d* d_ds = nullptr, Vec2d* d_dt = nullptr) const override;
 
-  size_t regular_faces() const;    // faces that are a single regular patch
-  size_t irregular_faces() const;
+  size_t irregular_faces() const;  // faces with a surface that is not a single regular patch
   // Faces without a limit surface: holes, and with --boundary none the faces on the boundary.
   bool face_has_surface(size_t f) const override;
   size_t faces_without_surface() const;

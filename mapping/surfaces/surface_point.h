@@ -1,6 +1,8 @@
 // What an S-mapping returns for a point on its surface.
 #pragma once
 
+#include "mesh/numeric.h"
+
 namespace texmap {
 
 struct SurfaceUV {
@@ -21,7 +23,7 @@ struct NoiseLevel {
 // in ascending order.
 inline int solve_quadratic(double A, double B, double C, double t[2]) {
   if (A == 0) return 0;
-  const double disc = B * B - A * C;
+  const double disc = difference_of_products(B, B, A, C);  // exact-ish at a double root (a grazing line)
   if (disc < 0) return 0;
   const double sq = __builtin_sqrt(disc);
   const double q = -(B + (B >= 0 ? sq : -sq));

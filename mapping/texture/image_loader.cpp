@@ -49,7 +49,9 @@ const Module& module() {
       std::lock_guard<std::mutex> lock(registered_mu);
       if (!registered_path().empty()) candidates.push_back(registered_path());
     }
+#ifdef TEXMAP_IMAGEIO_INSTALL_PATH  // (the fuzz build has no install)
     candidates.push_back(TEXMAP_IMAGEIO_INSTALL_PATH);
+#endif
     candidates.push_back(TEXMAP_IMAGEIO_BUILD_PATH);
     void* h = nullptr;
     for (const auto& c : candidates) {

@@ -5,7 +5,7 @@
 // bound of the distance to the surface), the limit evaluated by Bfr at approximation level 6.
 // Usage: texmap_bench_patch [--quick]
 #include "cli/huge_pages.h"
-#include "mapping/patch/far_reference.h"
+#include "tests/support/far_reference.h"
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
 #include "mesh/mesh_soup.h"

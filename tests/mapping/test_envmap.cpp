@@ -176,7 +176,7 @@ TEST(Envmap, ConstantEnvironmentAndCountedExtremes) {
   const EnvBakeReport rz = bake_environment(z, env, o);
   EXPECT_EQ(rz.zero_normals, z.om.n_vertices());
   for (auto h : z.om.halfedges())
-    if (!z.om.is_boundary(h)) EXPECT_TRUE(std::isfinite(z.om.texcoord2D(h)[0]) && std::isfinite(z.om.texcoord2D(h)[1]));
+    if (!z.om.is_boundary(h)) { EXPECT_TRUE(std::isfinite(z.om.texcoord2D(h)[0]) && std::isfinite(z.om.texcoord2D(h)[1])); }
   // A map of the wrong shape for the layout asked for is an error naming the file.
   EXPECT_THROW(Environment(img, EnvLayout::CrossH, LatLongConvention::OIIO, "c"), MeshError);
   Image odd = img;

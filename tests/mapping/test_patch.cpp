@@ -1,7 +1,7 @@
 // Bicubic patches: Bfr against the closed-form B-spline basis and against Far's PatchTable, the watertight
 // tessellation and its atlas, face-varying UVs, and Bezier patch sets.
 #include "mapping/patch/bezier_patches.h"
-#include "mapping/patch/far_reference.h"
+#include "tests/support/far_reference.h"
 #include "mapping/patch/ngon_layout.h"
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"

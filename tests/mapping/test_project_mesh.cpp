@@ -74,7 +74,7 @@ TEST(ProjectMesh, PoleCornersTakeTheirFaceMeanU) {
         others.push_back(t[0]);
       }
     }
-    if (!std::isnan(pole_u)) EXPECT_NEAR(pole_u, 0.5 * (others[0] + others[1]), 1e-15);
+    if (!std::isnan(pole_u)) { EXPECT_NEAR(pole_u, 0.5 * (others[0] + others[1]), 1e-15); }
   }
   // A cylinder with points on its axis: a cone apex.
   Mesh c = shapes::uv_sphere(12, 2);  // two pole vertices and one ring: a double cone

@@ -9,13 +9,6 @@
 namespace texmap {
 namespace {
 
-// Corner UV of face f at vertex v.
-Vec2d uv_at(const Mesh& m, OpenMesh::FaceHandle f, OpenMesh::VertexHandle v) {
-  for (auto h : m.om.fh_range(f))
-    if (m.om.to_vertex_handle(h) == v) return m.om.texcoord2D(h);
-  return Vec2d(NAN, NAN);
-}
-
 // Closed form of the whole-sphere mapping of direction d (z up, u from +x): an independent formula.
 Vec2d sphere_uv_of_direction(const Vec3d& d) {
   double th = std::atan2(d[1], d[0]);
@@ -189,7 +182,7 @@ TEST(Projections, ZeroNormalsAndZeroAreaFacesStayFinite) {
   const ProjectReport r = project_mesh(m, o);
   EXPECT_EQ(r.zero_normals, m.om.n_vertices());
   for (auto h : m.om.halfedges())
-    if (!m.om.is_boundary(h)) EXPECT_TRUE(std::isfinite(m.om.texcoord2D(h)[0]) && std::isfinite(m.om.texcoord2D(h)[1]));
+    if (!m.om.is_boundary(h)) { EXPECT_TRUE(std::isfinite(m.om.texcoord2D(h)[0]) && std::isfinite(m.om.texcoord2D(h)[1])); }
   Mesh z = shapes::uv_sphere(8, 4);
   for (auto v : z.om.vertices()) z.om.set_point(v, Vec3d(1, 2, 3));  // every face zero-area, all points equal
   for (SurfaceKind k : {SurfaceKind::Plane, SurfaceKind::Cylinder, SurfaceKind::Sphere, SurfaceKind::Box})
@@ -199,7 +192,7 @@ TEST(Projections, ZeroNormalsAndZeroAreaFacesStayFinite) {
       o.via = via;
       project_mesh(w, o);
       for (auto h : w.om.halfedges())
-        if (!w.om.is_boundary(h)) ASSERT_TRUE(std::isfinite(w.om.texcoord2D(h)[0]) && std::isfinite(w.om.texcoord2D(h)[1]));
+        if (!w.om.is_boundary(h)) { ASSERT_TRUE(std::isfinite(w.om.texcoord2D(h)[0]) && std::isfinite(w.om.texcoord2D(h)[1])); }
     }
 }
 

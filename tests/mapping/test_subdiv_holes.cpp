@@ -2,7 +2,7 @@
 // the boundary. Far decides which faces those are (its own hole tag on the uniformly refined faces) and where the
 // remaining surface lies (PrimvarRefiner::Limit); texmap's tessellation must leave exactly those faces out, keep
 // every other point where Far puts it, and keep no point that only a hole had.
-#include "mapping/patch/far_reference.h"
+#include "tests/support/far_reference.h"
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
 #include "mesh/mesh_io.h"

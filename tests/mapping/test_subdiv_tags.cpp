@@ -3,7 +3,7 @@
 // positions of the cage's vertices in the output equal Far's own evaluation (FarPatchEvaluator: adaptive refinement
 // and a PatchTable, a second method) for the same Sdc options, and differ from the untagged surface.
 #include "mapping/patch/bezier_patches.h"
-#include "mapping/patch/far_reference.h"
+#include "tests/support/far_reference.h"
 #include "mesh/mesh_io.h"
 #include "tests/support/test_util.h"
 

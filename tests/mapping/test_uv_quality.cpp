@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 namespace texmap {
 namespace {
 
@@ -52,6 +55,86 @@ TEST(UVQuality, ASliverMovesTheMeanNotTheMedian) {
   EXPECT_NEAR(q.l2_stretch_median, 1, 1e-3);
   EXPECT_NEAR(q.l2_stretch_p95, 1, 1e-3);
   EXPECT_GT(q.l2_stretch, 10 * q.l2_stretch_median);
+}
+
+// An n x n grid of unit squares (two triangles each) with UV = A (x, y) / n for a 2 x 2 matrix A, off-centre in 3-D.
+Mesh affine_grid(int n, double a00, double a01, double a10, double a11, bool flip_half = false) {
+  MeshSoup s;
+  s.file = "affine grid";
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) s.positions.emplace_back(1e3 + i, -7.5 + j, 3.25);
+  auto uv = [&](int i, int j) { return Vec2d((a00 * i + a01 * j) / n, (a10 * i + a11 * j) / n); };
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  auto tri = [&](std::initializer_list<std::pair<int, int>> c, bool mirrored) {
+    for (auto [i, j] : c) {
+      s.corner_vertex.push_back(id(i, j));
+      Vec2d t = uv(i, j);
+      if (mirrored) t[0] = -t[0];
+      s.uv_pool.push_back(t);
+      s.corner_uv.push_back(static_cast<int64_t>(s.uv_pool.size()) - 1);
+    }
+    s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const bool m = flip_half && i < n / 2;
+      tri({{i, j}, {i + 1, j}, {i + 1, j + 1}}, m);
+      tri({{i, j}, {i + 1, j + 1}, {i, j + 1}}, m);
+    }
+  Warnings w;
+  return build_mesh(std::move(s), w);
+}
+
+// The angles of triangle (a, b, c) at its corners, by the law of cosines on side lengths (not the analyzer's way).
+std::array<double, 3> angles(double la, double lb, double lc) {  // la opposite a, ...
+  auto at = [](double opp, double s1, double s2) { return std::acos((s1 * s1 + s2 * s2 - opp * opp) / (2 * s1 * s2)); };
+  return {at(la, lb, lc), at(lb, lc, la), at(lc, la, lb)};
+}
+
+TEST(UVQuality, HalfTheSquareCoversHalf) {
+  // UV = (x / 2n, y / n): the left half of [0,1]^2 (a 512 raster's cell centres split exactly at u = 0.5).
+  const UVQuality q = measure_uv_quality(affine_grid(8, 0.5, 0, 0, 1));
+  EXPECT_DOUBLE_EQ(q.coverage, 0.5);
+  // The map from UV back to 3-D scales by 2n and n; with Sander's normalization sqrt(A_uv / A_3d) = sqrt(0.5) / n:
+  // L-infinity stretch 2n sqrt(0.5) / n = sqrt(2), L2 sqrt((4 + 1) / 2) sqrt(0.5) = sqrt(1.25).
+  EXPECT_NEAR(q.linf_stretch, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(q.l2_stretch, std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(q.area_distortion, 0, 1e-12);  // a uniform map: every triangle has its share of the UV area
+}
+
+TEST(UVQuality, AShearHasItsSingularValuesAndAngles) {
+  // UV = [[1, s], [0, 1]] (x, y) / n: determinant 1 (areas kept, area distortion 0); the singular values of the shear
+  // are sqrt((2 + s^2 +- s sqrt(s^2 + 4)) / 2), those of its inverse the same pair, so the stretch of the map back to
+  // 3-D is L-infinity = the larger, L2 = sqrt((2 + s^2) / 2).
+  for (double sh : {0.25, 1.0, 3.0}) {
+    const int n = 6;
+    const UVQuality q = measure_uv_quality(affine_grid(n, 1, sh, 0, 1));
+    const double big = std::sqrt((2 + sh * sh + sh * std::sqrt(sh * sh + 4)) / 2);
+    EXPECT_NEAR(q.linf_stretch, big, 1e-12) << sh;
+    EXPECT_NEAR(q.l2_stretch, std::sqrt((2 + sh * sh) / 2), 1e-12) << sh;
+    EXPECT_NEAR(q.l2_stretch_median, std::sqrt((2 + sh * sh) / 2), 1e-12) << sh;
+    EXPECT_NEAR(q.area_distortion, 0, 1e-12) << sh;
+    EXPECT_EQ(q.flipped_faces, 0u);
+    // Angle distortion: the two triangles of a cell, in 3-D right isosceles (90, 45, 45), in UV sheared; the mean of
+    // |3-D angle - UV angle| over the 6 corners, in degrees.
+    auto len = [](double x, double y) { return std::hypot(x, y); };
+    // Cell corners (0,0) (1,0) (1,1) (0,1) map to (0,0) (1,0) (1+s,1) (s,1).
+    const auto t1 = angles(len(sh, 1), len(1 + sh, 1), 1);       // triangle (0,0) (1,0) (1+s,1): sides opposite each
+    const auto t2 = angles(len(1, 0), len(sh, 1), len(1 + sh, 1));  // triangle (0,0) (1+s,1) (s,1)
+    const double deg = 180 / M_PI;
+    const double expected = (std::abs(M_PI / 4 - t1[0]) + std::abs(M_PI / 2 - t1[1]) + std::abs(M_PI / 4 - t1[2]) +
+                             std::abs(M_PI / 4 - t2[0]) + std::abs(M_PI / 4 - t2[1]) + std::abs(M_PI / 2 - t2[2])) / 6 * deg;
+    EXPECT_NEAR(q.mean_angle_distortion_deg, expected, 1e-9) << sh;
+  }
+}
+
+TEST(UVQuality, MirroredFacesCountAsFlippedAndTheirBorderAsASeam) {
+  // The left half's UVs mirrored in u: its 2 x (n/2) x n triangles are flipped, and the column of edges between the
+  // halves (n unit edges) carries different UVs on its two sides.
+  const int n = 8;
+  const UVQuality q = measure_uv_quality(affine_grid(n, 1, 0, 0, 1, true));
+  EXPECT_EQ(q.flipped_faces, static_cast<size_t>(n * n));
+  EXPECT_NEAR(q.seam_length, 0.0 + n, 1e-12);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST_P(Malformed, ReaderThrowsNamedError) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.expect), std::string::npos) << msg;
-    if (c.line > 0) EXPECT_EQ(e.diagnostic().line, c.line) << msg;
+    if (c.line > 0) { EXPECT_EQ(e.diagnostic().line, c.line) << msg; }
   }
 }
 

@@ -50,7 +50,7 @@ void expect_same_corners(const Mesh& a, const Mesh& b, bool colors) {
       EXPECT_EQ(ca[k].p, cb[k].p) << "face " << f;
       EXPECT_EQ(ca[k].uv, cb[k].uv) << "face " << f;
       EXPECT_EQ(ca[k].n, cb[k].n) << "face " << f;
-      if (colors) EXPECT_EQ(ca[k].c, cb[k].c) << "face " << f;
+      if (colors) { EXPECT_EQ(ca[k].c, cb[k].c) << "face " << f; }
     }
   }
 }
@@ -124,7 +124,7 @@ TEST(RoundTrip, PlyReadsTextureUAndCornerTexcoordLists) {
   Mesh b = read_mesh(d.file("b.ply"), w);
   ASSERT_TRUE(b.attrs.corner_uvs);
   for (auto h : b.om.fh_range(OpenMesh::FaceHandle(0)))
-    if (b.om.to_vertex_handle(h).idx() == 1) EXPECT_EQ(b.om.texcoord2D(h), Vec2d(1, 0.5));
+    if (b.om.to_vertex_handle(h).idx() == 1) { EXPECT_EQ(b.om.texcoord2D(h), Vec2d(1, 0.5)); }
 }
 
 TEST(RoundTrip, DracoWithinQuantizationBound) {

@@ -1,6 +1,6 @@
-#include "far_reference.h"
+#include "tests/support/far_reference.h"
 
-#include "far_topology.h"
+#include "mapping/patch/far_topology.h"
 
 #include <algorithm>
 
