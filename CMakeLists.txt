@@ -52,8 +52,18 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES
   IMPORTED_LOCATION "${OPENSUBDIV_CPU_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE_DIR}")
 
+option(TEXMAP_WERROR "Treat the project's own warnings as errors (CI sets it)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+  # -Wshadow: a shadowed per-thread accumulator once hid the real one (project_mesh.cpp's assign()).
+  add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+  if(TEXMAP_WERROR)
+    add_compile_options(-Werror)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12's false positives in libstdc++'s allocator inlined into OpenMesh's property vectors (reported at
+      # new_allocator.h / stl_vector.h, so no pragma at the OpenMesh include reaches them): still shown, not errors.
+      add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=aggressive-loop-optimizations)
+    endif()
+  endif()
 endif()
 
 if(TEXMAP_FUZZ)

@@ -25,7 +25,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# ./setup.sh test (CI) builds with warnings as errors; a plain ./setup.sh does not.
+WERROR=OFF
+[ "${1:-run}" = test ] && WERROR=ON
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DTEXMAP_WERROR=$WERROR >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"
 
 case "${1:-run}" in

@@ -213,7 +213,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
   if (winds) winds->assign(periodic && !check_u ? nf : 0, 0);
   tbb::combinable<AssignStats> part;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 2048), [&](const tbb::blocked_range<size_t>& range) {
-  AssignStats& st = part.local();
+  AssignStats& local = part.local();  // this thread's counts, summed into st below
   std::vector<double> th;
   for (size_t f = range.begin(); f < range.end(); ++f) {
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
@@ -248,7 +248,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
         mean -= shift;
         for (uint32_t k = b; k < e; ++k) th[k - b] -= shift;
       }
-      st.seam_faces += unwrapped;
+      local.seam_faces += unwrapped;
       if (winds && !winds->empty()) {
         // The turning of the corners' angles around the face: +-2pi when the axis passes through the face.
         double turn = 0;
@@ -270,7 +270,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
           u = (th[k - b] - t0) / span;
         } else {
           u = mean_u;  // pole or axis: the mean unwrapped u of the face's other corners
-          ++st.poles;
+          ++local.poles;
           pole[k] = 1;
         }
         uv[k] = Vec2d(u, s.uv.v);
@@ -291,7 +291,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
         continue;
       }
       if (!s.uv.v_defined) uv[k][1] = vn ? vsum / vn : 0.5;
-      if ((check_u && (uv[k][0] < 0 || uv[k][0] > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++st.outside;
+      if ((check_u && (uv[k][0] < 0 || uv[k][0] > 1)) || uv[k][1] < 0 || uv[k][1] > 1) ++local.outside;
     }
     if (is_box) {
       // The six cells are promised disjoint: a face whose corners leave its side's cell (a line along the normal
@@ -302,7 +302,7 @@ void assign(const Context& cx, const Polygons& g, std::vector<Vec2d>& uv, std::v
       for (uint32_t k = b; k < e && !out; ++k)
         out = uv[k][0] < col / 3.0 - tol || uv[k][0] > (col + 1) / 3.0 + tol || uv[k][1] < row / 2.0 - tol ||
               uv[k][1] > (row + 1) / 2.0 + tol;
-      st.outside_cell += out;
+      local.outside_cell += out;
     }
   }
   });

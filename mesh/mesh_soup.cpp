@@ -104,23 +104,23 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   std::vector<uint32_t> keep;
   std::vector<int64_t> sorted;
   size_t w = 0, fo = 0;
-  uint32_t b = offsets[0];
+  uint32_t fb = offsets[0];
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t e = offsets[f + 1];
-    const uint32_t n = e - b;
+    const uint32_t n = e - fb;
     if (n < 3)
       throw MeshError(s.file, s.line_of_face(f),
                       face_prefix(s, f) + "face has " + std::to_string(n) + " " + plural("vertex", n) +
                           " (a face needs at least 3)");
-    for (uint32_t k = b; k < e; ++k) {
+    for (uint32_t k = fb; k < e; ++k) {
       check_index(s, f, cv[k], nv, "vertex", vbase);
       if (has_corner_uv && cuv[k] >= 0) check_index(s, f, cuv[k], s.uv_pool.size(), "texture coordinate", vbase);
       if (has_corner_n && cn[k] >= 0) check_index(s, f, cn[k], s.normal_pool.size(), "normal", vbase);
     }
     // Drop a corner that repeats the previous one (cyclically): the polygon's shape is unchanged.
     keep.clear();
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t prev = (k == b) ? e - 1 : k - 1;
+    for (uint32_t k = fb; k < e; ++k) {
+      const uint32_t prev = (k == fb) ? e - 1 : k - 1;
       if (cv[k] == cv[prev]) continue;
       keep.push_back(k);
     }
@@ -131,7 +131,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     if (keep.size() < 3) {
       if (dropped_faces++ == 0)
         for (uint32_t i = 0; i < fo; ++i) src_face.push_back(i);
-      b = e;
+      fb = e;
       continue;
     }
     // A vertex twice in one face: pairwise for small faces, sorted for large ones (a face of 10^6 corners).
@@ -164,7 +164,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     }
     offsets[++fo] = static_cast<uint32_t>(w);
     if (dropped_faces) src_face.push_back(static_cast<uint32_t>(f));
-    b = e;
+    fb = e;
   }
   offsets.resize(fo + 1);
   cv.resize(w);
@@ -315,9 +315,9 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   for (auto v : om.vertices()) isolated += om.is_isolated(v);
   if (isolated > 0) warnings.add(s.file, std::to_string(isolated) + " isolated vertex(es) (used by no face) kept");
   for (size_t k = 0; k < s.sharpness.crease_edges.size(); ++k) {
-    const auto [a, b] = s.sharpness.crease_edges[k];
-    if (a < 0 || b < 0 || static_cast<size_t>(a) >= s.positions.size() || static_cast<size_t>(b) >= s.positions.size() || a == b)
-      throw MeshError(s.file, "crease " + std::to_string(k) + ": vertices " + std::to_string(a) + ", " + std::to_string(b) +
+    const auto [ca, cb] = s.sharpness.crease_edges[k];
+    if (ca < 0 || cb < 0 || static_cast<size_t>(ca) >= s.positions.size() || static_cast<size_t>(cb) >= s.positions.size() || ca == cb)
+      throw MeshError(s.file, "crease " + std::to_string(k) + ": vertices " + std::to_string(ca) + ", " + std::to_string(cb) +
                                   " are not an edge of " + std::to_string(s.positions.size()) + " vertices (0-based)");
   }
   for (int v : s.sharpness.corner_vertices)

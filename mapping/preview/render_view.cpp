@@ -59,7 +59,7 @@ void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, i
     const double nl = n.norm();
     const Vec3d nu = nl > 0 ? n / nl : Vec3d(0, 0, 0);
     hs.clear();
-    for (auto h : om.fh_range(fh)) hs.push_back(h);
+    for (auto he : om.fh_range(fh)) hs.push_back(he);
     const Vec3d centre = om.point(om.to_vertex_handle(hs[0]));
     const bool back = dot(nu, cam.eye - centre) < 0;
     const double shade = 0.22 + 0.78 * std::abs(dot(nu, light));

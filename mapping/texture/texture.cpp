@@ -135,9 +135,9 @@ void Texture::ewa_level(int level, double u, double v, double du0, double dv0, d
   // Gaussian exp(-2 r^2) - exp(-2), truncated at r^2 = 1 (pbrt's choice), from a table: exp() per texel would cost
   // more than the rest of the loop.
   static const std::array<float, 1025> lut = [] {
-    std::array<float, 1025> t{};
-    for (int i = 0; i <= 1024; ++i) t[i] = static_cast<float>(std::exp(-2.0 * i / 1024.0) - std::exp(-2.0));
-    return t;
+    std::array<float, 1025> table{};
+    for (int i = 0; i <= 1024; ++i) table[i] = static_cast<float>(std::exp(-2.0 * i / 1024.0) - std::exp(-2.0));
+    return table;
   }();
   double sum[4] = {0, 0, 0, 0}, wsum = 0;
   const int ch = img.channels;

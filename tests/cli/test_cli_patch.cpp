@@ -203,8 +203,8 @@ TEST(CliPatch, BumpLimitTiltsNormalsAsTheRampsSlope) {
   if (m.attrs.vertex_normals)
     for (auto v : m.om.vertices()) worst = std::max(worst, (m.om.normal(v) - want).norm());
   else
-    for (auto h : m.om.halfedges())
-      if (!m.om.is_boundary(h)) worst = std::max(worst, (m.om.normal(h) - want).norm());
+    for (auto he : m.om.halfedges())
+      if (!m.om.is_boundary(he)) worst = std::max(worst, (m.om.normal(he) - want).norm());
   EXPECT_LT(worst, 1e-5);
   EXPECT_EQ(test::run(TEXMAP_BINARY, "bump " + kData + "/cube.obj --map " + d.file("ramp.exr") + " --rate 3 -o " + d.file("x.obj")).exit_code, 2);
 }
