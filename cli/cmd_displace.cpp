@@ -196,14 +196,11 @@ Runner add_displace_command(CLI::App& app) {
       getrusage(RUSAGE_SELF, &ru);
       j["input"] = c->input;
       j["output"] = c->output;
-      j["displace"] = {{"scale", c->scale}, {"midlevel", c->midlevel}, {"filter", to_string(filter)},
-                       {"mode", c->uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c->uniform},
-                       {"tolerance", r.tolerance},
-                       {"tolerance_reached", c->uniform >= 0 ? nlohmann::json() : nlohmann::json(r.tolerance_reached)},
-                       {"stop_reason", r.stop_reason}, {"max_faces", c->max_faces},
-                       {"estimated_largest_error", r.estimated_error}, {"faces_in", r.faces_in}, {"faces_out", r.faces_out},
-                       {"vertices_out", r.vertices_out}, {"rounds", r.rounds}, {"seam_positions", r.seam_positions}, {"largest_seam_gap", r.seam_gap},
-                       {"flipped_faces", r.flipped_faces}};
+      j["displace"] = displace_report_json(r, c->uniform >= 0);
+      const nlohmann::json settings = {{"scale", c->scale}, {"midlevel", c->midlevel}, {"filter", to_string(filter)},
+                                       {"mode", c->uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c->uniform},
+                                       {"max_faces", c->max_faces}};
+      for (auto it = settings.begin(); it != settings.end(); ++it) j["displace"][it.key()] = it.value();
       auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"displace", sec(t1, t2)}};
       j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;

@@ -1,6 +1,7 @@
 // texmap solid IN -o OUT --noise perlin|fbm|turbulence --as color|displace [--frequency F] [--octaves N]
 //   [--lacunarity L] [--gain G] [--seed S] [--frame TX,TY,TZ,SX,SY,SZ] [--scale S] [--tolerance T] [--report FILE.json]
 #include "cli_common.h"
+#include "report_json.h"
 #include "io_paths.h"
 #include "parse_values.h"
 #include "preview_options.h"
@@ -114,9 +115,7 @@ Runner add_solid_command(CLI::App& app) {
       const DisplaceReport r = displace_mesh(mesh, src, false, o);
       progress.finish();
       if (!r.tolerance_reached) print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces)");
-      j["displace"] = {{"tolerance", r.tolerance}, {"tolerance_reached", r.tolerance_reached}, {"faces_in", r.faces_in},
-                       {"faces_out", r.faces_out}, {"rounds", r.rounds}, {"estimated_largest_error", r.estimated_error},
-                       {"flipped_faces", r.flipped_faces}};
+      j["displace"] = displace_report_json(r, false);
     }
     j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);

@@ -1,6 +1,7 @@
 // Pictures from the command line: `texmap preview` and the --preview option of commands that write a mesh.
 #pragma once
 
+#include "mapping/preview/render_view.h"
 #include "mesh/mesh.h"
 #include "texture_options.h"
 
@@ -13,12 +14,13 @@ class App;
 
 namespace texmap::cli {
 
+// The defaults are the library's (RenderOptions): one place, so the command line and the library cannot drift.
 struct PreviewCli {
-  std::string size = "800x400";
+  std::string size = std::to_string(RenderOptions{}.width) + "x" + std::to_string(RenderOptions{}.height);
   std::string texture = "checker";
-  std::vector<std::string> views;  // empty: two views from opposite sides
-  int checker = 8;
-  int supersample = 3;
+  std::vector<std::string> views;  // empty: RenderOptions' two views from opposite sides
+  int checker = RenderOptions{}.checker_cells;
+  int supersample = RenderOptions{}.supersample;
   bool vertex_colors = false;  // draw the mesh's vertex colours (commands that bake colours set it)
   bool mesh_normals = false;   // shade with the mesh's own normals (bump sets it)
   TextureCli tex;

@@ -99,4 +99,18 @@ nlohmann::json uv_quality_json(const UVQuality& q) {
           {"coverage", q.coverage}};
 }
 
+nlohmann::json displace_report_json(const DisplaceReport& r, bool uniform) {
+  return {{"tolerance", r.tolerance},
+          {"tolerance_reached", uniform ? nlohmann::json() : nlohmann::json(r.tolerance_reached)},
+          {"stop_reason", r.stop_reason},
+          {"estimated_largest_error", r.estimated_error},
+          {"faces_in", r.faces_in},
+          {"faces_out", r.faces_out},
+          {"vertices_out", r.vertices_out},
+          {"rounds", r.rounds},
+          {"seam_positions", r.seam_positions},
+          {"largest_seam_gap", r.seam_gap},
+          {"flipped_faces", r.flipped_faces}};
+}
+
 }  // namespace texmap::cli

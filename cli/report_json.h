@@ -3,6 +3,7 @@
 
 #include "mapping/project_options.h"
 #include "mapping/uv_quality.h"
+#include "mapping/displace/displace.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,5 +13,7 @@ std::string describe_surface(const Surface& s);
 nlohmann::json surface_json(const Surface& s);
 nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions& opt);
 nlohmann::json uv_quality_json(const UVQuality& q);
+// Every field of a DisplaceReport (displace and solid --as displace); `uniform`: tolerance_reached is null then.
+nlohmann::json displace_report_json(const DisplaceReport& r, bool uniform);
 
 }  // namespace texmap::cli

@@ -11,7 +11,7 @@
 namespace texmap {
 
 struct RenderOptions {
-  int width = 640, height = 480;
+  int width = 800, height = 400;  // the picture: the views side by side (two 400 x 400 by default)
   std::vector<Vec3d> views{{1, -1.3, 0.8}, {-1, 1.3, 0.8}};  // directions from the mesh's centre to each camera; side by side
   int supersample = 3;           // samples per pixel along each axis
   int checker_cells = 8;         // checker squares per unit of u and of v

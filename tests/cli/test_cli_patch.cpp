@@ -273,7 +273,7 @@ TEST(CliPatch, QuadsAndTheFaceLimit) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["patch"]["tolerance_reached"], false);
   EXPECT_EQ(j["patch"]["stopped_at_max_faces"], true);
-  EXPECT_LE(j["patch"]["faces_out"].get<size_t>(), 40000u);
+  EXPECT_LE(j["patch"]["faces_out"].get<size_t>(), 20000u);  // a limit, never passed
   EXPECT_NE(r.err.find("NOT reached"), std::string::npos) << r.err;
 }
 

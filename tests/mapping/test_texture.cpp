@@ -200,7 +200,7 @@ TEST(Texture, TinyMapsAndWholeMapFootprints) {
   const Texture row(make_image(5, 1, 1, [](int x, int, int) { return static_cast<float>(x); }), {Wrap::Periodic, Wrap::Clamp});
   for (Filter f : kFilters) {
     row.lookup(f, 0.5, 0.5, {0.01, 0, 0, 0.01}, &o);
-    EXPECT_NEAR(o, 2.0, 0.6) << to_string(f);
+    EXPECT_NEAR(o, 2.0, 1e-5) << to_string(f);  // texel 2's centre, a footprint of 1/20 texel: its value
   }
 }
 
