@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 include(GoogleTest)
 
 # far_reference: OpenSubdiv Far's own evaluation (adaptive PatchTable, uniform refinement), the tests' and
