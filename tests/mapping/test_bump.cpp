@@ -205,14 +205,14 @@ TEST(Bump, NormalMapDecodesBackToTheBumpNormal) {
       write_image(img, d.file("n.png"), bits == 16);
       const Image back = read_image(d.file("n.png"));
       // Plane frame: N = +z, T = O_u / |O_u| = +x, sign +1. UV (s, t) = (x/2, y/2): O_u = (2, 0, 0), O_v = (0, 2, 0).
-      const Vec3d N[3] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}, T[3] = {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}};
-      const double bary[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
       double worst = 0;
       for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
           const double u = (x + 0.5) / 64;
           const Vec3d t(2 * back.at(x, y, 0) - 1, 2 * back.at(x, y, 1) - 1, 2 * back.at(x, y, 2) - 1);
-          const Vec3d dec = decode_tangent_normal(t, N, T, 1.0, bary, green_up);
+          // Decoded here, not by the library's decoder: on the plane T = +x, B = sign N x T = +y (green up) or its
+          // negation (green down, DirectX), so the world normal is (t.x, +-t.y, t.z), normalized.
+          const Vec3d dec = Vec3d(t[0], green_up ? t[1] : -t[1], t[2]).normalized();
           // Texel step h = half a normal-map texel = 1/128; the height map's u advances as s does.
           const double Bu = a * 2 * M_PI * k * std::cos(2 * M_PI * k * u) * sinc(2 * M_PI * k / 128);
           // N' = |Ou x Ov| N + B_u (N x O_v) = 4 z + B_u (-2 x): direction (-B_u / 2, 0, 1).

@@ -175,8 +175,25 @@ TEST(Envmap, ConstantEnvironmentAndCountedExtremes) {
   o.bake = EnvBake::UV;
   const EnvBakeReport rz = bake_environment(z, env, o);
   EXPECT_EQ(rz.zero_normals, z.om.n_vertices());
-  for (auto h : z.om.halfedges())
-    if (!z.om.is_boundary(h)) { EXPECT_TRUE(std::isfinite(z.om.texcoord2D(h)[0]) && std::isfinite(z.om.texcoord2D(h)[1])); }
+  // R = -V: the direction from the eye through the point, V = (eye - p) / |eye - p|, looked up in the OIIO lat-long
+  // convention (s = atan2(y, x) / 2pi + 0.5, t = acos(z) / pi from the top row; texmap's v = 1 - t): computed here
+  // from OpenImageIO's documented formula, not by the library's mapping.
+  for (auto h : z.om.halfedges()) {
+    if (z.om.is_boundary(h)) continue;
+    const Vec3d p = z.om.point(z.om.to_vertex_handle(h));
+    const Vec3d R = (p - o.eye).normalized();
+    double u = std::atan2(R[1], R[0]) / (2 * M_PI) + 0.5;
+    u -= std::floor(u);
+    const double v = 1 - std::atan2(std::hypot(R[0], R[1]), R[2]) / M_PI;
+    const Vec2d got = z.om.texcoord2D(h);
+    double du = got[0] - u;
+    du -= std::nearbyint(du);  // the seam: u and u + 1 are the same direction
+    // Straight below the eye R is the pole (0, 0, -1): u has no value there and the face's own mean is used.
+    if (std::hypot(R[0], R[1]) > 1e-12) {
+      EXPECT_NEAR(du, 0, 1e-12) << p;
+    }
+    EXPECT_NEAR(got[1], v, 1e-12) << p;
+  }
   // A map of the wrong shape for the layout asked for is an error naming the file.
   EXPECT_THROW(Environment(img, EnvLayout::CrossH, LatLongConvention::OIIO, "c"), MeshError);
   Image odd = img;
