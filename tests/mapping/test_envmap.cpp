@@ -103,17 +103,28 @@ TEST(Envmap, CubeMapTexelsDecodeToTheReflection) {
   o.filter = Filter::Bilinear;
   const EnvBakeReport r = bake_environment(m, env, o);
   ASSERT_TRUE(m.attrs.vertex_colors);
-  double worst = 0;
+  // The exact reflection at every vertex of the sphere (closed form: N = p / |p|), and its footprint computed here:
+  // the largest angle to a neighbour's exact reflection (the filter averages the map over about that cone).
+  std::vector<Vec3d> R(m.om.n_vertices());
   for (auto v : m.om.vertices()) {
     const Vec3d p = m.om.point(v), n = p.normalized();
     const Vec3d V = (o.eye - p).normalized();
-    const Vec3d R = 2 * dot(n, V) * n - V;
+    R[v.idx()] = 2 * dot(n, V) * n - V;
+  }
+  double worst_excess = -1e9, mean_cone = 0;
+  for (auto v : m.om.vertices()) {
+    double cone = 0;
+    for (auto w : m.om.vv_range(v)) cone = std::max(cone, std::atan2(cross(R[v.idx()], R[w.idx()]).norm(), dot(R[v.idx()], R[w.idx()])));
+    mean_cone += cone / m.om.n_vertices();
     const Vec4uc c = m.om.color(v);
     const Vec3d dec = Vec3d(c[0] / 255.0 * 2 - 1, c[1] / 255.0 * 2 - 1, c[2] / 255.0 * 2 - 1).normalized();
-    worst = std::max(worst, std::acos(std::clamp(dot(dec, R), -1.0, 1.0)));
+    const double err = std::atan2(cross(dec, R[v.idx()]).norm(), dot(dec, R[v.idx()]));
+    // Within 0.6 of the vertex's own footprint plus 1 degree for 8-bit colour quantization.
+    worst_excess = std::max(worst_excess, (err - 0.6 * cone) * 180 / M_PI);
   }
-  // Within the footprint (the spread of R over neighbours, ~2 x 7.5 degrees here) and 8-bit quantization.
-  EXPECT_LT(worst * 180 / M_PI, 0.6 * r.mean_cone_deg + 1.0) << r.mean_cone_deg;
+  EXPECT_LT(worst_excess, 1.0);
+  // The report's footprint is the same quantity from the mesh's own (faceted) normals: within 1%.
+  EXPECT_NEAR(r.mean_cone_deg, mean_cone * 180 / M_PI, 0.01 * mean_cone * 180 / M_PI);
 }
 
 TEST(Envmap, ReflectionOfASphereSeenFromFarAlongZ) {
