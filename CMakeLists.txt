@@ -92,7 +92,44 @@ install(TARGETS texmap_imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texma
 install(TARGETS texmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY mesh mapping DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texmap FILES_MATCHING PATTERN "*.h")
 install(EXPORT texmapTargets NAMESPACE texmap:: DESTINATION ${TEXMAP_CMAKE_DIR})
-configure_package_config_file(cmake/texmapConfig.cmake.in ${PROJECT_BINARY_DIR}/texmapConfig.cmake INSTALL_DESTINATION ${TEXMAP_CMAKE_DIR})
+# The config's template, written here (a bracket argument: no substitution but configure_package_config_file's @...@)
+# so that the top level keeps to the design's folders.
+file(WRITE ${PROJECT_BINARY_DIR}/texmapConfig.cmake.in [=[
+# texmap's package config: find_package(texmap CONFIG) gives texmap::mesh, texmap::mapping, texmap::patch and
+# texmap::hypertexture (static libraries), and finds texmap's own dependencies again, the same way its build does.
+@PACKAGE_INIT@
+set(_texmap_prefix "${PACKAGE_PREFIX_DIR}")  # before the dependencies' own configs overwrite PACKAGE_PREFIX_DIR
+
+include(CMakeFindDependencyMacro)
+# OpenMesh first and in CONFIG mode: CGAL ships a FindOpenMesh.cmake that fails against Debian's config.
+find_dependency(OpenMesh CONFIG)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_dependency(CGAL)
+find_dependency(draco)
+find_dependency(TBB)
+find_dependency(Eigen3 NO_MODULE)
+# OpenSubdiv 3.5's CMake config names libosdCPU.a, which Debian does not ship: the same wrapper as texmap's build.
+if(NOT TARGET OpenSubdiv::osdCPU)
+  find_path(TEXMAP_OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h)
+  find_library(TEXMAP_OPENSUBDIV_CPU_LIBRARY osdCPU)
+  if(NOT TEXMAP_OPENSUBDIV_INCLUDE_DIR OR NOT TEXMAP_OPENSUBDIV_CPU_LIBRARY)
+    set(texmap_FOUND FALSE)
+    set(texmap_NOT_FOUND_MESSAGE "texmap needs OpenSubdiv (Debian: libosd-dev)")
+    return()
+  endif()
+  add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
+  set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION "${TEXMAP_OPENSUBDIV_CPU_LIBRARY}"
+                                                      INTERFACE_INCLUDE_DIRECTORIES "${TEXMAP_OPENSUBDIV_INCLUDE_DIR}")
+endif()
+
+include("${CMAKE_CURRENT_LIST_DIR}/texmapTargets.cmake")
+# The image module beside the installed libraries, wherever this prefix now is: code that includes
+# mapping/texture/image.h registers it (see set_image_module_path).
+set_property(TARGET texmap::mapping APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS
+             TEXMAP_IMAGEIO_MODULE_PATH="${_texmap_prefix}/@CMAKE_INSTALL_LIBDIR@/texmap/libtexmap_imageio.so")
+check_required_components(texmap)
+]=])
+configure_package_config_file(${PROJECT_BINARY_DIR}/texmapConfig.cmake.in ${PROJECT_BINARY_DIR}/texmapConfig.cmake INSTALL_DESTINATION ${TEXMAP_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/texmapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/texmapConfig.cmake ${PROJECT_BINARY_DIR}/texmapConfigVersion.cmake DESTINATION ${TEXMAP_CMAKE_DIR})
 

@@ -72,7 +72,6 @@ class Stage {
   ~Stage();
   void update(double done, const nlohmann::json& extra = nullptr);  // rate-limited
   void finish();                                                    // done = total (once; the destructor calls it)
-  void set_total(double total) { total_ = total; }
 
  private:
   void emit(double done, const nlohmann::json& extra, bool force);

@@ -4,7 +4,6 @@
 #include "cli_common.h"
 
 #include "mesh/atomic_file.h"
-#include "mesh/file_bytes.h"
 #include "mesh/mesh_io.h"
 #include "mapping/texture/image.h"
 
@@ -16,7 +15,6 @@
 #include <chrono>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 namespace texmap::cli {
@@ -185,6 +183,18 @@ Runner add_batch_command(CLI::App& app) {
       for (const auto& p : j.paths)
         if (p.output && p.option == "--report") j.report = p.path;
     }
+    // The batch's own files: no job may write the manifest or the results, and the results may not replace any
+    // job's input (refused before anything runs).
+    for (Job& j : jobs)
+      for (const auto& p : j.paths) {
+        if (p.path == "-") continue;
+        if (c->results != "-" && same_file(p.path, c->results)) {
+          if (!p.output) throw UsageError("--results '" + c->results + "' is an input of job " + std::to_string(&j - jobs.data() + 1) + ": it would be overwritten");
+          if (j.error.empty()) j.error = p.option + " '" + p.path + "' is the batch's --results file", j.exit_code = kUsage;
+        }
+        if (p.output && same_file(p.path, c->manifest) && j.error.empty())
+          j.error = p.option + " '" + p.path + "' is the batch's manifest; this job would overwrite it", j.exit_code = kUsage;
+      }
     // Across jobs: an output that another job writes too, or that another job reads (a chain: only in order, --jobs 1).
     for (size_t a = 0; a < jobs.size(); ++a)
       for (size_t b = 0; b < jobs.size(); ++b) {

@@ -353,7 +353,7 @@ double measure(const Context& cx, const Polygons& g, const std::vector<Vec2d>& u
       // A face narrower than the input's own coordinate resolution (twice its area over its longest edge) has no
       // surface to texture that the input could tell from a line: not tested (its edges are, from the faces beside
       // it). Splits of such a sliver next to the axis make slivers as narrow, one more every round, and the
-      // refinement never ends (nefertiti's split pole: widths of 1e-8 in a 6-decimal file, stuck at 0.0015).
+      // refinement never ends (nefertiti: an edge 0.0013 from the axis, slivers 1e-8 wide in a 6-decimal file, stuck at 0.0015).
       {
         Vec3d area(0, 0, 0);
         double longest = 0;

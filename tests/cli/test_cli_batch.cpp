@@ -79,5 +79,33 @@ TEST(CliBatch, CsvManifestsWithJobsSideBySide) {
   EXPECT_NE(bad.out.find("no command"), std::string::npos) << bad.out;
 }
 
+TEST(CliBatch, TheBatchsOwnFilesAreCheckedAgainstTheJobs) {
+  test::TempDir d;
+  test::write_text(d.file("in.obj"), test::read_text(kData + "/cube.obj"));
+  const std::string in_before = test::read_text(d.file("in.obj"));
+  auto job = [&](const std::string& out) {
+    return nlohmann::json{{"command", "project"}, {"args", {d.file("in.obj"), "-o", out, "--onto", "box"}}}.dump() + "\n";
+  };
+  // A job writing the results file or the manifest fails alone (exit 2), before any work; the other runs. (Both named
+  // .obj here, so that the jobs' own checks of the output format pass and the batch's check is the one that refuses.)
+  test::write_text(d.file("jobs.obj"), job(d.file("r.obj")) + job(d.file("jobs.obj")) + job(d.file("ok.obj")));
+  const std::string manifest = test::read_text(d.file("jobs.obj"));
+  auto r = test::run(TEXMAP_BINARY, "batch --manifest " + d.file("jobs.obj") + " --results " + d.file("r.obj"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto res = lines(test::read_text(d.file("r.obj")));
+  ASSERT_EQ(res.size(), 3u);
+  EXPECT_EQ(res[0]["exit_code"], 2);
+  EXPECT_NE(res[0]["message"].get<std::string>().find("the batch's --results file"), std::string::npos) << res[0].dump();
+  EXPECT_EQ(res[1]["exit_code"], 2);
+  EXPECT_NE(res[1]["message"].get<std::string>().find("the batch's manifest"), std::string::npos) << res[1].dump();
+  EXPECT_EQ(res[2]["exit_code"], 0);
+  EXPECT_TRUE(test::read_text(d.file("jobs.obj")) == manifest);
+  // Results that would replace a job's input: the whole batch is refused and nothing is touched.
+  r = test::run(TEXMAP_BINARY, "batch --manifest " + d.file("jobs.obj") + " --results " + d.file("in.obj"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("is an input of job 1"), std::string::npos) << r.err;
+  EXPECT_TRUE(test::read_text(d.file("in.obj")) == in_before);
+}
+
 }  // namespace
 }  // namespace texmap
