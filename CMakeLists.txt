@@ -27,6 +27,7 @@ find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 CONFIG REQUIRED)
 
 # OpenImageIO's exported target lists /usr/include/opencv4, which is not installed: drop missing paths.
 foreach(tgt OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
@@ -108,6 +109,7 @@ find_dependency(CGAL)
 find_dependency(draco)
 find_dependency(TBB)
 find_dependency(Eigen3 NO_MODULE)
+find_dependency(embree 3 CONFIG)
 # OpenSubdiv 3.5's CMake config names libosdCPU.a, which Debian does not ship: the same wrapper as texmap's build.
 if(NOT TARGET OpenSubdiv::osdCPU)
   find_path(TEXMAP_OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h)

@@ -10,7 +10,7 @@
 #include "write_options.h"
 
 #include "mapping/bump/normal_map.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_io.h"
 
@@ -132,6 +132,7 @@ Runner add_bump_command(CLI::App& app) {
   return [c]() {
     IoPlan()
         .read("input", c->input)
+        .read("--target", c->proj.target)
         .read("--map", c->map)
         .write_mesh("-o", c->output, kAddsNormals, c->write, c->in_place)
         .write_image("--normal-map", c->normal_map)

@@ -10,7 +10,7 @@
 #include "write_options.h"
 
 #include "mapping/displace/displace.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_io.h"
 
@@ -134,6 +134,7 @@ Runner add_displace_command(CLI::App& app) {
   return [c]() {
     IoPlan()
         .read("input", c->input)
+        .read("--target", c->proj.target)
         .read("--map", c->map)
         .write_mesh("-o", c->output, c->proj.onto.empty() ? kAddsNothing : kAddsUVs, c->write, c->in_place)
         .write_json("--report", c->report)

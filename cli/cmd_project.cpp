@@ -2,7 +2,7 @@
 #include "cli_common.h"
 #include "io_paths.h"
 
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mapping/uv_quality.h"
 #include "mesh/mesh_io.h"
 #include "projection_cli.h"
@@ -57,6 +57,7 @@ Runner add_project_command(CLI::App& app) {
   return [c]() {
     IoPlan()
         .read("input", c->input)
+        .read("--target", c->proj.target)
         .write_mesh("-o", c->output, kAddsUVs, c->write, c->in_place)
         .write_json("--report", c->report)
         .write_image("--preview", c->preview)

@@ -2,7 +2,8 @@
 
 #include "mesh/diagnostics.h"
 #include "cli_common.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
+#include "mapping/project/surfaces/mesh_target.h"
 #include "parse_values.h"
 #include "report_json.h"
 
@@ -17,8 +18,10 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
   name_fields(sub, {{"ProjectOptions::onto", "--onto"}, {"ProjectOptions::axis", "--axis"}, {"ProjectOptions::axis_auto", "--axis auto"},
                     {"ProjectOptions::ref", "--ref"}, {"ProjectOptions::radius", "--radius"}, {"ProjectOptions::height", "--height"},
                     {"ProjectOptions::bounds", "--bounds"}, {"ProjectOptions::theta_deg", "--theta"}, {"ProjectOptions::phi_deg", "--phi"},
-                    {"ProjectOptions::on_miss", "--on-miss"}});
-  CLI::Option* onto = sub.add_option("--onto", c.onto, "Intermediate surface")->check(CLI::IsMember({"plane", "cylinder", "sphere", "box"}));
+                    {"ProjectOptions::on_miss", "--on-miss"}, {"ProjectOptions::tube", "--tube"},
+                    {"ProjectOptions::target", "--target"}, {"ProjectOptions::max_distance", "--max-distance"}});
+  CLI::Option* onto =
+      sub.add_option("--onto", c.onto, "Intermediate surface: " + surface_names())->check(CLI::IsMember(surface_name_list()));
   if (onto_required) onto->required();
   sub.add_option("--via", c.via, "O-mapping")->capture_default_str()->check(CLI::IsMember({"normal", "centroid", "surface"}));
   sub.add_option("--center", c.center, "X,Y,Z: sphere centre, cylinder base centre, plane origin, box centre (default: fitted)");
@@ -29,6 +32,11 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
   sub.add_option("--ref", c.ref, "X,Y,Z: reference direction, u = 0 (made perpendicular to the axis)")->capture_default_str();
   sub.add_option("--radius", c.radius, "Sphere or cylinder radius, object units (default: fitted)");
   sub.add_option("--height", c.height, "Cylinder height along the axis, object units (default: fitted)");
+  sub.add_option("--tube", c.tube, "Torus tube radius, object units (default: just enclosing the mesh; --radius is the core circle's)");
+  sub.add_option("--target", c.target, "--onto mesh: the mesh with UVs to transfer them from (a cage, a retopology)");
+  sub.add_option("--max-distance", c.max_distance,
+                 "--onto mesh: the reach of every query, object units (default: the target's bounding-box diagonal); beyond it, a miss")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub.add_option("--bounds", c.bounds, "UL:UR,VL:VR plane bounds in object units (default: the mesh's extent)");
   sub.add_option("--centroid", c.centroid, "X,Y,Z for --via centroid (default: volume centroid if closed, else area centroid)");
   sub.add_option("--theta", c.theta, "T0:T1 sphere part, degrees around the axis (default 0:360)");
@@ -48,9 +56,9 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
 
 ProjectOptions to_options(const ProjectionCli& c) {
   ProjectOptions o;
-  const std::map<std::string, SurfaceKind> kinds = {{"plane", SurfaceKind::Plane}, {"cylinder", SurfaceKind::Cylinder},
-                                                    {"sphere", SurfaceKind::Sphere}, {"box", SurfaceKind::Box}};
-  o.onto = kinds.at(c.onto);
+  o.onto = c.onto;
+  const auto kind = surface_index(c.onto);
+  if (!kind) throw UsageError("--onto '" + c.onto + "' is not a surface (" + surface_names() + ")");
   const std::map<std::string, Via> vias = {{"normal", Via::Normal}, {"centroid", Via::Centroid}, {"surface", Via::Surface}};
   o.via = vias.at(c.via);
   if (!c.center.empty()) o.center = parse_vec3(c.center, "--center");
@@ -77,11 +85,25 @@ ProjectOptions to_options(const ProjectionCli& c) {
   if (!c.centroid.empty()) o.centroid = parse_vec3(c.centroid, "--centroid");
   if (!c.theta.empty()) o.theta_deg = parse_range(c.theta, "--theta");
   if (!c.phi.empty()) o.phi_deg = parse_range(c.phi, "--phi");
-  if ((o.theta_deg || o.phi_deg) && o.onto != SurfaceKind::Sphere) throw UsageError("--theta and --phi apply to --onto sphere only");
-  if (o.bounds && o.onto != SurfaceKind::Plane) throw UsageError("--bounds applies to --onto plane only");
-  if (o.height && o.onto != SurfaceKind::Cylinder) throw UsageError("--height applies to --onto cylinder only");
-  if (o.radius && o.onto != SurfaceKind::Cylinder && o.onto != SurfaceKind::Sphere)
-    throw UsageError("--radius applies to --onto cylinder and sphere only");
+  if (!c.tube.empty()) o.tube = positive(c.tube, "--tube");
+  // Each surface says which options it reads: any other given is a usage error naming the surfaces that read it.
+  const unsigned accepts = surface_accepts(*kind);
+  const std::pair<bool, std::pair<unsigned, const char*>> given[] = {
+      {o.radius.has_value(), {PinRadius, "--radius"}}, {o.height.has_value(), {PinHeight, "--height"}},
+      {o.bounds.has_value(), {PinBounds, "--bounds"}},  {o.theta_deg.has_value(), {PinTheta, "--theta"}},
+      {o.phi_deg.has_value(), {PinPhi, "--phi"}},       {o.tube.has_value(), {PinTube, "--tube"}},
+      {!c.target.empty(), {PinTarget, "--target"}},     {c.max_distance > 0, {PinTarget, "--max-distance"}}};
+  for (const auto& [is_given, pin] : given)
+    if (is_given && !(accepts & pin.first))
+      throw UsageError(std::string(pin.second) + " applies to --onto " + surface_names(pin.first) + " only");
+  if ((accepts & PinTarget) && c.target.empty()) throw UsageError("--onto " + c.onto + " needs --target MESH (a mesh with UVs)");
+  if (!c.target.empty()) {
+    Warnings w;
+    const Mesh target = read_mesh_staged(c.target, w);
+    print_warnings(w);
+    o.target = MeshTarget::build(target);
+    o.max_distance = c.max_distance;
+  }
   const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
                                                   {"area", NormalSource::Area}, {"face", NormalSource::Face}};
   o.normals = ns.at(c.normals);
@@ -100,6 +122,11 @@ void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& o
     print_info("warning: " + std::to_string(rep.misses) + " point(s) missed the surface along --via " + to_string(opt.via) +
                "; " + what);
   }
+  if (rep.misses_kept && rep.misses_mapped_by_surface)
+    print_info("warning: " + std::to_string(rep.misses_kept) + " point(s) were out of reach of the surface too (--max-distance); their UVs were kept");
+  if (rep.target_seam_faces)
+    print_info(std::to_string(rep.target_seam_faces) + " face(s) landed across the target's UV seams: each was evaluated in one chart "
+               "(the chart of most of its corners, extended across the seam)");
   if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
   if (rep.box_faces_outside_cell)
     print_info("warning: " + std::to_string(rep.box_faces_outside_cell) + " face(s) have corners outside their box side's cell "
@@ -117,7 +144,7 @@ void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& o
 WrapMode ensure_uvs(Mesh& mesh, const ProjectionCli& c, const std::string& input, nlohmann::json& report) {
   if (c.onto.empty()) {
     if (!mesh.attrs.corner_uvs)
-      throw UsageError("'" + input + "' has no UVs: give --onto plane|cylinder|sphere|box to assign them");
+      throw UsageError("'" + input + "' has no UVs: give --onto " + surface_names() + " to assign them");
     return WrapMode{Wrap::Clamp, Wrap::Clamp};
   }
   const ProjectOptions po = to_options(c);
@@ -125,8 +152,7 @@ WrapMode ensure_uvs(Mesh& mesh, const ProjectionCli& c, const std::string& input
   print_info(describe_surface(pr.surface));
   print_projection_warnings(pr, po);
   report["projection"] = project_report_json(pr, po);
-  const bool periodic = po.onto == SurfaceKind::Cylinder || po.onto == SurfaceKind::Sphere;
-  return WrapMode{periodic ? Wrap::Periodic : Wrap::Clamp, Wrap::Clamp};
+  return WrapMode{u_period(pr.surface) > 0 ? Wrap::Periodic : Wrap::Clamp, v_period(pr.surface) > 0 ? Wrap::Periodic : Wrap::Clamp};
 }
 
 }  // namespace texmap::cli

@@ -2,7 +2,7 @@
 // has none (bump, and displacement to come).
 #pragma once
 
-#include "mapping/project_options.h"
+#include "mapping/project/project_report.h"
 #include "mapping/texture/wrap.h"
 
 #include <nlohmann/json.hpp>
@@ -18,7 +18,9 @@ namespace texmap::cli {
 struct ProjectionCli {
   std::string onto, via = "surface", center, axis = "0,0,1", ref = "1,0,0", bounds, centroid, theta, phi;
   std::string normals = "input", on_miss = "surface";
-  std::string radius, height;  // as given (empty: fitted); validated in to_options
+  std::string radius, height, tube;  // as given (empty: fitted); validated in to_options
+  std::string target;                // --onto mesh: the mesh with UVs
+  double max_distance = 0;           // --onto mesh: 0 = the target's bounding-box diagonal
   double max_uv_error = 0;
   size_t max_faces = 20000000;
   int max_rounds = 40;
@@ -28,7 +30,8 @@ struct ProjectionCli {
 // --centroid, --theta, --phi, --normals, --on-miss, --max-uv-error, --max-faces.
 // with_max_faces = false for commands that have a --max-faces of their own (it then applies to both).
 void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required, bool with_max_faces = true);
-// Throws UsageError for inconsistent values.
+// Throws UsageError for inconsistent values. For --onto mesh it also reads --target (a MeshError naming the file if
+// it cannot be read or has no UVs) and builds its ray engine.
 ProjectOptions to_options(const ProjectionCli& c);
 // Misses, corners outside [0,1], and a --max-uv-error that stopped early (naming the limit that stopped it).
 void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& opt);

@@ -1,5 +1,8 @@
 #include "report_json.h"
 
+#include "cli_common.h"
+#include "mesh/diagnostics.h"
+
 #include <cstdio>
 
 namespace texmap::cli {
@@ -12,51 +15,37 @@ std::string str(const Vec3d& v) {
   return b;
 }
 nlohmann::json frame_json(const Frame& f) { return {{"center", vec(f.c)}, {"axis", vec(f.a)}, {"ref", vec(f.r)}}; }
-double deg(double r) { return r * 180.0 / M_PI; }
 
 }  // namespace
 
+// Both from the surface's own fields (surfaces/*.h): nothing here names a surface.
 std::string describe_surface(const Surface& s) {
-  char b[512];
-  if (auto* p = std::get_if<PlaneSurface>(&s))
-    std::snprintf(b, sizeof b, "plane: --center %s --axis %s --ref %s --bounds %.9g:%.9g,%.9g:%.9g", str(p->frame.c).c_str(),
-                  str(p->frame.a).c_str(), str(p->frame.r).c_str(), p->ul, p->ur, p->vl, p->vr);
-  else if (auto* c = std::get_if<CylinderSurface>(&s))
-    std::snprintf(b, sizeof b, "cylinder: --center %s --axis %s --ref %s --radius %.9g --height %.9g", str(c->frame.c).c_str(),
-                  str(c->frame.a).c_str(), str(c->frame.r).c_str(), c->R, c->H);
-  else if (auto* e = std::get_if<SphereSurface>(&s))
-    std::snprintf(b, sizeof b, "sphere: --center %s --axis %s --ref %s --radius %.9g --theta %.9g:%.9g --phi %.9g:%.9g",
-                  str(e->frame.c).c_str(), str(e->frame.a).c_str(), str(e->frame.r).c_str(), e->R, deg(e->t0), deg(e->t1),
-                  deg(e->f0), deg(e->f1));
-  else if (auto* x = std::get_if<BoxSurface>(&s))
-    std::snprintf(b, sizeof b, "box: --center %s --axis %s --ref %s, local extent [%s] .. [%s]", str(x->frame.c).c_str(),
-                  str(x->frame.a).c_str(), str(x->frame.r).c_str(), str(x->lo).c_str(), str(x->hi).c_str());
-  return std::string("fitted ") + b;
+  const Frame& f = surface_frame(s);
+  std::string out = std::string("fitted ") + surface_name(s) + ":";
+  if (!std::holds_alternative<MeshSurface>(s))
+    out += " --center " + str(f.c) + " --axis " + str(f.a) + " --ref " + str(f.r);
+  char b[64];
+  for (const SurfaceField& x : surface_fields(s)) {
+    std::string val = x.text;
+    for (size_t i = 0; i < x.values.size(); ++i) {
+      std::snprintf(b, sizeof b, "%.9g", x.values[i]);
+      val += (i ? std::string(1, x.sep) : std::string()) + b;
+    }
+    out += x.option ? " " + translate_fields(field(x.option)) + " " + val : ", " + x.key + " " + val;
+  }
+  return out;
 }
 
 nlohmann::json surface_json(const Surface& s) {
   nlohmann::json j;
-  if (auto* p = std::get_if<PlaneSurface>(&s)) {
-    j = frame_json(p->frame);
-    j["kind"] = "plane";
-    j["bounds"] = {p->ul, p->ur, p->vl, p->vr};
-  } else if (auto* c = std::get_if<CylinderSurface>(&s)) {
-    j = frame_json(c->frame);
-    j["kind"] = "cylinder";
-    j["radius"] = c->R;
-    j["height"] = c->H;
-  } else if (auto* e = std::get_if<SphereSurface>(&s)) {
-    j = frame_json(e->frame);
-    j["kind"] = "sphere";
-    j["radius"] = e->R;
-    j["theta_deg"] = {deg(e->t0), deg(e->t1)};
-    j["phi_deg"] = {deg(e->f0), deg(e->f1)};
-  } else if (auto* x = std::get_if<BoxSurface>(&s)) {
-    j = frame_json(x->frame);
-    j["kind"] = "box";
-    j["local_min"] = vec(x->lo);
-    j["local_max"] = vec(x->hi);
+  if (!std::holds_alternative<MeshSurface>(s)) j = frame_json(surface_frame(s));
+  j["kind"] = surface_name(s);
+  for (const SurfaceField& x : surface_fields(s)) {
+    if (!x.text.empty()) j[x.key] = x.text;
+    else if (x.values.size() == 1) j[x.key] = x.values[0];
+    else j[x.key] = x.values;
   }
+  j["periodic"] = {{"u", u_period(s) > 0}, {"v", v_period(s) > 0}};
   return j;
 }
 
@@ -74,6 +63,13 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   j["axis_faces_split"] = r.axis_faces_split;
   j["hole_tags_dropped"] = r.hole_tags_dropped;
   if (std::holds_alternative<BoxSurface>(r.surface)) j["box_faces_outside_cell"] = r.box_faces_outside_cell;
+  if (std::holds_alternative<MeshSurface>(r.surface)) {
+    j["hits"] = r.samples - r.misses;
+    j["target_seam_faces"] = r.target_seam_faces;
+    j["target_seam_handling"] = "evaluated in one chart";
+  }
+  j["misses_kept"] = r.misses_kept;
+  j["distance_to_surface"] = {{"max", r.distance_max}, {"mean", r.distance_mean}};
   j["zero_normals"] = r.zero_normals;
   j["outside"] = r.outside;
   j["pole_corners"] = r.pole_corners;

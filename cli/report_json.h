@@ -1,7 +1,7 @@
 // JSON and one-line descriptions of mapping results, shared by the commands that project.
 #pragma once
 
-#include "mapping/project_options.h"
+#include "mapping/project/project_report.h"
 #include "mapping/uv_quality.h"
 #include "mapping/displace/displace.h"
 

@@ -1,4 +1,5 @@
-# texmap_mapping: surfaces (S), projections (O), per-corner assignment over a mesh, UV quality.
+# texmap_mapping: surfaces (S), projections (O), per-corner assignment over a mesh, UV quality; the ray engine
+# (Embree 3, inside ray/ray_engine.cpp only).
 add_library(texmap_mapping STATIC
   bump/bump.cpp
   bump/normal_map.cpp
@@ -11,10 +12,13 @@ add_library(texmap_mapping STATIC
   envmap/environment.cpp
   envmap/envmap_bake.cpp
   envmap/latlong.cpp
-  fit_surface.cpp
-  frame.cpp
+  project/fit_surface.cpp
+  project/frame.cpp
   polygon_soup.cpp
-  project_mesh.cpp
+  project/project_mesh.cpp
+  project/surfaces/mesh_target.cpp
+  project/surfaces/quartic.cpp
+  ray/ray_engine.cpp
   uv_quality.cpp
   preview/render_view.cpp
   preview/tiny_font.cpp
@@ -26,7 +30,7 @@ add_library(texmap_mapping STATIC
 )
 target_include_directories(texmap_mapping PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
 set_target_properties(texmap_mapping PROPERTIES EXPORT_NAME mapping)
-target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_link_libraries(texmap_mapping PUBLIC texmap_mesh PRIVATE TBB::tbb Eigen3::Eigen embree ${CMAKE_DL_LIBS})
 
 # OpenImageIO lives in a module loaded on first use (see texture/image_io.cpp), next to the texmap executable.
 add_library(texmap_imageio MODULE texture/image_io.cpp)

@@ -1,4 +1,6 @@
 #include "envmap_bake.h"
+
+#include "mapping/project/seam_unwrap.h"
 #include "mesh/numeric.h"
 
 #include "mesh/normals.h"
@@ -136,32 +138,13 @@ EnvBakeReport bake_environment(Mesh& mesh, const Environment& env, const EnvBake
       }
     }
     if (env.is_latlong()) {
-      int ref = -1;
-      for (size_t k = 0; k < uv.size(); ++k)
-        if (!pole[k]) {
-          ref = static_cast<int>(k);
-          break;
-        }
-      bool moved = false;
-      double mean = 0;
-      int n = 0;
-      if (ref >= 0) {
-        for (size_t k = 0; k < uv.size(); ++k) {
-          if (pole[k]) continue;
-          const double turns = std::nearbyint(uv[ref][0] - uv[k][0]);
-          if (turns != 0) moved = true;
-          uv[k][0] += turns;
-          mean += uv[k][0], ++n;
-        }
-        mean /= n;
-        const double shift = std::floor(mean);
-        if (shift != 0) moved = true;
-        for (size_t k = 0; k < uv.size(); ++k) uv[k][0] -= shift;
-        mean -= shift;
-      }
-      rep.seam_faces += moved;
-      for (size_t k = 0; k < uv.size(); ++k)
-        if (pole[k]) uv[k][0] = ref >= 0 ? mean : 0.5, ++rep.pole_corners;
+      std::vector<double> u(uv.size());
+      std::vector<char> defined(uv.size());
+      for (size_t k = 0; k < uv.size(); ++k) u[k] = uv[k][0], defined[k] = !pole[k];
+      const UnwrapResult r = unwrap_periodic(u.data(), defined.data(), nullptr, u.size(), 1.0);
+      for (size_t k = 0; k < uv.size(); ++k) uv[k][0] = u[k];
+      rep.seam_faces += r.moved;
+      rep.pole_corners += static_cast<size_t>(r.undefined);
     } else {
       bool across = false;
       for (size_t k = 1; k < cface.size(); ++k) across |= cface[k] != cface[0];

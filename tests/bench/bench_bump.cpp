@@ -3,7 +3,7 @@
 // Usage: texmap_bench_bump [--triangles N] [--size N]
 #include "cli/huge_pages.h"
 #include "mapping/bump/normal_map.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
 
 #include <chrono>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   const int seg = std::max(8, static_cast<int>(std::lround(std::sqrt(static_cast<double>(triangles)))));
   Mesh base = shapes::uv_sphere(seg, seg / 2 + 1, 1.0, Vec3d(0, 0, 0), true);
   ProjectOptions po;
-  po.onto = SurfaceKind::Sphere;
+  po.onto = "sphere";
   project_mesh(base, po);
   Image h;
   h.width = 2048, h.height = 1024, h.channels = 1;

@@ -2,7 +2,7 @@
 // (default 2 million), on one thread and on all cores (oneTBB); and the --max-uv-error table (E, faces added, time,
 // largest remaining error as reported, and an independent dense-sampling check).
 // Usage: texmap_bench_project [--triangles N] [--csv PREFIX]   (writes PREFIX_speed.csv and PREFIX_refine.csv)
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "cli/huge_pages.h"
 #include "tests/support/shapes.h"
 
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   FILE* out = csv.empty() ? nullptr : std::fopen((csv + "_speed.csv").c_str(), "w");
   if (out) std::fprintf(out, "surface,via,seconds_1,mcorners_1,seconds_n,mcorners_n,threads\n");
   const int repeat = triangles > 500000 ? 2 : 3;
-  for (SurfaceKind k : {SurfaceKind::Plane, SurfaceKind::Cylinder, SurfaceKind::Sphere, SurfaceKind::Box})
+  for (std::string k : {"plane", "cylinder", "sphere", "box"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       ProjectOptions o;
       o.onto = k;
@@ -101,10 +101,10 @@ int main(int argc, char** argv) {
       // The copy of the mesh is part of each timing; measure it alone and take it out.
       const double copy = seconds_of([&] { Mesh m = base; }, repeat);
       for (double& x : t) x = std::max(1e-9, x - copy);
-      std::printf("| %s | %s | %.3f | %.1f | %.3f | %.1f | %.2f |\n", to_string(k), to_string(via), t[0], corners / t[0] / 1e6, t[1],
+      std::printf("| %s | %s | %.3f | %.1f | %.3f | %.1f | %.2f |\n", k.c_str(), to_string(via), t[0], corners / t[0] / 1e6, t[1],
                   corners / t[1] / 1e6, t[0] / t[1]);
       if (out)
-        std::fprintf(out, "%s,%s,%.5f,%.3f,%.5f,%.3f,%d\n", to_string(k), to_string(via), t[0], corners / t[0] / 1e6, t[1],
+        std::fprintf(out, "%s,%s,%.5f,%.3f,%.5f,%.3f,%d\n", k.c_str(), to_string(via), t[0], corners / t[0] / 1e6, t[1],
                      corners / t[1] / 1e6, cores);
     }
   if (out) std::fclose(out);
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   for (double E : {0.0, 0.02, 0.01, 0.005, 0.002, 0.001, 0.0005}) {
     const Mesh coarse = shapes::uv_sphere(12, 6, 1.0, Vec3d(0, 0, 0), true);
     ProjectOptions o;
-    o.onto = SurfaceKind::Sphere;
+    o.onto = "sphere";
     o.via = Via::Surface;
     o.max_uv_error = E;
     Mesh m;

@@ -1,5 +1,5 @@
 // Reads a mesh, gives it sphere UVs, writes it; prints the UV range and the image module it found.
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mapping/texture/image.h"
 #include "mesh/mesh_io.h"
 
@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   texmap::Warnings w;
   texmap::Mesh mesh = texmap::read_mesh(argv[1], w);
   texmap::ProjectOptions opt;
-  opt.onto = texmap::SurfaceKind::Sphere;
+  opt.onto = "sphere";
   const texmap::ProjectReport r = texmap::project_mesh(mesh, opt);
   texmap::write_mesh(mesh, argv[2]);
   double lo = 1e300, hi = -1e300;

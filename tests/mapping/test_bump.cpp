@@ -2,7 +2,7 @@
 // (bump normals approach the displaced surface's normals; on a sphere the dropped term B (N/|N|)_u is parallel to N,
 // so the difference falls like e^2), normal-map round trips, and extremes.
 #include "mapping/bump/normal_map.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
 #include "tests/support/test_util.h"
 
@@ -92,7 +92,7 @@ TEST(Bump, ClampedBorderUsesTheOneSidedDifference) {
 Mesh unit_sphere_with_uvs(int seg) {
   Mesh m = shapes::uv_sphere(seg, seg / 2, 1.0, Vec3d(0, 0, 0), true);
   ProjectOptions po;
-  po.onto = SurfaceKind::Sphere;
+  po.onto = "sphere";
   po.center = Vec3d(0, 0, 0);
   po.radius = 1;
   project_mesh(m, po);

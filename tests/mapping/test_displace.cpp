@@ -2,7 +2,7 @@
 // surface, the measured error (dense sampling, independent of the refinement's test points) is within the tolerance,
 // closed meshes stay closed across UV seams, and the extremes stop and report.
 #include "mapping/displace/displace.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
 
 #include <gtest/gtest.h>
@@ -98,7 +98,7 @@ TEST(Displace, PlaneLiesOnTheExactSurfaceWithinTheTolerance) {
 TEST(Displace, ClosedSphereStaysClosedAcrossTheSeam) {
   Mesh s = shapes::uv_sphere(24, 12);
   ProjectOptions po;
-  po.onto = SurfaceKind::Sphere;
+  po.onto = "sphere";
   project_mesh(s, po);
   // Smooth on the sphere: depends on v only (constant at each pole).
   const Texture m = map_of(256, [](double, double v) { return 0.5 + 0.5 * std::cos(2 * M_PI * 2 * v); }, {Wrap::Periodic, Wrap::Clamp});
@@ -117,7 +117,7 @@ TEST(Displace, ExtremesStopAndReport) {
   // A 1 x 1 map: every point moves by the same amount along its normal; a sphere of radius 1 becomes one of 1.25.
   Mesh s = shapes::uv_sphere(16, 8);
   ProjectOptions po;
-  po.onto = SurfaceKind::Sphere;
+  po.onto = "sphere";
   project_mesh(s, po);
   s.attrs.vertex_normals = true;
   request_attributes(s);
@@ -151,7 +151,7 @@ TEST(Displace, ExtremesStopAndReport) {
   // directions invert and every face keeps its orientation.)
   Mesh f = shapes::cylinder(16, 2, 1.0, 2.0);
   ProjectOptions pc;
-  pc.onto = SurfaceKind::Cylinder;
+  pc.onto = "cylinder";
   project_mesh(f, pc);
   o = DisplaceOptions{};
   o.scale = -2.5;

@@ -1,9 +1,9 @@
 // Poles and the axis on meshes built the way real files are: decimals rounded by the writer (so a fitted centre is
 // off the axis by more than rounding of the arithmetic), and closed scans whose pole falls inside a face.
 #include "mapping/displace/displace.h"
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mapping/uv_quality.h"
-#include "mapping/fit_surface.h"
+#include "mapping/project/fit_surface.h"
 #include "mesh/mesh_soup.h"
 #include "tests/support/shapes.h"
 
@@ -83,7 +83,7 @@ TEST(Poles, FittedCentreOffTheAxisByTheFilesRounding) {
     base.om.point(v)[0] += 1e-6;
   }
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.axis = Vec3d(0, 1, 0);
   o.ref = Vec3d(1, 0, 0);
   Mesh m = base;
@@ -125,7 +125,7 @@ TEST(Poles, TriangleAroundThePoleIsSplitAtThePole) {
     for (auto v : m.om.vertices()) ASSERT_GT(std::hypot(m.om.point(v)[0], m.om.point(v)[1]), 1e-3);
     const size_t faces = m.om.n_faces();
     ProjectOptions o;
-    o.onto = SurfaceKind::Sphere;
+    o.onto = "sphere";
     o.center = Vec3d(0, 0, 0);  // exact: the split points are then exactly the poles of the surface
     const ProjectReport r = project_mesh(m, o);
     EXPECT_EQ(r.axis_faces_split, 2u);
@@ -156,7 +156,7 @@ TEST(Poles, SplitPoleFansConvergeUnderMaxUVError) {
   };
   Mesh m = octasphere(2, 1.0, rot, -1);
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.max_uv_error = 0.002;
   const ProjectReport r = project_mesh(m, o);
   EXPECT_EQ(r.stop_reason, "tolerance reached");
@@ -180,7 +180,7 @@ TEST(Poles, EdgeNextToTheAxisConvergesUnderMaxUVError) {
     Warnings w;
     Mesh m = build_mesh(std::move(copy), w);
     ProjectOptions o;
-    o.onto = SurfaceKind::Sphere;
+    o.onto = "sphere";
     o.center = Vec3d(0.00415469259, -0.0187317757, -0.544118978);
     o.max_uv_error = tol;
     const ProjectReport r = project_mesh(m, o);
@@ -213,7 +213,7 @@ TEST(Poles, DisplacementNextToAPoleVertexConverges) {
   const Texture map = polar_map(512, 256);
   auto run = [&](Mesh m) {
     ProjectOptions po;
-    po.onto = SurfaceKind::Sphere;
+    po.onto = "sphere";
     project_mesh(m, po);
     DisplaceOptions o;
     o.scale = 0.05;
@@ -257,7 +257,7 @@ TEST(AxisAuto, PrincipalAxisOfARotatedOffCentreScan) {
   EXPECT_NEAR((a - expect).norm(), 0, 1e-9) << a;
   // Through project: the fitted cylinder's axis is that one, and the whole height maps to v in [0, 1] exactly.
   ProjectOptions o;
-  o.onto = SurfaceKind::Cylinder;
+  o.onto = "cylinder";
   o.axis_auto = true;
   Mesh p = m;
   const ProjectReport r = project_mesh(p, o);
@@ -300,7 +300,7 @@ TEST(ProjectTags, CreaseAndCornerTagsFollowTheSplitsOfMaxUVError) {
   m.sharpness.corner_vertices = {0};
   m.sharpness.corner_sharpness = {4};
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.via = Via::Centroid;
   o.max_uv_error = 0.002;
   const ProjectReport r = project_mesh(m, o);
@@ -354,7 +354,7 @@ TEST(ProjectBox, FacesOutsideTheirCellAreCounted) {
   }
   ASSERT_GT(expect, 0u);
   ProjectOptions o;
-  o.onto = SurfaceKind::Box;
+  o.onto = "box";
   o.via = Via::Normal;
   o.center = Vec3d(0, 0, 0);
   Mesh a = m;

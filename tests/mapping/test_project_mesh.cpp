@@ -1,6 +1,6 @@
 // Per-corner assignment over whole meshes: seams, poles, the box's whole faces, extremes of scale and offset,
 // and --max-uv-error checked by dense sampling independent of the refinement's own test points.
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mapping/uv_quality.h"
 #include "mesh/normals.h"
 #include "tests/support/shapes.h"
@@ -20,10 +20,10 @@ std::vector<Vec2d> face_uvs(const Mesh& m, OpenMesh::FaceHandle f) {
 
 TEST(ProjectMesh, SeamFacesHaveContinuousUAndTrueWidth) {
   const int seg = 20;
-  for (SurfaceKind k : {SurfaceKind::Sphere, SurfaceKind::Cylinder}) {
+  for (std::string k : {"sphere", "cylinder"}) {
     // Rotate the mesh a little so no vertex sits exactly on the seam, and once with vertices exactly on it.
     for (double rot : {0.0, 0.013}) {
-      Mesh m = k == SurfaceKind::Sphere ? shapes::uv_sphere(seg, 10) : shapes::cylinder(seg, 4);
+      Mesh m = k == "sphere" ? shapes::uv_sphere(seg, 10) : shapes::cylinder(seg, 4);
       for (auto v : m.om.vertices()) {
         const Vec3d p = m.om.point(v);
         m.om.set_point(v, Vec3d(std::cos(rot) * p[0] - std::sin(rot) * p[1], std::sin(rot) * p[0] + std::cos(rot) * p[1], p[2]));
@@ -57,7 +57,7 @@ TEST(ProjectMesh, SeamFacesHaveContinuousUAndTrueWidth) {
 TEST(ProjectMesh, PoleCornersTakeTheirFaceMeanU) {
   Mesh m = shapes::uv_sphere(16, 8);
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   const ProjectReport r = project_mesh(m, o);
   EXPECT_EQ(r.pole_corners, 32u);  // 16 triangles at each pole
   for (auto f : m.om.faces()) {
@@ -78,7 +78,7 @@ TEST(ProjectMesh, PoleCornersTakeTheirFaceMeanU) {
   }
   // A cylinder with points on its axis: a cone apex.
   Mesh c = shapes::uv_sphere(12, 2);  // two pole vertices and one ring: a double cone
-  o.onto = SurfaceKind::Cylinder;
+  o.onto = "cylinder";
   const ProjectReport rc = project_mesh(c, o);
   EXPECT_EQ(rc.pole_corners, 24u);
 }
@@ -86,7 +86,7 @@ TEST(ProjectMesh, PoleCornersTakeTheirFaceMeanU) {
 // The same mesh moved far away and scaled gives the same UVs.
 TEST(ProjectMesh, InvariantUnderOffsetAndScale) {
   const Mesh base = shapes::uv_sphere(24, 12, 1.0, Vec3d(0.1, 0.2, 0.3), true);
-  for (SurfaceKind k : {SurfaceKind::Plane, SurfaceKind::Cylinder, SurfaceKind::Sphere, SurfaceKind::Box})
+  for (std::string k : {"plane", "cylinder", "sphere", "box"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       ProjectOptions o;
       o.onto = k;
@@ -115,7 +115,7 @@ TEST(ProjectMesh, InvariantUnderOffsetAndScale) {
         // edge) and the hit moves by t (<= 0.75) times that; rays from the centroid to the first ring hit the
         // cylinder 3.9 units away at a grazing angle (amplification ~ 3.9^2). Both stay under 25x.
         if (via != Via::Surface) bound *= 25;
-        EXPECT_LT(worst, bound) << to_string(k) << " " << to_string(via) << " scale " << scale << " offset " << offset;
+        EXPECT_LT(worst, bound) << k << " " << to_string(via) << " scale " << scale << " offset " << offset;
       }
     }
 }
@@ -123,7 +123,7 @@ TEST(ProjectMesh, InvariantUnderOffsetAndScale) {
 TEST(ProjectMesh, BoxMapsEachFaceWholeIntoOneCell) {
   Mesh m = shapes::uv_sphere(16, 8, 1.0, Vec3d(0, 0, 0), true);
   ProjectOptions o;
-  o.onto = SurfaceKind::Box;
+  o.onto = "box";
   project_mesh(m, o);
   int per_cell[6] = {0, 0, 0, 0, 0, 0};
   for (auto f : m.om.faces()) {
@@ -191,7 +191,7 @@ TEST(ProjectMesh, MaxUVErrorIsReachedAndOnlyWhereNeeded) {
   // A coarse octahedron-like sphere: large faces, large interpolation error under the central projection.
   const Mesh base = shapes::uv_sphere(6, 4, 1.0, Vec3d(0, 0, 0), true);
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.via = Via::Surface;
   Mesh coarse = base;
   const ProjectReport r0 = project_mesh(coarse, o);
@@ -218,7 +218,7 @@ TEST(ProjectMesh, MaxUVErrorIsReachedAndOnlyWhereNeeded) {
   // A plane projection of a flat grid is exactly linear: nothing to split whatever E.
   Mesh g = shapes::grid(4, 4);
   ProjectOptions p;
-  p.onto = SurfaceKind::Plane;
+  p.onto = "plane";
   p.max_uv_error = 1e-9;
   const ProjectReport rg = project_mesh(g, p);
   EXPECT_EQ(rg.faces_after, rg.faces_before);
@@ -227,7 +227,7 @@ TEST(ProjectMesh, MaxUVErrorIsReachedAndOnlyWhereNeeded) {
 TEST(ProjectMesh, OutsideOfAPartIsCountedNotClamped) {
   Mesh m = shapes::uv_sphere(16, 8);
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.theta_deg = std::array<double, 2>{0, 90};
   o.phi_deg = std::array<double, 2>{45, 90};
   const ProjectReport r = project_mesh(m, o);

@@ -1,6 +1,6 @@
 // O-mappings against closed forms: a sphere mesh concentric with the intermediate sphere gives the same (u,v) under
 // all three; an ellipsoid and a cone-like cylinder give the differences the geometry predicts.
-#include "mapping/project_mesh.h"
+#include "mapping/project/project_mesh.h"
 #include "mesh/diagnostics.h"
 #include "tests/support/shapes.h"
 
@@ -28,7 +28,7 @@ TEST(Projections, ConcentricSphereSameUnderAllThree) {
   for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
     Mesh m = shapes::uv_sphere(24, 12, 1.0, c);
     ProjectOptions o;
-    o.onto = SurfaceKind::Sphere;
+    o.onto = "sphere";
     o.via = via;
     o.center = c;
     o.radius = 1.5;  // a larger concentric sphere: every line still hits it radially
@@ -68,7 +68,7 @@ TEST(Projections, EllipsoidNormalDiffersAsTheGeometrySays) {
   for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
     Mesh w = m;
     ProjectOptions o;
-    o.onto = SurfaceKind::Sphere;
+    o.onto = "sphere";
     o.via = via;
     o.center = Vec3d(0, 0, 0);
     o.centroid = Vec3d(0, 0, 0);
@@ -113,7 +113,7 @@ TEST(Projections, ConeLikeCylinderNormalShiftsV) {
   for (Via via : {Via::Normal, Via::Surface}) {
     Mesh w = m;
     ProjectOptions o;
-    o.onto = SurfaceKind::Cylinder;
+    o.onto = "cylinder";
     o.via = via;
     o.center = Vec3d(0, 0, 0);
     o.radius = R;
@@ -141,7 +141,7 @@ TEST(Projections, MissesFallBackErrorOrKeep) {
   Mesh m = shapes::grid(4, 4);
   for (auto v : m.om.vertices()) m.om.set_point(v, m.om.point(v) - Vec3d(0.5, 0.5, 0));
   ProjectOptions o;
-  o.onto = SurfaceKind::Cylinder;
+  o.onto = "cylinder";
   o.via = Via::Normal;
   o.radius = 2;
   o.center = Vec3d(0, 0, -1);
@@ -177,7 +177,7 @@ TEST(Projections, ZeroNormalsAndZeroAreaFacesStayFinite) {
   for (auto v : m.om.vertices()) m.om.set_normal(v, Vec3d(0, 0, 0));
   // Collapse one face to a point.
   ProjectOptions o;
-  o.onto = SurfaceKind::Sphere;
+  o.onto = "sphere";
   o.via = Via::Normal;
   const ProjectReport r = project_mesh(m, o);
   EXPECT_EQ(r.zero_normals, m.om.n_vertices());
@@ -185,7 +185,7 @@ TEST(Projections, ZeroNormalsAndZeroAreaFacesStayFinite) {
     if (!m.om.is_boundary(h)) { EXPECT_TRUE(std::isfinite(m.om.texcoord2D(h)[0]) && std::isfinite(m.om.texcoord2D(h)[1])); }
   Mesh z = shapes::uv_sphere(8, 4);
   for (auto v : z.om.vertices()) z.om.set_point(v, Vec3d(1, 2, 3));  // every face zero-area, all points equal
-  for (SurfaceKind k : {SurfaceKind::Plane, SurfaceKind::Cylinder, SurfaceKind::Sphere, SurfaceKind::Box})
+  for (std::string k : {"plane", "cylinder", "sphere", "box"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       Mesh w = z;
       o.onto = k;

@@ -1,8 +1,8 @@
 // S-mappings against the seed's formulas verbatim, and point -> (u,v) -> point round trips.
-#include "mapping/surfaces/box.h"
-#include "mapping/surfaces/cylinder.h"
-#include "mapping/surfaces/plane.h"
-#include "mapping/surfaces/sphere.h"
+#include "mapping/project/surfaces/box.h"
+#include "mapping/project/surfaces/cylinder.h"
+#include "mapping/project/surfaces/plane.h"
+#include "mapping/project/surfaces/sphere.h"
 
 #include <gtest/gtest.h>
 
@@ -125,7 +125,7 @@ TEST(Surfaces, PolesAndAxisHaveNoThetaAndNoNaN) {
   SphereSurface s;
   for (const Vec3d& p : {Vec3d(0, 0, 1), Vec3d(0, 0, -1), Vec3d(0, 0, 0), Vec3d(-0.0, 0, 1)}) {
     const SurfaceUV m = s.map(p);
-    EXPECT_FALSE(m.theta_defined);
+    EXPECT_FALSE(m.u_defined);
     EXPECT_TRUE(std::isfinite(m.u) && std::isfinite(m.v));
   }
   EXPECT_NEAR(s.map(Vec3d(0, 0, 1)).v, 1.0, 0);   // v = 1 at the pole in direction a
@@ -133,7 +133,7 @@ TEST(Surfaces, PolesAndAxisHaveNoThetaAndNoNaN) {
   EXPECT_FALSE(s.map(Vec3d(0, 0, 0)).v_defined);
   CylinderSurface c;
   const SurfaceUV m = c.map(Vec3d(0, 0, 0.5));
-  EXPECT_FALSE(m.theta_defined);
+  EXPECT_FALSE(m.u_defined);
   EXPECT_NEAR(m.v, 0.5, 0);
   // theta in [0, 2pi): the seam itself maps to u = 0, never to 1.
   EXPECT_EQ(c.map(Vec3d(1, -0.0, 0)).u, 0.0);
@@ -149,14 +149,14 @@ TEST(Surfaces, BoxSidesAreDisjointCellsSeenFromOutside) {
     // The side's own centre maps to its cell's centre.
     const Vec3d centre = Vec3d(dirs[side][0] * (dirs[side][0] > 0 ? b.hi[0] : -b.lo[0]), dirs[side][1] * (dirs[side][1] > 0 ? b.hi[1] : -b.lo[1]),
                                dirs[side][2] * (dirs[side][2] > 0 ? b.hi[2] : -b.lo[2]));
-    const SurfaceUV m = b.map(centre, side);
+    const SurfaceUV m = b.map(centre, FaceContext{side, -1});
     EXPECT_NEAR(m.u, (side % 3 + 0.5) / 3, 1e-15);
     EXPECT_NEAR(m.v, ((side < 3 ? 1 : 0) + 0.5) / 2, 1e-15);
     // Not mirrored: moving along (u direction) x (v direction) = outward normal. Take two small steps on the side.
     const int k = side % 3;
     Vec3d e1(0, 0, 0), e2(0, 0, 0);
     e1[(k + 1) % 3] = 0.1, e2[(k + 2) % 3] = 0.1;
-    const SurfaceUV a = b.map(centre + e1, side), c = b.map(centre + e2, side);
+    const SurfaceUV a = b.map(centre + e1, FaceContext{side, -1}), c = b.map(centre + e2, FaceContext{side, -1});
     const double du1 = a.u - m.u, dv1 = a.v - m.v, du2 = c.u - m.u, dv2 = c.v - m.v;
     // Orientation of (e1, e2) in UV times orientation of (e1, e2) w.r.t. the outward normal must be positive.
     const double uv_orient = du1 * dv2 - dv1 * du2;

@@ -1,6 +1,6 @@
 // The numeric building blocks against exact values: products that cancel, and angles too small or too close to pi
 // for acos.
-#include "mapping/surfaces/surface_point.h"
+#include "mapping/project/surfaces/surface.h"
 #include "mesh/numeric.h"
 
 #include <gtest/gtest.h>
@@ -17,10 +17,10 @@ TEST(Numeric, DifferenceOfProductsKeepsWhatCancels) {
   EXPECT_EQ(plain, 0.0);
   EXPECT_EQ(difference_of_products(a, a, 1.0, d), std::ldexp(1.0, -54));
   // A grazing line: t^2 - 2 (1 + 2^-27) t + (1 + 2^-26) = 0 has the roots 1 and 1 + 2^-26, not one double root.
-  double t[2];
-  ASSERT_EQ(solve_quadratic(1, -a, d, t), 2);
-  EXPECT_EQ(t[0], 1.0);
-  EXPECT_EQ(t[1], d);
+  const Roots t = solve_quadratic(1, -a, d);
+  ASSERT_EQ(t.n, 2);
+  EXPECT_EQ(t.t[0], 1.0);
+  EXPECT_EQ(t.t[1], d);
 }
 
 TEST(Numeric, AnglesTinyAndNearlyOpposite) {

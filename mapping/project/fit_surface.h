@@ -2,7 +2,7 @@
 // pinned values) and the mesh for the rest.
 #pragma once
 
-#include "mapping/project_options.h"
+#include "mapping/project/project_report.h"
 
 namespace texmap {
 

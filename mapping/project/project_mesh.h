@@ -3,7 +3,7 @@
 // with --max-uv-error, faces split on their own plane until linear interpolation is within the tolerance.
 #pragma once
 
-#include "mapping/project_options.h"
+#include "mapping/project/project_report.h"
 
 namespace texmap {
 

@@ -13,9 +13,7 @@
 #include <limits>
 
 namespace texmap {
-namespace {
 
-// Extent of the mesh in the frame's local coordinates.
 void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
   lo = Vec3d(std::numeric_limits<double>::infinity());
   hi = -lo;
@@ -26,12 +24,9 @@ void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
   }
 }
 
-
 void check_positive(double x, const char* what) {
   if (!(x > 0) || !std::isfinite(x)) throw UsageError(field(what) + " must be positive and finite");
 }
-
-}  // namespace
 
 // The resolution of the input's coordinates: the largest spacing of the grid its numbers lie on, read from the numbers
 // themselves. A coordinate that is a float32 value resolves to float's ulp; one written with 6 decimals to 1e-6; a
@@ -69,15 +64,6 @@ double coordinate_resolution(const PolyMesh& om) {
   return std::isfinite(decimal) ? std::max(decimal, double_ulp) : double_ulp;
 }
 
-const char* to_string(SurfaceKind k) {
-  switch (k) {
-    case SurfaceKind::Plane: return "plane";
-    case SurfaceKind::Cylinder: return "cylinder";
-    case SurfaceKind::Sphere: return "sphere";
-    case SurfaceKind::Box: return "box";
-  }
-  return "?";
-}
 const char* to_string(Via v) {
   switch (v) {
     case Via::Normal: return "normal";
@@ -150,83 +136,11 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
   NoiseLevel noise;
   noise.position = axis_eps;
   noise.direction = std::max(16 * std::numeric_limits<double>::epsilon(), mean_edge > 0 ? 4 * axis_eps / mean_edge : 0.0);
-  switch (opt.onto) {
-    case SurfaceKind::Plane: {
-      PlaneSurface p;
-      p.frame = frame;
-      p.noise = noise;
-      if (opt.bounds) {
-        const auto& b = *opt.bounds;
-        p.ul = b[0], p.ur = b[1], p.vl = b[2], p.vr = b[3];
-        if (!(p.ur != p.ul) || !(p.vr != p.vl)) throw UsageError(field("ProjectOptions::bounds") + ": UL:UR and VL:VR must be non-empty ranges");
-      } else {
-        p.ul = lo[0], p.ur = hi[0], p.vl = lo[1], p.vr = hi[1];
-        // A mesh that is a line (or a point) seen along the axis: give the empty direction the other's size.
-        if (!(p.ur > p.ul)) p.ul -= 0.5 * size, p.ur += 0.5 * size;
-        if (!(p.vr > p.vl)) p.vl -= 0.5 * size, p.vr += 0.5 * size;
-      }
-      return p;
-    }
-    case SurfaceKind::Cylinder: {
-      CylinderSurface s;
-      if (!opt.center) {
-        // Axis through the centroid; the base circle's centre at the lowest point along the axis. Moving the centre
-        // rounds: the lowest point may land an ulp below the base (v < 0). Step the centre down until it is not.
-        const Vec3d c0 = frame.c;
-        double step = lo[2];
-        for (int it = 0; it < 64; ++it) {
-          frame.c = c0 + step * frame.a;
-          local_extent(om, frame, lo, hi);
-          if (lo[2] >= 0) break;
-          step += 2 * lo[2] - std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(step)) * (it + 1);
-        }
-      }
-      s.frame = frame;
-      double rmax = 0;
-      for (auto v : om.vertices()) {
-        const Vec3d l = frame.local(om.point(v));
-        rmax = std::max(rmax, std::hypot(l[0], l[1]));
-      }
-      s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
-      s.axis_eps = pole_eps;
-      s.noise = noise;
-      s.H = opt.height.value_or(hi[2] - lo[2] > 0 ? hi[2] - std::min(0.0, lo[2]) : size);
-      check_positive(s.R, "ProjectOptions::radius");
-      check_positive(s.H, "ProjectOptions::height");
-      return s;
-    }
-    case SurfaceKind::Sphere: {
-      SphereSurface s;
-      s.frame = frame;
-      double rmax = 0;
-      for (auto v : om.vertices()) rmax = std::max(rmax, (om.point(v) - frame.c).norm());
-      s.R = opt.radius.value_or(rmax > 0 ? rmax : size);
-      s.axis_eps = pole_eps;
-      s.noise = noise;
-      check_positive(s.R, "ProjectOptions::radius");
-      if (opt.theta_deg) {
-        s.t0 = (*opt.theta_deg)[0] * M_PI / 180, s.t1 = (*opt.theta_deg)[1] * M_PI / 180;
-        if (!(s.t1 > s.t0) || s.t1 - s.t0 > 2 * M_PI + 1e-12)
-          throw UsageError(field("ProjectOptions::theta_deg") + " T0:T1 needs T0 < T1 and T1 - T0 <= 360 degrees");
-      }
-      if (opt.phi_deg) {
-        s.f0 = (*opt.phi_deg)[0] * M_PI / 180, s.f1 = (*opt.phi_deg)[1] * M_PI / 180;
-        if (!(s.f1 > s.f0) || s.f0 < 0 || s.f1 > M_PI + 1e-12)
-          throw UsageError(field("ProjectOptions::phi_deg") + " F0:F1 needs 0 <= F0 < F1 <= 180 degrees");
-      }
-      return s;
-    }
-    case SurfaceKind::Box: {
-      BoxSurface b;
-      b.frame = frame;
-      b.noise = noise;
-      b.lo = lo, b.hi = hi;
-      for (int k = 0; k < 3; ++k)
-        if (!(b.hi[k] > b.lo[k])) b.lo[k] -= 0.5 * size, b.hi[k] += 0.5 * size;  // flat mesh: give the box depth
-      return b;
-    }
-  }
-  throw UsageError("unknown surface");
+  const auto kind = surface_index(opt.onto);
+  if (!kind) throw UsageError(field("ProjectOptions::onto") + " '" + opt.onto + "' is not a surface (" + surface_names() + ")");
+  const FitInput in{om, frame, lo, hi, size, noise, pole_eps, opt.center.has_value()};
+  return fit_surface_at(*kind, in, opt);
 }
+
 
 }  // namespace texmap

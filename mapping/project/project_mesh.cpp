@@ -1,0 +1,552 @@
+#include "project_mesh.h"
+
+#include "fit_surface.h"
+#include "mapping/polygon_soup.h"
+#include "seam_unwrap.h"
+#include "mesh/centroid.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_soup.h"
+#include "mesh/normals.h"
+
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace texmap {
+namespace {
+
+// ---- O-mapping: (p, n) -> point on the intermediate surface, in the surface's local coordinates ----
+
+// Of the line's intersections (ascending) take the smallest t >= 0, else the largest t < 0.
+int pick_line_root(const Roots& r) {
+  if (r.n == 0) return -1;
+  for (int i = 0; i < r.n; ++i)
+    if (r.t[i] >= 0) return i;
+  return r.n - 1;
+}
+// On the ray from the centroid (t > 0), the nearest intersection.
+int pick_ray_root(const Roots& r) {
+  for (int i = 0; i < r.n; ++i)
+    if (r.t[i] > 0) return i;
+  return -1;
+}
+
+template <class S>
+bool o_map(const S& s, Via via, const FaceContext& fc, const Vec3d& l, const Vec3d& ln, const Vec3d& lc, SurfacePoint& q) {
+  switch (via) {
+    case Via::Normal: {
+      if (!(ln.sqrnorm() > 0)) return false;
+      const Roots r = s.intersect(l, ln, fc, s.noise.direction * ln.norm(), false);
+      const int i = pick_line_root(r);
+      if (i < 0) return false;
+      q = SurfacePoint(l + r.t[i] * ln, r.element[i]);
+      return true;
+    }
+    case Via::Centroid: {
+      const Vec3d d = l - lc;
+      if (!(d.sqrnorm() > 0)) return false;
+      const Roots r = s.intersect(lc, d, fc, s.noise.position, true);
+      const int i = pick_ray_root(r);
+      if (i < 0) return false;
+      q = SurfacePoint(lc + r.t[i] * d, r.element[i]);
+      return true;
+    }
+    case Via::Surface: return s.foot(l, fc, q);
+  }
+  return false;
+}
+
+struct Sample {
+  SurfaceUV uv;
+  SurfacePoint q;          // where the O-mapping landed (local coordinates)
+  double dist = 0;         // from the point to q
+  bool miss = false;       // no value: O-mapping missed and the fallback was "keep" (or out of reach)
+  bool fell_back = false;  // O-mapping missed and the point was mapped along the surface's normal instead
+  bool missed = false;     // the asked-for O-mapping missed (whatever happened next)
+};
+
+template <class S>
+struct Context {
+  const S* surface;
+  const ProjectOptions* opt;
+  Vec3d centroid_local;
+  double min_width = 0;  // --max-uv-error: faces narrower than this (the input's own resolution) are not tested
+  std::vector<FaceContext> face_ctx;  // per face of the current soup (filled by assign)
+};
+
+// The exact mapping of one point (world coordinates) with its normal, in face context fc.
+// Returns false on a miss of the asked-for O-mapping (the caller applies --on-miss).
+template <class S>
+bool map_local(const S& s, const Vec3d& centroid_local, Via via, const Vec3d& p, const Vec3d& n, const FaceContext& fc,
+               Sample& out) {
+  const Vec3d l = s.frame.local(p);
+  const Vec3d ln = s.frame.local_dir(n);
+  if (!o_map(s, via, fc, l, ln, centroid_local, out.q)) return false;
+  out.uv = s.map(out.q, fc);
+  out.dist = (out.q.q - l).norm();
+  return true;
+}
+
+template <class S>
+FaceContext face_context(const Context<S>& cx, const Polygons& g, size_t f) {
+  if constexpr (!S::face_dependent) {
+    return {};
+  } else {
+    const Frame& fr = cx.surface->frame;
+    const Vec3d d = cx.opt->via == Via::Centroid ? fr.local(poly_center(g, f)) - cx.centroid_local : fr.local_dir(poly_normal(g, f));
+    return cx.surface->face_context(d);
+  }
+}
+
+struct AssignStats {
+  size_t misses = 0, fallbacks = 0, kept = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0, outside_cell = 0;
+  size_t chart_faces = 0, distances = 0;
+  double dist_max = 0, dist_sum = 0;
+};
+
+// One sample: map, and on a miss apply --on-miss.
+template <class S>
+Sample sample_point(const Context<S>& cx, const Vec3d& p, const Vec3d& n, const FaceContext& fc, size_t element, bool per_corner) {
+  Sample s;
+  if (map_local(*cx.surface, cx.centroid_local, cx.opt->via, p, n, fc, s)) return s;
+  s.missed = true;
+  switch (cx.opt->on_miss) {
+    case OnMiss::Surface:
+      // The surface's own normal always lands on an analytic surface; on a mesh target it can be out of reach.
+      s.fell_back = map_local(*cx.surface, cx.centroid_local, Via::Surface, p, n, fc, s);
+      s.miss = !s.fell_back;
+      break;
+    case OnMiss::Error:
+      throw MeshError("", std::string(per_corner ? "corner " : "vertex ") + std::to_string(element) + ": the line along " +
+                              (cx.opt->via == Via::Normal ? "its normal" : cx.opt->via == Via::Centroid ? "the centroid direction" : "the surface's normal") +
+                              " misses the intermediate surface (set " + field("ProjectOptions::on_miss") + " to surface or keep)");
+    case OnMiss::Keep: s.miss = true; break;
+  }
+  return s;
+}
+
+constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
+
+// Maps every corner and fills cx.face_ctx. per_corner: samples per corner (corner normals, face-dependent surfaces).
+// winds (optional): per face, 1 when its corners' angles wind around the axis (the face contains the axis, with no
+// corner on it); only for surfaces with poles on the axis, periodic over a whole turn.
+template <class S>
+void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
+            std::vector<char>* winds = nullptr) {
+  const S& surf = *cx.surface;
+  const bool per_corner = S::face_dependent || !g.CN.empty();
+  const size_t nf = g.faces();
+  const size_t ncorner = g.cv.size();
+  std::vector<Sample> samples(per_corner ? ncorner : g.nv);
+  cx.face_ctx.assign(nf, FaceContext{});
+  if constexpr (S::face_dependent)
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const auto& r) {
+      for (size_t f = r.begin(); f < r.end(); ++f) cx.face_ctx[f] = face_context(cx, g, f);
+    });
+  std::vector<uint32_t> face_of_corner;
+  if (S::face_dependent) {
+    face_of_corner.resize(ncorner);
+    for (size_t f = 0; f < nf; ++f)
+      for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) face_of_corner[k] = static_cast<uint32_t>(f);
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 1024), [&](const auto& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      if (per_corner) {
+        const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
+        samples[i] = sample_point(cx, g.P[g.cv[i]], n, S::face_dependent ? cx.face_ctx[face_of_corner[i]] : FaceContext{}, i, true);
+      } else {
+        samples[i] = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], FaceContext{}, i, false);
+      }
+    }
+  });
+  for (const auto& s : samples) {
+    st.misses += s.missed, st.fallbacks += s.fell_back, st.kept += s.miss;
+    if (!s.miss) st.dist_max = std::max(st.dist_max, s.dist), st.dist_sum += s.dist, ++st.distances;
+  }
+  // Vertices placed on the axis (where a face around it was split) are poles whatever rounding says.
+  if (!g.on_axis.empty())
+    for (size_t i = 0; i < samples.size(); ++i)
+      if (g.on_axis[per_corner ? g.cv[i] : i]) samples[i].uv.u_defined = false;
+  if (cx.opt->via == Via::Normal) {
+    if (g.CN.empty()) {
+      for (const auto& n : g.N) st.zero_normals += !(n.sqrnorm() > 0);
+    } else {
+      for (const auto& n : g.CN) st.zero_normals += !(n.sqrnorm() > 0);
+    }
+  }
+
+  // ---- Per face: evaluate in one chart, unwrap the seams, fill poles, write corner UVs ----
+  uv.assign(ncorner, Vec2d(0, 0));
+  pole.assign(ncorner, 0);
+  const double period[2] = {surf.u_period(), surf.v_period()};
+  // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
+  const bool check[2] = {!(period[0] == 1), !(period[1] == 1)};
+  const bool find_winds = S::poles_on_axis && period[0] == 1 && winds;
+  if (winds) winds->assign(find_winds ? nf : 0, 0);
+  tbb::combinable<AssignStats> part;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& range) {
+    AssignStats& local = part.local();  // this thread's counts, summed into st below
+    std::vector<SurfaceUV> cu;
+    std::vector<double> x;
+    std::vector<char> defined, skip;
+    for (size_t f = range.begin(); f < range.end(); ++f) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
+      auto S_ = [&](uint32_t k) -> const Sample& { return samples[per_corner ? k : g.cv[k]]; };
+      cu.resize(n);
+      skip.resize(n);
+      for (uint32_t k = 0; k < n; ++k) cu[k] = S_(b + k).uv, skip[k] = S_(b + k).miss;
+      if constexpr (S::has_charts) {
+        // Corners in different charts: the face is evaluated in the chart most of its corners landed in (the first
+        // corner's among equals), the others by that chart's affine map extended across the seam.
+        int chart = -1, best = 0;
+        bool mixed = false;
+        for (uint32_t k = 0; k < n; ++k) {
+          if (skip[k]) continue;
+          if (chart >= 0 && cu[k].chart != chart) mixed = true;
+          int cnt = 0;
+          for (uint32_t j = 0; j < n; ++j) cnt += !skip[j] && cu[j].chart == cu[k].chart;
+          if (cnt > best) best = cnt, chart = cu[k].chart;
+        }
+        cx.face_ctx[f].chart = chart;
+        if (mixed) {
+          ++local.chart_faces;
+          for (uint32_t k = 0; k < n; ++k)
+            if (!skip[k] && cu[k].chart != chart) cu[k] = surf.map(S_(b + k).q, cx.face_ctx[f]);
+        }
+      }
+      if (find_winds) {
+        // The turning of the corners' angles around the face: +-1 turn when the axis passes through the face.
+        double turn = 0;
+        bool all = true;
+        for (uint32_t k = 0; k < n && all; ++k) {
+          const uint32_t k2 = k + 1 < n ? k + 1 : 0;
+          all = !skip[k] && !skip[k2] && cu[k].u_defined && cu[k2].u_defined;
+          turn += std::remainder(cu[k2].u - cu[k].u, 1.0);
+        }
+        if (all && std::abs(turn) > 0.5) (*winds)[f] = 1;
+      }
+      bool moved = false;
+      for (int axis = 0; axis < 2; ++axis) {
+        x.resize(n);
+        defined.resize(n);
+        for (uint32_t k = 0; k < n; ++k) {
+          x[k] = axis ? cu[k].v : cu[k].u;
+          defined[k] = axis ? cu[k].v_defined : cu[k].u_defined;
+        }
+        if (period[axis] > 0) {
+          moved |= unwrap_periodic(x.data(), defined.data(), skip.data(), n, period[axis]).moved;
+        } else {
+          // No period: an undefined value (a sphere's centre has no direction) is the mean of the others.
+          double sum = 0;
+          int cnt = 0;
+          for (uint32_t k = 0; k < n; ++k)
+            if (!skip[k] && defined[k]) sum += x[k], ++cnt;
+          for (uint32_t k = 0; k < n; ++k)
+            if (!skip[k] && !defined[k]) x[k] = cnt ? sum / cnt : 0.5;
+        }
+        for (uint32_t k = 0; k < n; ++k) {
+          if (axis) cu[k].v = x[k];
+          else cu[k].u = x[k];
+          if (!skip[k] && !defined[k]) pole[b + k] |= axis ? kUndefinedV : kUndefinedU;
+        }
+      }
+      local.seam_faces += moved;
+      for (uint32_t k = 0; k < n; ++k) {
+        if (skip[k]) {
+          uv[b + k] = g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k];
+          continue;
+        }
+        uv[b + k] = Vec2d(cu[k].u, cu[k].v);
+        local.poles += pole[b + k] != 0;
+        if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
+      }
+      if constexpr (std::is_same_v<S, BoxSurface>) {
+        // The six cells are promised disjoint: a face whose corners leave its side's cell (a line along the normal
+        // that lands past the side's edge) is counted.
+        const int sd = cx.face_ctx[f].side, col = sd % 3, row = sd < 3 ? 1 : 0;
+        const double tol = 1e-12;
+        bool out = false;
+        for (uint32_t k = b; k < e && !out; ++k)
+          out = uv[k][0] < col / 3.0 - tol || uv[k][0] > (col + 1) / 3.0 + tol || uv[k][1] < row / 2.0 - tol ||
+                uv[k][1] > (row + 1) / 2.0 + tol;
+        local.outside_cell += out;
+      }
+    }
+  });
+  part.combine_each([&](const AssignStats& p) {
+    st.outside += p.outside;
+    st.poles += p.poles;
+    st.seam_faces += p.seam_faces;
+    st.outside_cell += p.outside_cell;
+    st.chart_faces += p.chart_faces;
+  });
+}
+
+// ---- Refinement for --max-uv-error ----
+
+// The exact UV of an interior point of face f, unwrapped to lie near `near` (the linear interpolation).
+template <class S>
+bool exact_near(const Context<S>& cx, size_t f, const Vec3d& p, const Vec3d& n, const Vec2d& near, Vec2d& out) {
+  const Sample s = sample_point(cx, p, n, cx.face_ctx[f], f, false);
+  if (s.miss) return false;
+  out = Vec2d(s.uv.u, s.uv.v);
+  const double period[2] = {cx.surface->u_period(), cx.surface->v_period()};
+  const bool defined[2] = {s.uv.u_defined, s.uv.v_defined};
+  for (int a = 0; a < 2; ++a) {
+    if (!defined[a]) out[a] = near[a];
+    if (period[a] > 0) out[a] += std::nearbyint((near[a] - out[a]) / period[a]) * period[a];
+  }
+  return true;
+}
+
+// Tests every face edge's midpoint and each fan triangle's centroid; returns the largest error and fills the marks.
+//
+// At a pole or on the axis u has no value of its own (the corner carries its face's mean u), so u errors on edges
+// and triangles that touch such a corner are not counted: refining there cannot reduce them, and on the surface
+// they are errors of zero length. The same for v at corners without a v (a torus's core circle).
+template <class S>
+double measure(const Context<S>& cx, const Polygons& g, const std::vector<Vec2d>& uv, const std::vector<char>& pole, double tol,
+               std::unordered_map<uint64_t, int>& edge_marks) {
+  const size_t nf = g.faces();
+  std::vector<double> face_err(nf, 0);
+  std::vector<std::vector<uint64_t>> local_marks(nf);
+  const double uper = cx.surface->u_period();
+  auto error = [&](const Vec2d& ex, const Vec2d& lin, char poles) {
+    const double eu = (poles & kUndefinedU) ? 0.0 : std::abs(ex[0] - lin[0]);
+    const double ev = (poles & kUndefinedV) ? 0.0 : std::abs(ex[1] - lin[1]);
+    return std::max(eu, ev);
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 256), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      auto normal = [&](uint32_t k) { return !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]]; };
+      double worst = 0;
+      bool all = false;
+      // A face narrower than the input's own coordinate resolution (twice its area over its longest edge) has no
+      // surface to texture that the input could tell from a line: not tested (its edges are, from the faces beside
+      // it). Splits of such a sliver next to the axis make slivers as narrow, one more every round, and the
+      // refinement never ends (nefertiti: an edge 0.0013 from the axis, slivers 1e-8 wide in a 6-decimal file, stuck at 0.0015).
+      {
+        Vec3d area(0, 0, 0);
+        double longest = 0;
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t k2 = k + 1 < e ? k + 1 : b;
+          area += cross(g.P[g.cv[k]] - g.P[g.cv[b]], g.P[g.cv[k2]] - g.P[g.cv[b]]);
+          longest = std::max(longest, (g.P[g.cv[k]] - g.P[g.cv[k2]]).norm());
+        }
+        if (area.norm() <= cx.min_width * longest) continue;
+      }
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t k2 = k + 1 < e ? k + 1 : b;
+        const Vec3d m = 0.5 * (g.P[g.cv[k]] + g.P[g.cv[k2]]);
+        const Vec2d lin = 0.5 * (uv[k] + uv[k2]);
+        Vec2d ex;
+        if (!exact_near(cx, f, m, unit_or_zero(normal(k) + normal(k2)), lin, ex)) continue;
+        const double err = error(ex, lin, pole[k] | pole[k2]);
+        worst = std::max(worst, err);
+        if (err > tol) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k2]));
+      }
+      // Centroids of the fan triangles (the face itself for a triangle).
+      for (uint32_t k = b + 1; k + 1 < e; ++k) {
+        const Vec3d m = (g.P[g.cv[b]] + g.P[g.cv[k]] + g.P[g.cv[k + 1]]) / 3.0;
+        const Vec2d lin = (uv[b] + uv[k] + uv[k + 1]) / 3.0;
+        Vec2d ex;
+        if (!exact_near(cx, f, m, unit_or_zero(normal(b) + normal(k) + normal(k + 1)), lin, ex)) continue;
+        const double err = error(ex, lin, pole[b] | pole[k] | pole[k + 1]);
+        worst = std::max(worst, err);
+        if (err > tol) all = true;
+      }
+      if (all) {
+        // Split the whole face. A face at a pole whose other corners span a wide angle first has only its edges away
+        // from the pole split: halving its spokes would make a child that does not touch the pole, spans as wide an
+        // angle at half the distance, and errs as much in u (scale-invariant), a cascade no round ends (measured on
+        // nefertiti's split pole: stuck at 0.0034). Once the angle is narrow, the spokes are split too (the v error
+        // along them needs it).
+        bool touches_pole = false;
+        double ulo = 1e300, uhi = -1e300;
+        for (uint32_t k = b; k < e; ++k) {
+          if (pole[k] & kUndefinedU) touches_pole = true;
+          else ulo = std::min(ulo, uv[k][0]), uhi = std::max(uhi, uv[k][0]);
+        }
+        const bool wide_fan = touches_pole && uper > 0 && uhi - ulo > 0.125 * uper;
+        for (uint32_t k = b; k < e; ++k) {
+          const uint32_t k2 = k + 1 < e ? k + 1 : b;
+          const bool at_pole = (pole[k] & kUndefinedU) || (pole[k2] & kUndefinedU);
+          if (!wide_fan || !at_pole) local_marks[f].push_back(EdgeKey::of(g.cv[k], g.cv[k2]));
+        }
+      }
+      face_err[f] = worst;
+    }
+  });
+  double worst = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    worst = std::max(worst, face_err[f]);
+    for (uint64_t key : local_marks[f]) edge_marks.emplace(key, -1);
+  }
+  return worst;
+}
+
+void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, std::string& used) {
+  if (opt.via != Via::Normal) {
+    used = "not used (via " + std::string(to_string(opt.via)) + ")";
+    return;  // only the normal O-mapping reads normals
+  }
+  const bool input_ok = opt.normals == NormalSource::Input && (mesh.attrs.vertex_normals || mesh.attrs.corner_normals);
+  if (input_ok && mesh.attrs.corner_normals) {
+    g.CN = g.attr_cn;
+    for (auto& n : g.CN) n = unit_or_zero(n);
+    used = "input (per corner)";
+    return;
+  }
+  if (input_ok) {
+    g.N = g.attr_vn;
+    for (auto& n : g.N) n = unit_or_zero(n);
+    used = "input";
+    return;
+  }
+  NormalWeighting w = NormalWeighting::Angle;
+  used = "angle";
+  if (opt.normals == NormalSource::Area) w = NormalWeighting::Area, used = "area";
+  if (opt.normals == NormalSource::Face) w = NormalWeighting::Face, used = "face";
+  g.N = vertex_normals(mesh.om, w);
+}
+
+}  // namespace
+
+bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const Vec3d& centroid, int side, SurfaceUV& out) {
+  return std::visit(
+      [&](const auto& x) {
+        Sample smp;
+        if (!map_local(x, x.frame.local(centroid), via, p, n, FaceContext{side, -1}, smp)) return false;
+        out = smp.uv;
+        return true;
+      },
+      s);
+}
+
+namespace {
+
+template <class S>
+void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
+  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}};
+  Polygons g = from_mesh(mesh);
+  prepare_normals(mesh, opt, g, rep.normals_used);
+  rep.faces_before = g.faces();
+  std::vector<Vec2d> uv;
+  std::vector<char> pole;
+  AssignStats st;
+  std::unordered_map<uint64_t, int> all_splits;  // every edge split, over all rounds: edge key -> its midpoint
+  try {
+    std::vector<char> winds;
+    assign(cx, g, uv, pole, st, &winds);
+    // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of
+    // more than half a turn. It contains the pole: split it there, the new vertex a pole like any other.
+    std::vector<std::pair<uint32_t, Vec3d>> at;
+    const Frame& fr = surface.frame;
+    for (size_t f = 0; f < winds.size(); ++f) {
+      if (!winds[f]) continue;
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      Vec3d n(0, 0, 0);
+      const Vec3d l0 = fr.local(g.P[g.cv[b]]);
+      for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(fr.local(g.P[g.cv[k]]) - l0, fr.local(g.P[g.cv[k + 1]]) - l0);
+      if (!(std::abs(n[2]) > 1e-9 * n.norm())) continue;  // parallel to the axis: the axis does not cross it
+      const double t = dot(n, l0) / n[2];
+      at.emplace_back(static_cast<uint32_t>(f), fr.world(Vec3d(0, 0, t)));
+    }
+    if (!at.empty()) {
+      g = split_faces_at(g, at);
+      rep.axis_faces_split = at.size();
+      st = AssignStats{};
+      assign(cx, g, uv, pole, st);
+    }
+    if (opt.max_uv_error > 0) {
+      while (true) {
+        std::unordered_map<uint64_t, int> marks;
+        rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, marks);
+        if (marks.empty()) {
+          rep.stop_reason = "tolerance reached";
+          break;
+        }
+        if (g.faces() >= opt.max_faces) {
+          rep.refine_capped = true;
+          rep.stop_reason = "face limit";
+          break;
+        }
+        if (rep.refine_rounds >= opt.max_rounds) {
+          rep.refine_capped = true;
+          rep.stop_reason = "round limit";
+          break;
+        }
+        Polygons next = split(g, marks);
+        if (next.faces() > opt.max_faces) {  // a limit, never overshot: the round that would pass it is not taken
+          rep.refine_capped = true;
+          rep.stop_reason = "face limit";
+          break;
+        }
+        g = std::move(next);
+        for (const auto& [key, mid] : marks) all_splits.emplace(key, mid);
+        ++rep.refine_rounds;
+        if (opt.progress) opt.progress(rep.refine_rounds, g.faces());
+        st = AssignStats{};
+        assign(cx, g, uv, pole, st);
+      }
+    }
+  } catch (const MeshError& e) {
+    throw MeshError(mesh.source, e.diagnostic().message);
+  }
+  rep.faces_after = g.faces();
+  rep.samples = (S::face_dependent || !g.CN.empty()) ? g.cv.size() : g.nv;
+  rep.corners = g.cv.size();
+  rep.misses = st.misses;
+  rep.misses_mapped_by_surface = st.fallbacks;
+  rep.misses_kept = st.kept;
+  rep.outside = st.outside;
+  rep.pole_corners = st.poles;
+  rep.seam_faces = st.seam_faces;
+  rep.box_faces_outside_cell = st.outside_cell;
+  rep.target_seam_faces = st.chart_faces;
+  rep.zero_normals = st.zero_normals;
+  rep.distance_max = st.dist_max;
+  rep.distance_mean = st.distances ? st.dist_sum / st.distances : 0;
+
+  if (rep.faces_after != rep.faces_before) {
+    // Crease and corner tags follow the splits (a subdivision cage stays a valid cage).
+    const SharpnessTags tags = carry_tags(mesh.sharpness, all_splits, rep.hole_tags_dropped);
+    mesh = to_mesh(mesh, g, uv);
+    mesh.sharpness = tags;
+  } else {
+    mesh.attrs.corner_uvs = true;
+    request_attributes(mesh);
+    PolyMesh& om = mesh.om;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, om.n_faces(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t f = r.begin(); f < r.end(); ++f) {
+        uint32_t k = g.offs[f];
+        for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) om.set_texcoord2D(h, uv[k++]);
+      }
+    });
+  }
+}
+
+}  // namespace
+
+ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
+  if (mesh.om.n_faces() == 0) throw MeshError(mesh.source, "the mesh has no faces to map");
+  ProjectReport rep;
+  const Centroid cen = mesh_centroid(mesh.om);
+  rep.centroid = opt.centroid.value_or(cen.point);
+  rep.centroid_is_volume = !opt.centroid && cen.volume;
+  rep.surface = fit_surface(mesh.om, opt, cen.point);
+  double min_width = 0;
+  if (opt.max_uv_error > 0) {
+    Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (auto v : mesh.om.vertices()) lo.minimize(mesh.om.point(v)), hi.maximize(mesh.om.point(v));
+    min_width = std::min(coordinate_resolution(mesh.om), 1e-6 * (hi - lo).norm());
+  }
+  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width); }, rep.surface);
+  return rep;
+}
+
+}  // namespace texmap
