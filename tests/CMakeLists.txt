@@ -7,13 +7,18 @@ add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp s
 target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)
 
+# CGAL's AABB_tree as the ray engine's independent reference (its own library: CGAL's flags and compile time stay here).
+add_library(texmap_cgalref STATIC support/cgal_reference.cpp)
+target_include_directories(texmap_cgalref PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(texmap_cgalref PUBLIC texmap_mesh PRIVATE CGAL::CGAL)
+
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)
 
 file(GLOB TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
-target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
+target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_cgalref texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(texmap_tests PRIVATE
   TEXMAP_BINARY="$<TARGET_FILE:texmap>"

@@ -183,7 +183,8 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   pole.assign(ncorner, 0);
   const double period[2] = {surf.u_period(), surf.v_period()};
   // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
-  const bool check[2] = {!(period[0] == 1), !(period[1] == 1)};
+  // A mesh target's UVs are wherever its artist put them (UDIM tiles): no "outside" either.
+  const bool check[2] = {!S::has_charts && !(period[0] == 1), !S::has_charts && !(period[1] == 1)};
   const bool find_winds = S::poles_on_axis && period[0] == 1 && winds;
   if (winds) winds->assign(find_winds ? nf : 0, 0);
   tbb::combinable<AssignStats> part;
@@ -192,6 +193,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     std::vector<SurfaceUV> cu;
     std::vector<double> x;
     std::vector<char> defined, skip;
+    std::vector<SurfacePoint> qs;
     for (size_t f = range.begin(); f < range.end(); ++f) {
       const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
       auto S_ = [&](uint32_t k) -> const Sample& { return samples[per_corner ? k : g.cv[k]]; };
@@ -199,22 +201,28 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       skip.resize(n);
       for (uint32_t k = 0; k < n; ++k) cu[k] = S_(b + k).uv, skip[k] = S_(b + k).miss;
       if constexpr (S::has_charts) {
-        // Corners in different charts: the face is evaluated in the chart most of its corners landed in (the first
-        // corner's among equals), the others by that chart's affine map extended across the seam.
-        int chart = -1, best = 0;
-        bool mixed = false;
-        for (uint32_t k = 0; k < n; ++k) {
-          if (skip[k]) continue;
-          if (chart >= 0 && cu[k].chart != chart) mixed = true;
-          int cnt = 0;
-          for (uint32_t j = 0; j < n; ++j) cnt += !skip[j] && cu[j].chart == cu[k].chart;
-          if (cnt > best) best = cnt, chart = cu[k].chart;
-        }
-        cx.face_ctx[f].chart = chart;
-        if (mixed) {
-          ++local.chart_faces;
-          for (uint32_t k = 0; k < n; ++k)
-            if (!skip[k] && cu[k].chart != chart) cu[k] = surf.map(S_(b + k).q, cx.face_ctx[f]);
+        // Corners on several triangles: the face is evaluated on the side of the target's seams its centre lands on
+        // (MeshSurface::face_side); a face with a corner whose value that changes crosses a seam.
+        qs.resize(n);
+        for (uint32_t k = 0; k < n; ++k) qs[k] = S_(b + k).q;
+        if (S::spans_elements(qs.data(), skip.data(), n)) {
+          Vec3d nc(0, 0, 0);
+          for (uint32_t k = b; k < e; ++k) nc += !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]];
+          Sample centre;
+          const Vec3d pc = poly_center(g, f), ncu = unit_or_zero(nc);
+          const bool landed = map_local(surf, cx.centroid_local, cx.opt->via, pc, ncu, FaceContext{}, centre) ||
+                              map_local(surf, cx.centroid_local, Via::Surface, pc, ncu, FaceContext{}, centre);
+          if (landed) cx.face_ctx[f] = surf.face_side(centre.q, qs.data(), skip.data(), n);
+          if (landed && cx.face_ctx[f].anchor >= 0) {
+            bool jumped = false;
+            for (uint32_t k = 0; k < n; ++k) {
+              if (skip[k]) continue;
+              const SurfaceUV m = surf.map(qs[k], cx.face_ctx[f]);
+              jumped |= std::abs(m.u - cu[k].u) + std::abs(m.v - cu[k].v) > 1e-9;
+              cu[k] = m;
+            }
+            local.chart_faces += jumped;
+          }
         }
       }
       if (find_winds) {

@@ -14,21 +14,52 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Moller-Trumbore in double: t along d and the barycentric coordinates of the line o + t d in triangle (a, b, c).
-// Returns false when the line is parallel to the triangle's plane (or the triangle is degenerate).
-bool line_triangle(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c, double& t, double& b1,
-                   double& b2) {
+// The line o + t d (d unit) against triangle (a, b, c) in double: t and the barycentric coordinates (b1, b2) of the
+// point. Moller-Trumbore where the line crosses the plane; a line lying in the plane (to rounding: a grazing ray
+// along a face) is clipped against the three edges instead (Cyrus-Beck), and its entry point taken. Returns false
+// when the line misses (barycentrics outside by more than `tol`).
+bool line_triangle(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c, double tol, double& t,
+                   double& b1, double& b2) {
   const Vec3d e1 = b - a, e2 = c - a;
+  const Vec3d n = cross(e1, e2);
+  const double nn = n.norm();
+  if (!(nn > 0)) return false;  // degenerate: no surface to hit
   const Vec3d pv = cross(d, e2);
   const double det = dot(e1, pv);
-  if (!(std::abs(det) > 0)) return false;
-  const double inv = 1 / det;
-  const Vec3d tv = o - a;
-  b1 = dot(tv, pv) * inv;
-  const Vec3d qv = cross(tv, e1);
-  b2 = dot(d, qv) * inv;
-  t = dot(e2, qv) * inv;
-  return std::isfinite(t);
+  const double scale = std::max({e1.norm(), e2.norm(), (o - a).norm()});
+  if (std::abs(det) > 1e-12 * nn) {
+    const double inv = 1 / det;
+    const Vec3d tv = o - a;
+    b1 = dot(tv, pv) * inv;
+    const Vec3d qv = cross(tv, e1);
+    b2 = dot(d, qv) * inv;
+    t = dot(e2, qv) * inv;
+    return std::isfinite(t) && b1 >= -tol && b2 >= -tol && b1 + b2 <= 1 + tol;
+  }
+  // In the plane?
+  if (std::abs(dot(o - a, n)) > 1e-12 * nn * scale) return false;
+  double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+  const Vec3d P[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3d& p = P[i];
+    const Vec3d& q = P[(i + 1) % 3];
+    const Vec3d inward = cross(n, q - p);  // points into the triangle for a counter-clockwise (about n) edge
+    const double num = dot(o - p, inward), den = dot(d, inward);
+    if (std::abs(den) <= 1e-300) {
+      if (num < -tol * inward.norm() * scale) return false;
+      continue;
+    }
+    const double tt = -num / den;
+    if (den > 0) t0 = std::max(t0, tt);
+    else t1 = std::min(t1, tt);
+  }
+  if (!(t0 <= t1 + tol * scale) || !std::isfinite(t0)) return false;
+  t = t0;
+  const Vec3d x = o + t * d - a;
+  const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det2 = g11 * g22 - g12 * g12;
+  b1 = (g22 * dot(x, e1) - g12 * dot(x, e2)) / det2;
+  b2 = (g11 * dot(x, e2) - g12 * dot(x, e1)) / det2;
+  return true;
 }
 
 // The closest point of segment [a, b] to p.
@@ -105,9 +136,8 @@ struct RayEngineAccess {
       const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
       const auto& tri = e.tris_[prim];
       double t, b1, b2;
-      if (!line_triangle(pass->o, pass->d, e.pts_[tri[0]], e.pts_[tri[1]], e.pts_[tri[2]], t, b1, b2)) continue;
-      const double tol = 1e-12;
-      if (b1 < -tol || b2 < -tol || b1 + b2 > 1 + tol || t < pass->tmin || t > pass->tmax) continue;
+      if (!line_triangle(pass->o, pass->d, e.pts_[tri[0]], e.pts_[tri[1]], e.pts_[tri[2]], 1e-12, t, b1, b2)) continue;
+      if (t < pass->tmin || t > pass->tmax) continue;
       if (pass->best.triangle < 0 || t < pass->best.t) {
         pass->best.triangle = static_cast<int>(prim);
         pass->best.t = t, pass->best.b1 = b1, pass->best.b2 = b2;
@@ -199,30 +229,52 @@ bool RayEngine::nearest_hit(const Vec3d& o, const Vec3d& d, double tmin, double 
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  // Pass 2, double: every triangle along a short stretch around the float hit, intersected in double; the nearest
-  // wins. Two triangles nearly tied in float (a grazing ray over a fold) are told apart here.
-  RayEngineAccess::RayPass pass;
-  rtcInitIntersectContext(&pass.ctx);
-  pass.ctx.filter = &RayEngineAccess::ray_filter;
-  pass.engine = this;
-  pass.o = o, pass.d = ul, pass.tmin = tmin * dn, pass.tmax = tmax * dn;
   const double tf = rh.ray.tfar;
-  const double slack = 1e-4 * diagonal_ + 4 * m;
-  RTCRayHit r2 = rh;
-  r2.ray.tnear = static_cast<float>(std::max(0.0, tf - slack));
-  r2.ray.tfar = static_cast<float>(tf + slack);
-  r2.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &pass.ctx, &r2);
-  RayHit best = pass.best;
-  if (best.triangle < 0) {
-    // Every float hit falls just outside its triangle in double (a ray through an edge or a vertex): the float
-    // triangle, its barycentrics clamped to it.
+  RayHit best;
+  {
+    // The float triangle in double. Well inside it and not grazing, the double line hits it too and no other
+    // triangle can come first by more than rounding: done.
     const auto& tri = tris_[rh.hit.primID];
+    const Vec3d A = pts_[tri[0]], n = cross(pts_[tri[1]] - A, pts_[tri[2]] - A);
+    const double cosine = std::abs(dot(n, ul)) / std::max(n.norm(), 1e-300);
     double t, b1, b2;
-    if (!line_triangle(o, ul, pts_[tri[0]], pts_[tri[1]], pts_[tri[2]], t, b1, b2)) t = tf, b1 = rh.hit.u, b2 = rh.hit.v;
-    b1 = std::clamp(b1, 0.0, 1.0), b2 = std::clamp(b2, 0.0, 1.0 - b1);
-    if (t < tmin * dn || t > tmax * dn) return false;
-    best.triangle = static_cast<int>(rh.hit.primID), best.t = t, best.b1 = b1, best.b2 = b2;
+    const double inner = 1e-4;
+    if (cosine > 1e-2 && line_triangle(o, ul, A, pts_[tri[1]], pts_[tri[2]], -inner, t, b1, b2) && t >= tmin * dn &&
+        t <= tmax * dn) {
+      best.triangle = static_cast<int>(rh.hit.primID), best.t = t, best.b1 = b1, best.b2 = b2;
+    } else {
+      // Near an edge or grazing: the double line may cross a triangle the float ray passed beside. Five float rays
+      // (the ray and four copies moved sideways by the float error) report every triangle near the line up to a
+      // little past the float hit; each is intersected in double, and the nearest wins.
+      RayEngineAccess::RayPass pass;
+      rtcInitIntersectContext(&pass.ctx);
+      pass.ctx.filter = &RayEngineAccess::ray_filter;
+      pass.engine = this;
+      pass.o = o, pass.d = ul, pass.tmin = tmin * dn, pass.tmax = tmax * dn;
+      const double slack = 1e-4 * diagonal_ + 16 * m / std::max(cosine, 1e-6);
+      Vec3d s1 = cross(ul, std::abs(ul[0]) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0));
+      s1.normalize();
+      const Vec3d s2 = cross(ul, s1);
+      const Vec3d shifts[5] = {Vec3d(0, 0, 0), 4 * m * s1, -4 * m * s1, 4 * m * s2, -4 * m * s2};
+      for (const Vec3d& sh : shifts) {
+        RTCRayHit r2 = rh;
+        const Vec3d so = lo + sh;
+        r2.ray.org_x = static_cast<float>(so[0]), r2.ray.org_y = static_cast<float>(so[1]), r2.ray.org_z = static_cast<float>(so[2]);
+        r2.ray.tnear = rh.ray.tnear;
+        r2.ray.tfar = static_cast<float>(std::min(tf + slack, tmax * dn + m));
+        r2.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(impl_->scene, &pass.ctx, &r2);
+      }
+      best = pass.best;
+      if (best.triangle < 0) {
+        // Every float hit falls outside its triangle in double: the float triangle, with a wider tolerance, else
+        // Embree's own t and barycentrics.
+        if (!line_triangle(o, ul, A, pts_[tri[1]], pts_[tri[2]], 1e-6, t, b1, b2)) t = tf, b1 = rh.hit.u, b2 = rh.hit.v;
+        b1 = std::clamp(b1, 0.0, 1.0), b2 = std::clamp(b2, 0.0, 1.0 - b1);
+        if (t < tmin * dn || t > tmax * dn) return false;
+        best.triangle = static_cast<int>(rh.hit.primID), best.t = t, best.b1 = b1, best.b2 = b2;
+      }
+    }
   }
   const auto& tri = tris_[best.triangle];
   best.point = (1 - best.b1 - best.b2) * pts_[tri[0]] + best.b1 * pts_[tri[1]] + best.b2 * pts_[tri[2]];

@@ -2,9 +2,10 @@
 // O-mappings run through the ray engine (lines along normals and rays from the centroid: nearest hits; --via
 // surface: the closest point), each bounded by max_distance. S is the target's own mapping: the barycentric
 // interpolation of the hit triangle's corner UVs, in double on that triangle.
-// Seams: FaceContext::chart names the chart a face is evaluated in; a point whose triangle lies in another chart is
-// mapped by the affine map of the nearest triangle of the face's chart (that chart extended across its seam), so a
-// face never interpolates across the target's seam.
+// Seams: a face whose corners land on more than one triangle is evaluated on one side of the target's seams, the side
+// its centre lands on (face_side): every corner is mapped by the nearest triangle of the centre triangle's
+// UV-continuous neighbourhood, the chart extended across its seam where a corner lies beyond it, so a face never
+// interpolates across a seam.
 #pragma once
 
 #include "mapping/project/fit_input.h"
@@ -12,6 +13,7 @@
 #include "mapping/project/surfaces/mesh_target.h"
 #include "mesh/diagnostics.h"
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 
@@ -46,19 +48,46 @@ struct MeshSurface {
   SurfaceUV map(const SurfacePoint& p, const FaceContext& cx = {}) const {
     SurfaceUV s;
     int tri = p.element;
-    if (tri < 0) {
+    if (cx.anchor >= 0) {
+      // On the anchor's side: the nearest triangle of its UV-continuous neighbourhood; among triangles at the same
+      // distance (a point on a vertex where the target's UVs differ, a cone point such as a pole) the one nearest the
+      // anchor in the neighbourhood's breadth-first order.
+      thread_local std::vector<int> side;
+      target->region(cx.anchor, cx.center, cx.reach, side);
+      tri = target->nearest_of(side, p.q);
+    } else if (tri < 0) {
       ClosestHit h;
       if (!target->engine().closest_point(p.q, std::numeric_limits<double>::infinity(), h)) return s;
       tri = h.triangle;
     }
-    if (cx.chart >= 0 && target->chart(tri) != cx.chart) {
-      ClosestHit h;
-      if (target->engine().closest_point(p.q, std::numeric_limits<double>::infinity(), h, cx.chart)) tri = h.triangle;
-    }
     const Vec2d uv = target->uv_at(tri, p.q, &s.du, &s.dv);
     s.u = uv[0], s.v = uv[1];
-    s.chart = target->chart(tri);
+    s.element = tri;
     return s;
+  }
+  // Whether a face's corners (points q[k], skip[k] = a miss) landed on more than one triangle: only then can the face
+  // cross a seam of the target.
+  static bool spans_elements(const SurfacePoint* q, const char* skip, size_t n) {
+    int first = -1;
+    for (size_t k = 0; k < n; ++k) {
+      if (skip[k]) continue;
+      if (first < 0) first = static_cast<int>(k);
+      else if (q[k].element != q[first].element) return true;
+    }
+    return false;
+  }
+  // The context a face spanning several triangles is evaluated in: the side of the target's seams that the face's
+  // centre (`centre`, where its O-mapping landed) lies on, over the face's surroundings (the corners' points).
+  FaceContext face_side(const SurfacePoint& centre, const SurfacePoint* q, const char* skip, size_t n) const {
+    FaceContext cx;
+    if (centre.element < 0) return cx;
+    cx.anchor = centre.element;
+    cx.center = centre.q;
+    double far = 0;
+    for (size_t k = 0; k < n; ++k)
+      if (!skip[k]) far = std::max(far, (q[k].q - centre.q).norm());
+    cx.reach = 2 * far + 1e-12 * target->diagonal();
+    return cx;
   }
   // Nearest hits ahead of o along d and (unless ahead_only) behind it, as ascending roots.
   Roots intersect(const Vec3d& o, const Vec3d& d, const FaceContext& = {}, double par_tol = 0, bool ahead_only = false) const {

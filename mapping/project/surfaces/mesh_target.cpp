@@ -4,6 +4,7 @@
 #include "mesh/mesh.h"
 #include "mesh/numeric.h"
 
+#include <algorithm>
 #include <numeric>
 #include <unordered_map>
 
@@ -86,6 +87,31 @@ std::shared_ptr<const MeshTarget> MeshTarget::build(const Mesh& target) {
   t->charts_ = static_cast<size_t>(charts);
   t->chart_.resize(tris.size());
   for (size_t i = 0; i < tris.size(); ++i) t->chart_[i] = face_chart[static_cast<size_t>(t->face_[i])];
+  // Triangle adjacency across UV-continuous edges (fan edges inside a polygon included).
+  {
+    struct TriSide {
+      int tri, edge;
+      Vec2d ua, ub;
+    };
+    std::unordered_map<uint64_t, std::vector<TriSide>> sides;
+    sides.reserve(tris.size() * 2);
+    for (size_t i = 0; i < tris.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        int a = file_vertex(tris[i][k]), b = file_vertex(tris[i][(k + 1) % 3]);
+        Vec2d ua = t->tri_uv_[i][k], ub = t->tri_uv_[i][(k + 1) % 3];
+        if (a > b) std::swap(a, b), std::swap(ua, ub);
+        const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+        sides[key].push_back(TriSide{static_cast<int>(i), k, ua, ub});
+      }
+    t->adjacent_.assign(tris.size(), {-1, -1, -1});
+    for (const auto& [key, list] : sides) {
+      (void)key;
+      for (size_t i = 0; i < list.size(); ++i)
+        for (size_t j = 0; j < list.size(); ++j)
+          if (i != j && list[i].ua == list[j].ua && list[i].ub == list[j].ub && t->adjacent_[list[i].tri][list[i].edge] < 0)
+            t->adjacent_[static_cast<size_t>(list[i].tri)][static_cast<size_t>(list[i].edge)] = list[j].tri;
+    }
+  }
   t->engine_ = std::make_unique<RayEngine>(std::move(pts), std::move(tris), t->chart_);
   return t;
 }
@@ -95,6 +121,29 @@ Vec3d MeshTarget::center() const {
   for (size_t i = 0; i < engine_->triangle_count(); ++i)
     for (int k = 0; k < 3; ++k) lo.minimize(engine_->point(engine_->triangle(i)[k])), hi.maximize(engine_->point(engine_->triangle(i)[k]));
   return 0.5 * (lo + hi);
+}
+
+void MeshTarget::region(int from, const Vec3d& center, double reach, std::vector<int>& out) const {
+  out.clear();
+  out.push_back(from);
+  for (size_t i = 0; i < out.size(); ++i) {
+    for (int nb : adjacent_[static_cast<size_t>(out[i])]) {
+      if (nb < 0 || std::find(out.begin(), out.end(), nb) != out.end()) continue;
+      if ((engine_->closest_on_triangle(static_cast<size_t>(nb), center) - center).norm() > reach) continue;
+      out.push_back(nb);
+    }
+    if (out.size() > 4096) break;  // a neighbourhood this large is a chart, not a face's surroundings
+  }
+}
+
+int MeshTarget::nearest_of(const std::vector<int>& tris, const Vec3d& q) const {
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (int t : tris) {
+    const double d = (engine_->closest_on_triangle(static_cast<size_t>(t), q) - q).norm();
+    if (d < bd) bd = d, best = t;
+  }
+  return best;
 }
 
 Vec2d MeshTarget::uv_at(int t, const Vec3d& q, Vec3d* du, Vec3d* dv) const {

@@ -29,6 +29,13 @@ class MeshTarget {
   Vec3d center() const;  // the centre of its bounding box (the frame origin)
   double diagonal() const { return engine_->diagonal(); }
 
+  // The UV-continuous neighbourhood of triangle `from`: the triangles reached from it across edges whose corner UVs
+  // agree on both sides (never across a seam), each within `reach` of `center`. Breadth-first, bounded by the ball,
+  // so its cost is that of the faces near the point, not of the chart.
+  void region(int from, const Vec3d& center, double reach, std::vector<int>& out) const;
+  // The triangle of `tris` nearest to q (exact distances in double); -1 when tris is empty.
+  int nearest_of(const std::vector<int>& tris, const Vec3d& q) const;
+
   // (u, v) of point q by triangle t's affine map: barycentric interpolation of its corner UVs, in double, on the
   // triangle's plane (q projected onto it), extended beyond the triangle where q lies outside. du, dv: gradients.
   Vec2d uv_at(int t, const Vec3d& q, Vec3d* du = nullptr, Vec3d* dv = nullptr) const;
@@ -37,6 +44,7 @@ class MeshTarget {
   std::unique_ptr<RayEngine> engine_;
   std::vector<std::array<Vec2d, 3>> tri_uv_;
   std::vector<int> chart_, face_;
+  std::vector<std::array<int, 3>> adjacent_;  // per triangle edge (corners k, k+1): the triangle across it if UVs agree, else -1
   size_t charts_ = 0, seam_edges_ = 0;
   std::string source_;
 };

@@ -5,7 +5,7 @@
 //   static constexpr unsigned accepts;             the ProjectOptions it reads (Pin bits), for usage errors
 //   static constexpr bool poles_on_axis;           u is undefined on the frame's axis (faces around it are split)
 //   static constexpr bool face_dependent;          points are mapped with their face's context (the box's side)
-//   static constexpr bool has_charts;              corners may land in different UV charts (a mesh target)
+//   static constexpr bool has_charts;              corners may land across a UV seam (a mesh target): resolve_face()
 //   double u_period() const, v_period() const;     the period of u and v in UV units (0: not periodic)
 //   static S fit(const FitInput&, const ProjectOptions&);
 //   FaceContext face_context(const Vec3d& dir) const;  per face, from its normal (or centroid ray) in local coords
@@ -36,14 +36,17 @@ struct SurfaceUV {
   bool u_defined = true;  // false at a pole or on the axis: u is then taken from the face's other corners
   bool v_defined = true;  // false where v has no value (a sphere's centre, a torus's core circle)
   Vec3d du{0, 0, 0}, dv{0, 0, 0};  // gradients of u and v with respect to the local point (zero where undefined)
-  int chart = -1;                  // mesh targets: the UV chart (island) the point was mapped in
+  int element = -1;                // mesh targets: the triangle whose map gave (u, v)
 };
 
-// What a surface needs to know about the face a point belongs to: the box's side (0..5), a mesh target's chart to
-// evaluate in (-1: the chart of the element hit).
+// What a surface needs to know about the face a point belongs to: the box's side (0..5); for a mesh target whose
+// seam the face crosses, the triangle whose UV-continuous neighbourhood (within `reach` of `center`) the face is
+// evaluated in (anchor -1: every point in its own triangle).
 struct FaceContext {
   int side = 0;
-  int chart = -1;
+  int anchor = -1;
+  Vec3d center{0, 0, 0};
+  double reach = 0;
 };
 
 // Intersections of a line with the surface, ascending in t, with the element each lies on (-1 for analytic surfaces).
