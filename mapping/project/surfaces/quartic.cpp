@@ -43,10 +43,11 @@ int solve_quartic(const double c[5], double roots[4]) {
     roots[n++] = t;
   }
   std::sort(roots, roots + n);
-  // The two halves of a double root polish to the same t: count it once.
+  // The two halves of a double root (Newton converges only linearly there) end within about sqrt(eps) of each other:
+  // count it once. (The torus solves in units of its radius: roots closer than 1e-6 R are one grazing contact.)
   int m = 0;
   for (int i = 0; i < n; ++i)
-    if (m == 0 || roots[i] - roots[m - 1] > 1e-9 * std::max(1.0, std::abs(roots[i]))) roots[m++] = roots[i];
+    if (m == 0 || roots[i] - roots[m - 1] > 1e-6 * std::max(1.0, std::abs(roots[i]))) roots[m++] = roots[i];
   return m;
 }
 
