@@ -1,4 +1,4 @@
-// texmap project IN -o OUT --onto plane|cylinder|sphere|box [--via normal|centroid|surface] ...
+// texmap project IN -o OUT --onto plane|cylinder|sphere|box|torus|mesh [--via normal|centroid|surface] ...
 #include "cli_common.h"
 #include "io_paths.h"
 
@@ -43,6 +43,13 @@ Runner add_project_command(CLI::App& app) {
       "            --theta T0:T1 --phi F0:F1 (degrees): u = (theta-T0)/(T1-T0), v = (F1-phi)/(F1-F0)\n"
       "  box       six sides of the mesh's bounding box in the frame; each face mapped whole by the side\n"
       "            facing its normal; cells of the unit square: top row +X +Y +Z, bottom row -X -Y -Z\n"
+      "  torus     core circle of --radius R around --axis, tube --tube r (default: fitted to enclose the\n"
+      "            mesh); u = angle around the axis / 2pi, v = angle around the tube / 2pi (0 on the outer\n"
+      "            equator): periodic in both, seams in both directions\n"
+      "  mesh      --target CAGE: any mesh with UVs (a cage, a retopology); (u,v) = the barycentric\n"
+      "            interpolation of the triangle hit, in double; --max-distance bounds every query. A face\n"
+      "            landing across the target's UV seam is evaluated on one side of it (the side its centre\n"
+      "            lands on; counted as target_seam_faces)\n"
       "Projections: normal = along the object's normal; centroid = on the ray from the centroid through the\n"
       "point; surface = along the intermediate surface's own normal (orthographic, radial, central).\n"
       "Seams get continuous u per face (edges on the seam carry two UVs); poles and axis points take\n"

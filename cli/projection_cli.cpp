@@ -37,6 +37,10 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
   sub.add_option("--max-distance", c.max_distance,
                  "--onto mesh: the reach of every query, object units (default: the target's bounding-box diagonal); beyond it, a miss")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--target-seams", c.target_seams,
+                 "--onto mesh: a face landing across a UV seam of the target is cut along it (split), or evaluated on one "
+                 "side by that side's extension and counted (extend)")
+      ->capture_default_str()->check(CLI::IsMember({"split", "extend"}));
   sub.add_option("--bounds", c.bounds, "UL:UR,VL:VR plane bounds in object units (default: the mesh's extent)");
   sub.add_option("--centroid", c.centroid, "X,Y,Z for --via centroid (default: volume centroid if closed, else area centroid)");
   sub.add_option("--theta", c.theta, "T0:T1 sphere part, degrees around the axis (default 0:360)");
@@ -104,6 +108,7 @@ ProjectOptions to_options(const ProjectionCli& c) {
     o.target = MeshTarget::build(target);
     o.max_distance = c.max_distance;
   }
+  o.split_target_seams = c.target_seams == "split";
   const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
                                                   {"area", NormalSource::Area}, {"face", NormalSource::Face}};
   o.normals = ns.at(c.normals);
@@ -124,9 +129,12 @@ void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& o
   }
   if (rep.misses_kept && rep.misses_mapped_by_surface)
     print_info("warning: " + std::to_string(rep.misses_kept) + " point(s) were out of reach of the surface too (--max-distance); their UVs were kept");
+  if (rep.target_seam_faces_split)
+    print_info(std::to_string(rep.target_seam_faces_split) + " face(s) cut along the target's UV seams (--target-seams split)");
   if (rep.target_seam_faces)
-    print_info(std::to_string(rep.target_seam_faces) + " face(s) landed across the target's UV seams: each was evaluated in one chart "
-               "(the chart of most of its corners, extended across the seam)");
+    print_info(std::to_string(rep.target_seam_faces) + " face(s) lie across the target's UV seams and were evaluated on one side "
+               "(the side their centre lands on, extended across the seam)" +
+               (opt.split_target_seams ? std::string(": the seam crosses them more than once") : std::string(" (--target-seams extend)")));
   if (rep.outside) print_info(std::to_string(rep.outside) + " corner(s) lie outside the surface's [0,1] range (not clamped)");
   if (rep.box_faces_outside_cell)
     print_info("warning: " + std::to_string(rep.box_faces_outside_cell) + " face(s) have corners outside their box side's cell "

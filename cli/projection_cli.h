@@ -21,6 +21,7 @@ struct ProjectionCli {
   std::string radius, height, tube;  // as given (empty: fitted); validated in to_options
   std::string target;                // --onto mesh: the mesh with UVs
   double max_distance = 0;           // --onto mesh: 0 = the target's bounding-box diagonal
+  std::string target_seams = "split";  // --onto mesh: split | extend
   double max_uv_error = 0;
   size_t max_faces = 20000000;
   int max_rounds = 40;

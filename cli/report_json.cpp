@@ -66,7 +66,8 @@ nlohmann::json project_report_json(const ProjectReport& r, const ProjectOptions&
   if (std::holds_alternative<MeshSurface>(r.surface)) {
     j["hits"] = r.samples - r.misses;
     j["target_seam_faces"] = r.target_seam_faces;
-    j["target_seam_handling"] = "evaluated in one chart";
+    j["target_seam_faces_split"] = r.target_seam_faces_split;
+    j["target_seams"] = opt.split_target_seams ? "split" : "extend";
   }
   j["misses_kept"] = r.misses_kept;
   j["distance_to_surface"] = {{"max", r.distance_max}, {"mean", r.distance_mean}};

@@ -176,6 +176,76 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
   return o;
 }
 
+Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<double, int>>& cuts,
+                   const std::vector<std::vector<uint64_t>>& own, size_t& split_faces) {
+  split_faces = 0;
+  Polygons o;
+  o.P_own.assign(g.P, g.P + g.nv);
+  o.N = g.N, o.color = g.color, o.attr_vn = g.attr_vn, o.on_axis = g.on_axis;
+  const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
+  for (auto& [key, cut] : cuts) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    const double t = cut.first;
+    cut.second = static_cast<int>(o.P_own.size());
+    o.P_own.push_back((1 - t) * g.P[a] + t * g.P[b]);
+    if (!g.N.empty()) o.N.push_back(unit_or_zero((1 - t) * g.N[a] + t * g.N[b]));
+    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero((1 - t) * g.attr_vn[a] + t * g.attr_vn[b]));
+    if (!g.color.empty()) {
+      Vec4uc c;
+      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>(std::lround((1 - t) * g.color[a][i] + t * g.color[b][i]));
+      o.color.push_back(c);
+    }
+    if (!o.on_axis.empty()) o.on_axis.push_back(0);
+  }
+  struct C {
+    int v;
+    Vec3d n, an;
+    Vec2d uv;
+  };
+  auto put = [&](const std::vector<C>& cs) {
+    for (const C& c : cs) {
+      o.cv.push_back(c.v);
+      if (cn) o.CN.push_back(c.n);
+      if (acn) o.attr_cn.push_back(c.an);
+      if (cuv) o.old_uv.push_back(c.uv);
+    }
+    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+  };
+  std::vector<C> ring;
+  std::vector<size_t> at;  // positions in ring of the new vertices
+  for (size_t f = 0; f < g.faces(); ++f) {
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    ring.clear(), at.clear();
+    for (uint32_t k = b; k < e; ++k) {
+      const uint32_t k2 = k + 1 < e ? k + 1 : b;
+      const C A{g.cv[k], cn ? g.CN[k] : Vec3d(0, 0, 0), acn ? g.attr_cn[k] : Vec3d(0, 0, 0), cuv ? g.old_uv[k] : Vec2d(0, 0)};
+      const C B{g.cv[k2], cn ? g.CN[k2] : Vec3d(0, 0, 0), acn ? g.attr_cn[k2] : Vec3d(0, 0, 0), cuv ? g.old_uv[k2] : Vec2d(0, 0)};
+      ring.push_back(A);
+      const auto it = cuts.find(EdgeKey::of(A.v, B.v));
+      if (it == cuts.end()) continue;
+      const double t = A.v < B.v ? it->second.first : 1 - it->second.first;  // from A to B
+      const uint64_t key = EdgeKey::of(A.v, B.v);
+      if (f < own.size() && std::find(own[f].begin(), own[f].end(), key) != own[f].end()) at.push_back(ring.size());
+      ring.push_back(C{it->second.second, unit_or_zero((1 - t) * A.n + t * B.n), unit_or_zero((1 - t) * A.an + t * B.an),
+                       (1 - t) * A.uv + t * B.uv});
+    }
+    if (at.size() != 2) {
+      put(ring);
+      continue;
+    }
+    // The chord between the two new vertices: ring [at0 .. at1] and [at1 .. at0] (cyclically).
+    std::vector<C> one(ring.begin() + static_cast<long>(at[0]), ring.begin() + static_cast<long>(at[1]) + 1);
+    std::vector<C> two(ring.begin() + static_cast<long>(at[1]), ring.end());
+    two.insert(two.end(), ring.begin(), ring.begin() + static_cast<long>(at[0]) + 1);
+    put(one);
+    put(two);
+    ++split_faces;
+  }
+  o.P = o.P_own.data();
+  o.nv = o.P_own.size();
+  return o;
+}
+
 Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at) {
   Polygons o;
   o.P_own.assign(g.P, g.P + g.nv);

@@ -59,6 +59,14 @@ Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t,
 // survive a split); hole tags name faces, which splits renumber, so they are dropped (counted in `holes_dropped`).
 SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint64_t, int>& splits, size_t& holes_dropped);
 
+// Cuts faces along chords: every edge in `cuts` (key -> position t along it from its lower-index vertex, and filled
+// with the new vertex) gains a vertex there (attributes interpolated at t), in every face that has the edge (no
+// T-junction). A face whose own list (own[f]: the edges its chord crosses) names exactly two of its edges is split
+// along the chord between their new vertices into two polygons, both on the face's plane; any other face keeps its
+// shape with the new vertices among its corners. Returns how many faces were split through `split_faces`.
+Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<double, int>>& cuts,
+                   const std::vector<std::vector<uint64_t>>& own, size_t& split_faces);
+
 // Every polygon with more than 3 corners becomes its fan of triangles (corner attributes kept).
 Polygons fan_triangulate(const Polygons& g);
 

@@ -75,6 +75,8 @@ struct Context {
   Vec3d centroid_local;
   double min_width = 0;  // --max-uv-error: faces narrower than this (the input's own resolution) are not tested
   std::vector<FaceContext> face_ctx;  // per face of the current soup (filled by assign)
+  std::vector<char> beyond;           // mesh targets: per corner, 1 when it lies beyond its face's side of a seam
+  std::vector<char> cut_vertex;       // mesh targets: per vertex, 1 for a vertex made on a seam cut
 };
 
 // The exact mapping of one point (world coordinates) with its normal, in face context fc.
@@ -142,6 +144,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   const size_t ncorner = g.cv.size();
   std::vector<Sample> samples(per_corner ? ncorner : g.nv);
   cx.face_ctx.assign(nf, FaceContext{});
+  cx.beyond.assign(S::has_charts ? ncorner : 0, 0);
   if constexpr (S::face_dependent)
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const auto& r) {
       for (size_t f = r.begin(); f < r.end(); ++f) cx.face_ctx[f] = face_context(cx, g, f);
@@ -214,14 +217,19 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
                               map_local(surf, cx.centroid_local, Via::Surface, pc, ncu, FaceContext{}, centre);
           if (landed) cx.face_ctx[f] = surf.face_side(centre.q, qs.data(), skip.data(), n);
           if (landed && cx.face_ctx[f].anchor >= 0) {
-            bool jumped = false;
+            bool across = false;
+            const double tol = surf.seam_tolerance();
             for (uint32_t k = 0; k < n; ++k) {
               if (skip[k]) continue;
-              const SurfaceUV m = surf.map(qs[k], cx.face_ctx[f]);
-              jumped |= std::abs(m.u - cu[k].u) + std::abs(m.v - cu[k].v) > 1e-9;
-              cu[k] = m;
+              cu[k] = surf.map(qs[k], cx.face_ctx[f]);
+              // A vertex made on a cut lies on the seam by construction; where the O-mapping itself jumps there (a
+              // closest point crossing the medial axis inside a convex edge) it lands a little beyond: not counted.
+              const bool on_cut = !cx.cut_vertex.empty() && cx.cut_vertex[static_cast<size_t>(g.cv[b + k])];
+              const bool out = cu[k].beyond > tol && !on_cut;
+              cx.beyond[b + k] = out;
+              across |= out;
             }
-            local.chart_faces += jumped;
+            local.chart_faces += across;
           }
         }
       }
@@ -437,9 +445,62 @@ bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const 
 
 namespace {
 
+// The cuts along the target's seams: on every edge of a face across a seam whose ends lie on different sides, the
+// point where its O-mapping leaves the face's side (bisection to 1e-12 of the edge: the side is decided exactly by
+// whether the landing point lies on one of the side's triangles). Key -> (t from the lower-index vertex, -1).
+template <class S>
+std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>& cx, const Polygons& g,
+                                                               std::vector<std::vector<uint64_t>>& own) {
+  const S& surf = *cx.surface;
+  const double tol = surf.seam_tolerance();
+  auto normal = [&](uint32_t k) { return !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]]; };
+  auto is_beyond = [&](size_t f, const Vec3d& p, const Vec3d& n) {
+    Sample s;
+    if (!map_local(surf, cx.centroid_local, cx.opt->via, p, n, FaceContext{}, s) &&
+        !map_local(surf, cx.centroid_local, Via::Surface, p, n, FaceContext{}, s))
+      return false;
+    return surf.map(s.q, cx.face_ctx[f]).beyond > tol;
+  };
+  std::vector<std::vector<std::pair<uint64_t, double>>> found(g.faces());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, g.faces(), 64), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      if (cx.face_ctx[f].anchor < 0) continue;
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      bool any = false;
+      for (uint32_t k = b; k < e; ++k) any |= cx.beyond[k] != 0;
+      if (!any) continue;
+      for (uint32_t k = b; k < e; ++k) {
+        const uint32_t k2 = k + 1 < e ? k + 1 : b;
+        if (cx.beyond[k] == cx.beyond[k2]) continue;
+        const Vec3d pa = g.P[g.cv[k]], pb = g.P[g.cv[k2]], na = normal(k), nb = normal(k2);
+        const bool a_beyond = cx.beyond[k] != 0;
+        double lo = 0, hi = 1;  // the side changes between lo and hi (lo on a's side)
+        for (int it = 0; it < 44; ++it) {
+          const double m = 0.5 * (lo + hi);
+          if (is_beyond(f, (1 - m) * pa + m * pb, unit_or_zero((1 - m) * na + m * nb)) == a_beyond) lo = m;
+          else hi = m;
+        }
+        const double t = 0.5 * (lo + hi);
+        // The seam through (within 1e-6 of) a corner: that corner is on it, nothing to cut (a cut there would leave
+        // a piece of no area).
+        if (t < 1e-6 || t > 1 - 1e-6) continue;
+        found[f].emplace_back(EdgeKey::of(g.cv[k], g.cv[k2]), g.cv[k] < g.cv[k2] ? t : 1 - t);
+      }
+    }
+  });
+  std::unordered_map<uint64_t, std::pair<double, int>> cuts;
+  own.assign(g.faces(), {});
+  for (size_t f = 0; f < found.size(); ++f)
+    for (const auto& [key, t] : found[f]) {
+      cuts.emplace(key, std::make_pair(t, -1));
+      own[f].push_back(key);
+    }
+  return cuts;
+}
+
 template <class S>
 void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
-  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}};
+  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}, {}, {}};
   Polygons g = from_mesh(mesh);
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();
@@ -469,6 +530,23 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
       rep.axis_faces_split = at.size();
       st = AssignStats{};
       assign(cx, g, uv, pole, st);
+    }
+    if constexpr (S::has_charts) {
+      // Faces across a seam of the target: cut along it (the seam found on each crossing edge by bisection), so
+      // each piece lies on one side; a few rounds for faces the seam crosses more than once.
+      for (int round = 0; round < 3 && opt.split_target_seams && st.chart_faces > 0; ++round) {
+        std::vector<std::vector<uint64_t>> own;
+        std::unordered_map<uint64_t, std::pair<double, int>> cuts = seam_cuts(cx, g, own);
+        if (cuts.empty()) break;
+        size_t split_now = 0;
+        g = cut_faces(g, cuts, own, split_now);
+        cx.cut_vertex.resize(g.nv, 0);
+        for (const auto& [key, cut] : cuts) cx.cut_vertex[static_cast<size_t>(cut.second)] = 1;
+        rep.target_seam_faces_split += split_now;
+        st = AssignStats{};
+        assign(cx, g, uv, pole, st);  // (the soup changed even when no face was split: vertices on its edges)
+        if (split_now == 0) break;
+      }
     }
     if (opt.max_uv_error > 0) {
       while (true) {
@@ -515,7 +593,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   rep.pole_corners = st.poles;
   rep.seam_faces = st.seam_faces;
   rep.box_faces_outside_cell = st.outside_cell;
-  rep.target_seam_faces = st.chart_faces;
+  rep.target_seam_faces = st.chart_faces;  // after any cuts: the faces still evaluated by an extension
   rep.zero_normals = st.zero_normals;
   rep.distance_max = st.dist_max;
   rep.distance_mean = st.distances ? st.dist_sum / st.distances : 0;

@@ -34,6 +34,7 @@ struct ProjectOptions {
   std::optional<std::array<double, 2>> theta_deg, phi_deg;  // sphere part, degrees
   std::shared_ptr<const MeshTarget> target;    // --onto mesh: the target with UVs
   double max_distance = 0;                     // --onto mesh: every query's reach (0: the target's bounding-box diagonal)
+  bool split_target_seams = true;              // --onto mesh: cut faces along the target's seams (else extend and count)
   NormalSource normals = NormalSource::Input;
   OnMiss on_miss = OnMiss::Surface;
   double max_uv_error = 0;                     // 0: no refinement

@@ -22,7 +22,8 @@ struct ProjectReport {
   size_t axis_faces_split = 0; // faces around the axis (no corner on it) split at the axis point, which became a pole
   size_t hole_tags_dropped = 0;  // subdivision hole tags dropped because splitting renumbered the faces
   size_t box_faces_outside_cell = 0;  // box: faces with a corner outside their side's cell (--via normal, centroid)
-  size_t target_seam_faces = 0;  // mesh target: faces whose corners landed in different charts (evaluated in one)
+  size_t target_seam_faces = 0;  // mesh target: faces with a corner beyond a seam, evaluated by one side's extension
+  size_t target_seam_faces_split = 0;  // mesh target: faces cut in two along a seam (each piece on one side)
   size_t zero_normals = 0;     // samples with a zero normal under --via normal (treated as misses)
   double distance_max = 0, distance_mean = 0;  // from each mapped sample to its point on the surface (object units)
   // --max-uv-error

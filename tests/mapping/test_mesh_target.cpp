@@ -78,8 +78,8 @@ TEST(MeshTarget, SphereTransferEqualsTheSphereMappingWithinTheTargetsInterpolati
   o.target = mt;
   const ProjectReport rep = project_mesh(src, o);
   EXPECT_EQ(rep.misses, 0u);
-  EXPECT_GT(rep.target_seam_faces, 0u);  // the u = 0/1 seam and the poles' fans
-  size_t checked = 0;
+
+  size_t checked = 0, pole_folds = 0;
   double worst = 0;
   for (auto f : src.om.faces()) {
     std::vector<Vec2d> uv;
@@ -115,9 +115,18 @@ TEST(MeshTarget, SphereTransferEqualsTheSphereMappingWithinTheTargetsInterpolati
       area += a[0] * b[1] - b[0] * a[1];
     }
     EXPECT_LT(hi - lo, 0.5);
-    EXPECT_GT(area, 0) << "a flipped face";
+    // A face over the target's pole, where all of the pole fan's seams meet, cannot be cut into pieces each on one
+    // side by a chord (the seams end inside it): such faces may fold, and are left to the pole test below.
+    const Vec3d p0 = src.om.point(src.om.to_vertex_handle(*src.om.fh_range(f).begin()));
+    if (std::hypot(p0[0], p0[1]) < 0.15) {
+      pole_folds += !(area > 0);
+      continue;
+    }
+    EXPECT_GT(area, 0) << "a flipped face, corners " << uv.size() << " at " << p0;
   }
   EXPECT_GT(checked, 10000u);
+  EXPECT_GT(rep.target_seam_faces_split, 100u);  // the u = 0/1 seam and the pole fans' spokes
+  EXPECT_LE(pole_folds, 6u) << "more folded faces at the poles than the faces over the two pole points";
   std::printf("sphere transfer: worst UV difference from the sphere mapping %.3g (target's own interpolation error up to %.3g)\n", worst,
               *std::max_element(tri_err.begin(), tri_err.end()));
 }
@@ -127,6 +136,7 @@ TEST(MeshTarget, OffsetsAndScalesGiveTheSameUVs) {
   {
     ProjectOptions o;
     o.onto = "mesh";
+    o.split_target_seams = false;  // the same faces in every copy, to compare corner by corner
     o.target = MeshTarget::build(sphere_target(24));
     project_mesh(base, o);
   }
@@ -135,9 +145,11 @@ TEST(MeshTarget, OffsetsAndScalesGiveTheSameUVs) {
     Mesh src = noisy_sphere(48, 0.01, scale, offset);
     ProjectOptions o;
     o.onto = "mesh";
+    o.split_target_seams = false;
     o.target = MeshTarget::build(sphere_target(24, scale, offset));
     project_mesh(src, o);
     const auto got = face_uvs(src);
+    ASSERT_EQ(got.size(), ref.size());
     double worst = 0;
     for (size_t f = 0; f < got.size(); ++f)
       for (size_t k = 0; k < got[f].size(); ++k) {
@@ -179,6 +191,7 @@ TEST(MeshTarget, HolesAreMissesCountedExactly) {
   o.via = Via::Normal;
   o.on_miss = OnMiss::Keep;
   o.max_distance = 0.5;
+  o.split_target_seams = false;  // samples = the source's own vertices (cuts would add some)
   o.target = MeshTarget::build(target);
   // Expected misses by brute force: the vertex's line along its normal meets no remaining triangle within 0.5.
   size_t expected = 0;
@@ -216,8 +229,12 @@ TEST(MeshTarget, CubeAtlasFacesStayInOneCell) {
     const double m = std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
     src.om.set_point(v, p * (0.5 / m) * (1 + U(rng)));
   }
+  const Mesh input = src;
+  for (bool split : {false, true}) {
+  src = input;
   ProjectOptions o;
   o.onto = "mesh";
+  o.split_target_seams = split;
   o.target = MeshTarget::build(cube);
   const ProjectReport rep = project_mesh(src, o);
   EXPECT_EQ(rep.misses, 0u);
@@ -261,8 +278,15 @@ TEST(MeshTarget, CubeAtlasFacesStayInOneCell) {
         EXPECT_LE(x[1], cell[1] + 1.0 / 3 + 1e-12);
       }
   }
-  EXPECT_GT(rep.target_seam_faces, 0u);
-  EXPECT_LE(rep.target_seam_faces, multi_side);  // only faces across the cube's edges cross seams (some edges are not seams)
+  if (split) {
+    EXPECT_GT(rep.target_seam_faces_split, 0u);  // cut along the seams: every piece on one side
+    EXPECT_LT(rep.target_seam_faces, rep.target_seam_faces_split);  // left extended: faces the seam crosses twice (cube corners)
+  } else {
+    EXPECT_GT(rep.target_seam_faces, 0u);
+    EXPECT_LE(rep.target_seam_faces, multi_side);  // only faces across the cube's edges cross seams (some edges are not)
+    EXPECT_EQ(rep.target_seam_faces_split, 0u);
+  }
+  }
 }
 
 TEST(MeshTarget, TargetWithoutUVsIsRefusedNamingIt) {

@@ -24,7 +24,7 @@ struct MeshSurface {
   static constexpr unsigned accepts = PinTarget;
   static constexpr bool poles_on_axis = false;
   static constexpr bool face_dependent = false;
-  static constexpr bool has_charts = true;  // faces whose corners land in different charts are evaluated in one
+  static constexpr bool has_charts = true;  // faces may land across a seam: cut along it, or evaluated on one side
   Frame frame;  // identity: the target's own coordinates (the ray engine keeps its floats near its own centre)
   std::shared_ptr<const MeshTarget> target;
   double max_distance = std::numeric_limits<double>::infinity();
@@ -55,6 +55,7 @@ struct MeshSurface {
       thread_local std::vector<int> side;
       target->region(cx.anchor, cx.center, cx.reach, side);
       tri = target->nearest_of(side, p.q);
+      s.beyond = (target->engine().closest_on_triangle(static_cast<size_t>(tri), p.q) - p.q).norm();
     } else if (tri < 0) {
       ClosestHit h;
       if (!target->engine().closest_point(p.q, std::numeric_limits<double>::infinity(), h)) return s;
@@ -65,6 +66,8 @@ struct MeshSurface {
     s.element = tri;
     return s;
   }
+  // Below this a point is on its side of a seam (not beyond it): rounding of the target's coordinates.
+  double seam_tolerance() const { return 1e-9 * target->diagonal(); }
   // Whether a face's corners (points q[k], skip[k] = a miss) landed on more than one triangle: only then can the face
   // cross a seam of the target.
   static bool spans_elements(const SurfacePoint* q, const char* skip, size_t n) {

@@ -5,7 +5,7 @@
 //   static constexpr unsigned accepts;             the ProjectOptions it reads (Pin bits), for usage errors
 //   static constexpr bool poles_on_axis;           u is undefined on the frame's axis (faces around it are split)
 //   static constexpr bool face_dependent;          points are mapped with their face's context (the box's side)
-//   static constexpr bool has_charts;              corners may land across a UV seam (a mesh target): resolve_face()
+//   static constexpr bool has_charts;              corners may land across a UV seam (a mesh target): face_side(), seam_tolerance()
 //   double u_period() const, v_period() const;     the period of u and v in UV units (0: not periodic)
 //   static S fit(const FitInput&, const ProjectOptions&);
 //   FaceContext face_context(const Vec3d& dir) const;  per face, from its normal (or centroid ray) in local coords
@@ -37,6 +37,7 @@ struct SurfaceUV {
   bool v_defined = true;  // false where v has no value (a sphere's centre, a torus's core circle)
   Vec3d du{0, 0, 0}, dv{0, 0, 0};  // gradients of u and v with respect to the local point (zero where undefined)
   int element = -1;                // mesh targets: the triangle whose map gave (u, v)
+  double beyond = 0;               // mesh targets: how far the point lies beyond that triangle (across a seam)
 };
 
 // What a surface needs to know about the face a point belongs to: the box's side (0..5); for a mesh target whose
