@@ -65,6 +65,10 @@ target_link_libraries(texmap_bench_patch PRIVATE texmap_testsupport texmap_patch
 target_include_directories(texmap_bench_patch PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME bench_patch_smoke COMMAND texmap_bench_patch --quick)
 
+add_executable(texmap_bench_ray bench/bench_ray.cpp)
+target_link_libraries(texmap_bench_ray PRIVATE texmap_testsupport texmap_cgalref texmap_mapping TBB::tbb)
+add_test(NAME bench_ray_smoke COMMAND texmap_bench_ray --triangles 20000 --queries 20000)
+
 add_subdirectory(fuzz)
 
 # find_package(texmap) from another project: install into a temporary prefix, build tests/consumer against it, run it.

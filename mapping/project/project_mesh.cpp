@@ -77,6 +77,7 @@ struct Context {
   std::vector<FaceContext> face_ctx;  // per face of the current soup (filled by assign)
   std::vector<char> beyond;           // mesh targets: per corner, 1 when it lies beyond its face's side of a seam
   std::vector<char> cut_vertex;       // mesh targets: per vertex, 1 for a vertex made on a seam cut
+  std::vector<Sample> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
 };
 
 // The exact mapping of one point (world coordinates) with its normal, in face context fc.
@@ -142,7 +143,12 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   const bool per_corner = S::face_dependent || !g.CN.empty();
   const size_t nf = g.faces();
   const size_t ncorner = g.cv.size();
-  std::vector<Sample> samples(per_corner ? ncorner : g.nv);
+  // Per-vertex samples of earlier rounds stay valid: every soup operation (split, cut_faces, split_faces_at) keeps
+  // the vertices it had, at their indices and with their normals, and appends the new ones. Only those are mapped.
+  std::vector<Sample>& samples = cx.vertex_samples;
+  const size_t known = per_corner ? 0 : std::min(samples.size(), g.nv);
+  if (per_corner) samples.assign(ncorner, Sample{});
+  else samples.resize(g.nv);
   cx.face_ctx.assign(nf, FaceContext{});
   cx.beyond.assign(S::has_charts ? ncorner : 0, 0);
   if constexpr (S::face_dependent)
@@ -155,7 +161,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     for (size_t f = 0; f < nf; ++f)
       for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) face_of_corner[k] = static_cast<uint32_t>(f);
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 1024), [&](const auto& r) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(known, samples.size(), 1024), [&](const auto& r) {
     for (size_t i = r.begin(); i < r.end(); ++i) {
       if (per_corner) {
         const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
@@ -446,7 +452,7 @@ bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const 
 namespace {
 
 // The cuts along the target's seams: on every edge of a face across a seam whose ends lie on different sides, the
-// point where its O-mapping leaves the face's side (bisection to 1e-12 of the edge: the side is decided exactly by
+// point where its O-mapping leaves the face's side (bisection to 1e-10 of the edge: the side is decided exactly by
 // whether the landing point lies on one of the side's triangles). Key -> (t from the lower-index vertex, -1).
 template <class S>
 std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>& cx, const Polygons& g,
@@ -475,7 +481,7 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
         const Vec3d pa = g.P[g.cv[k]], pb = g.P[g.cv[k2]], na = normal(k), nb = normal(k2);
         const bool a_beyond = cx.beyond[k] != 0;
         double lo = 0, hi = 1;  // the side changes between lo and hi (lo on a's side)
-        for (int it = 0; it < 44; ++it) {
+        for (int it = 0; it < 34; ++it) {
           const double m = 0.5 * (lo + hi);
           if (is_beyond(f, (1 - m) * pa + m * pb, unit_or_zero((1 - m) * na + m * nb)) == a_beyond) lo = m;
           else hi = m;
@@ -500,7 +506,7 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 
 template <class S>
 void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
-  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}, {}, {}};
+  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}, {}, {}, {}};
   Polygons g = from_mesh(mesh);
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();

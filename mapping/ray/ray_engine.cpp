@@ -285,21 +285,31 @@ bool RayEngine::nearest_hit(const Vec3d& o, const Vec3d& d, double tmin, double 
 
 bool RayEngine::closest_point(const Vec3d& p, double max_distance, ClosestHit& hit, int group) const {
   if (tris_.empty()) return false;
-  RayEngineAccess::PointPass pass;
-  pass.engine = this;
-  pass.p = p;
-  pass.group = group;
   const Vec3d lp = p - origin_;
-  RTCPointQuery q;
-  q.x = static_cast<float>(lp[0]), q.y = static_cast<float>(lp[1]), q.z = static_cast<float>(lp[2]);
-  q.time = 0;
-  q.radius = static_cast<float>(std::min(max_distance + impl_->margin, 3.0e38));
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  rtcPointQuery(impl_->scene, &q, &ctx, &RayEngineAccess::point_query, &pass);
-  if (pass.best.triangle < 0 || pass.best.distance > max_distance) return false;
-  hit = pass.best;
-  return true;
+  // Embree walks the tree in no particular order, so a query that starts with a wide radius visits much of it
+  // before the radius shrinks. Start small and widen: a point near the surface (a scan's vertex near its cage) is
+  // answered by the first, cheap query; a hit within radius r is the closest overall (anything closer is within r).
+  double r = std::min(max_distance, std::max(diagonal_ * 0x1p-14, impl_->margin));
+  while (true) {
+    RayEngineAccess::PointPass pass;
+    pass.engine = this;
+    pass.p = p;
+    pass.group = group;
+    RTCPointQuery q;
+    q.x = static_cast<float>(lp[0]), q.y = static_cast<float>(lp[1]), q.z = static_cast<float>(lp[2]);
+    q.time = 0;
+    q.radius = static_cast<float>(std::min(r + impl_->margin, 3.0e38));
+    RTCPointQueryContext ctx;
+    rtcInitPointQueryContext(&ctx);
+    rtcPointQuery(impl_->scene, &q, &ctx, &RayEngineAccess::point_query, &pass);
+    if (pass.best.triangle >= 0 && pass.best.distance <= r) {
+      if (pass.best.distance > max_distance) return false;
+      hit = pass.best;
+      return true;
+    }
+    if (r >= max_distance) return false;
+    r = std::min(max_distance, r * 2);
+  }
 }
 
 }  // namespace texmap

@@ -264,12 +264,14 @@ TEST(MeshTarget, CubeAtlasFacesStayInOneCell) {
     for (const auto& x : uv) c += x / double(uv.size());
     const Vec2d cell(std::floor(c[0] * 4) / 4, std::floor(c[1] * 3) / 3);
     const double slack = 2 * (1.0 / 3) * diam + 1e-12;  // 1/3 UV per object unit in v, 1/4 in u
-    // No face interpolates across a seam: its UV extent is that of its own size (a jump across a seam is a cell,
-    // 0.25 or more). Across the cross's continuous borders (-Y to +Z, say) a face may span two cells.
+    // No face interpolates across a seam: a jump across one is at least a cell's width (0.25), while a face's own
+    // UV extent is about its size (0.2 object units at most here, 1/3 UV per unit; a corner extended around a cube
+    // corner goes a little farther). Across the cross's continuous borders (-Y to +Z, say) a face may span two cells.
     double uv_diam = 0;
     for (const auto& x : uv)
       for (const auto& y : uv) uv_diam = std::max(uv_diam, (x - y).norm());
-    EXPECT_LE(uv_diam, slack);
+    EXPECT_LT(uv_diam, 0.2);
+    EXPECT_LE(uv_diam, 1.5 * slack);
     if (!several)  // a face on one side of the cube: inside its cell exactly
       for (const auto& x : uv) {
         EXPECT_GE(x[0], cell[0] - 1e-12);

@@ -32,6 +32,9 @@ CgalReference::CgalReference(const std::vector<Vec3d>& points, const std::vector
   impl_->tree.insert(impl_->tris.begin(), impl_->tris.end());
   impl_->tree.build();
   impl_->tree.accelerate_distance_queries();
+  // The distance-query search tree is built lazily by the first query: build it here, so queries from many
+  // threads only read.
+  if (!impl_->tris.empty()) impl_->tree.closest_point(impl_->tris.front().vertex(0));
 }
 
 CgalReference::~CgalReference() = default;
