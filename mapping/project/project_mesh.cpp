@@ -68,16 +68,38 @@ struct Sample {
   bool missed = false;     // the asked-for O-mapping missed (whatever happened next)
 };
 
+// What assign keeps of a sample, per vertex (or corner) of the soup: 40 bytes, not the 150 of a Sample with its
+// gradients and landing point (the projection is memory-bound: a 2M-triangle mesh has 1M of these). The landing
+// points are kept apart, and only for surfaces with charts (a mesh target needs them per face).
+struct Stored {
+  double u = 0, v = 0, dist = 0;
+  bool u_defined = true, v_defined = true, miss = false, fell_back = false, missed = false;
+  static Stored of(const Sample& s) {
+    Stored o;
+    o.u = s.uv.u, o.v = s.uv.v, o.dist = s.dist;
+    o.u_defined = s.uv.u_defined, o.v_defined = s.uv.v_defined;
+    o.miss = s.miss, o.fell_back = s.fell_back, o.missed = s.missed;
+    return o;
+  }
+};
+
+// A corner's (u, v) while its face is resolved.
+struct CornerUV {
+  double u = 0, v = 0;
+  bool u_defined = true, v_defined = true;
+};
+
 template <class S>
 struct Context {
-  const S* surface;
-  const ProjectOptions* opt;
-  Vec3d centroid_local;
+  const S* surface = nullptr;
+  const ProjectOptions* opt = nullptr;
+  Vec3d centroid_local{0, 0, 0};
   double min_width = 0;  // --max-uv-error: faces narrower than this (the input's own resolution) are not tested
   std::vector<FaceContext> face_ctx;  // per face of the current soup (filled by assign)
   std::vector<char> beyond;           // mesh targets: per corner, 1 when it lies beyond its face's side of a seam
   std::vector<char> cut_vertex;       // mesh targets: per vertex, 1 for a vertex made on a seam cut
-  std::vector<Sample> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
+  std::vector<Stored> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
+  std::vector<SurfacePoint> landed;           // surfaces with charts: where each sample landed
 };
 
 // The exact mapping of one point (world coordinates) with its normal, in face context fc.
@@ -145,10 +167,11 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   const size_t ncorner = g.cv.size();
   // Per-vertex samples of earlier rounds stay valid: every soup operation (split, cut_faces, split_faces_at) keeps
   // the vertices it had, at their indices and with their normals, and appends the new ones. Only those are mapped.
-  std::vector<Sample>& samples = cx.vertex_samples;
+  std::vector<Stored>& samples = cx.vertex_samples;
   const size_t known = per_corner ? 0 : std::min(samples.size(), g.nv);
-  if (per_corner) samples.assign(ncorner, Sample{});
+  if (per_corner) samples.assign(ncorner, Stored{});
   else samples.resize(g.nv);
+  if (S::has_charts) cx.landed.resize(samples.size());
   cx.face_ctx.assign(nf, FaceContext{});
   cx.beyond.assign(S::has_charts ? ncorner : 0, 0);
   if constexpr (S::face_dependent)
@@ -163,12 +186,15 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(known, samples.size(), 1024), [&](const auto& r) {
     for (size_t i = r.begin(); i < r.end(); ++i) {
+      Sample smp;
       if (per_corner) {
         const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
-        samples[i] = sample_point(cx, g.P[g.cv[i]], n, S::face_dependent ? cx.face_ctx[face_of_corner[i]] : FaceContext{}, i, true);
+        smp = sample_point(cx, g.P[g.cv[i]], n, S::face_dependent ? cx.face_ctx[face_of_corner[i]] : FaceContext{}, i, true);
       } else {
-        samples[i] = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], FaceContext{}, i, false);
+        smp = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], FaceContext{}, i, false);
       }
+      samples[i] = Stored::of(smp);
+      if (S::has_charts) cx.landed[i] = smp.q;
     }
   });
   for (const auto& s : samples) {
@@ -178,7 +204,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   // Vertices placed on the axis (where a face around it was split) are poles whatever rounding says.
   if (!g.on_axis.empty())
     for (size_t i = 0; i < samples.size(); ++i)
-      if (g.on_axis[per_corner ? g.cv[i] : i]) samples[i].uv.u_defined = false;
+      if (g.on_axis[per_corner ? g.cv[i] : i]) samples[i].u_defined = false;
   if (cx.opt->via == Via::Normal) {
     if (g.CN.empty()) {
       for (const auto& n : g.N) st.zero_normals += !(n.sqrnorm() > 0);
@@ -199,21 +225,25 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   tbb::combinable<AssignStats> part;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& range) {
     AssignStats& local = part.local();  // this thread's counts, summed into st below
-    std::vector<SurfaceUV> cu;
+    std::vector<CornerUV> cu;
     std::vector<double> x;
     std::vector<char> defined, skip;
     std::vector<SurfacePoint> qs;
     for (size_t f = range.begin(); f < range.end(); ++f) {
       const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
-      auto S_ = [&](uint32_t k) -> const Sample& { return samples[per_corner ? k : g.cv[k]]; };
+      auto at = [&](uint32_t k) -> size_t { return per_corner ? k : static_cast<size_t>(g.cv[k]); };
       cu.resize(n);
       skip.resize(n);
-      for (uint32_t k = 0; k < n; ++k) cu[k] = S_(b + k).uv, skip[k] = S_(b + k).miss;
+      for (uint32_t k = 0; k < n; ++k) {
+        const Stored& st_k = samples[at(b + k)];
+        cu[k] = CornerUV{st_k.u, st_k.v, st_k.u_defined, st_k.v_defined};
+        skip[k] = st_k.miss;
+      }
       if constexpr (S::has_charts) {
         // Corners on several triangles: the face is evaluated on the side of the target's seams its centre lands on
         // (MeshSurface::face_side); a face with a corner whose value that changes crosses a seam.
         qs.resize(n);
-        for (uint32_t k = 0; k < n; ++k) qs[k] = S_(b + k).q;
+        for (uint32_t k = 0; k < n; ++k) qs[k] = cx.landed[at(b + k)];
         if (S::spans_elements(qs.data(), skip.data(), n)) {
           Vec3d nc(0, 0, 0);
           for (uint32_t k = b; k < e; ++k) nc += !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]];
@@ -227,11 +257,12 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
             const double tol = surf.seam_tolerance();
             for (uint32_t k = 0; k < n; ++k) {
               if (skip[k]) continue;
-              cu[k] = surf.map(qs[k], cx.face_ctx[f]);
+              const SurfaceUV m = surf.map(qs[k], cx.face_ctx[f]);
+              cu[k] = CornerUV{m.u, m.v, m.u_defined, m.v_defined};
               // A vertex made on a cut lies on the seam by construction; where the O-mapping itself jumps there (a
               // closest point crossing the medial axis inside a convex edge) it lands a little beyond: not counted.
               const bool on_cut = !cx.cut_vertex.empty() && cx.cut_vertex[static_cast<size_t>(g.cv[b + k])];
-              const bool out = cu[k].beyond > tol && !on_cut;
+              const bool out = m.beyond > tol && !on_cut;
               cx.beyond[b + k] = out;
               across |= out;
             }
@@ -506,7 +537,8 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 
 template <class S>
 void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
-  Context<S> cx{&surface, &opt, surface.frame.local(rep.centroid), min_width, {}, {}, {}, {}};
+  Context<S> cx;
+  cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
   Polygons g = from_mesh(mesh);
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   FILE* out = csv.empty() ? nullptr : std::fopen((csv + "_speed.csv").c_str(), "w");
   if (out) std::fprintf(out, "surface,via,seconds_1,mcorners_1,seconds_n,mcorners_n,threads\n");
   const int repeat = triangles > 500000 ? 2 : 3;
-  for (std::string k : {"plane", "cylinder", "sphere", "box"})
+  for (std::string k : {"plane", "cylinder", "sphere", "box", "torus"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       ProjectOptions o;
       o.onto = k;

@@ -86,7 +86,7 @@ TEST(ProjectMesh, PoleCornersTakeTheirFaceMeanU) {
 // The same mesh moved far away and scaled gives the same UVs.
 TEST(ProjectMesh, InvariantUnderOffsetAndScale) {
   const Mesh base = shapes::uv_sphere(24, 12, 1.0, Vec3d(0.1, 0.2, 0.3), true);
-  for (std::string k : {"plane", "cylinder", "sphere", "box"})
+  for (std::string k : {"plane", "cylinder", "sphere", "box", "torus"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       ProjectOptions o;
       o.onto = k;
@@ -115,6 +115,10 @@ TEST(ProjectMesh, InvariantUnderOffsetAndScale) {
         // edge) and the hit moves by t (<= 0.75) times that; rays from the centroid to the first ring hit the
         // cylinder 3.9 units away at a grazing angle (amplification ~ 3.9^2). Both stay under 25x.
         if (via != Via::Surface) bound *= 25;
+        // The torus fitted to this sphere is a horn torus (tube 1.4 x the core radius, R = 0.55): its lines meet it in
+        // a quartic whose roots near the self-intersection move ~40x more than the cylinder's for the same rounding
+        // of the input (measured 3.8e-10 at scale 1e-6, offset 1e-3, where the cylinder's bound is 2.5e-11).
+        if (via != Via::Surface && k == "torus") bound *= 40;
         EXPECT_LT(worst, bound) << k << " " << to_string(via) << " scale " << scale << " offset " << offset;
       }
     }

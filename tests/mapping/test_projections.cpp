@@ -185,7 +185,7 @@ TEST(Projections, ZeroNormalsAndZeroAreaFacesStayFinite) {
     if (!m.om.is_boundary(h)) { EXPECT_TRUE(std::isfinite(m.om.texcoord2D(h)[0]) && std::isfinite(m.om.texcoord2D(h)[1])); }
   Mesh z = shapes::uv_sphere(8, 4);
   for (auto v : z.om.vertices()) z.om.set_point(v, Vec3d(1, 2, 3));  // every face zero-area, all points equal
-  for (std::string k : {"plane", "cylinder", "sphere", "box"})
+  for (std::string k : {"plane", "cylinder", "sphere", "box", "torus"})
     for (Via via : {Via::Normal, Via::Centroid, Via::Surface}) {
       Mesh w = z;
       o.onto = k;
