@@ -54,7 +54,14 @@ struct MeshSurface {
       // anchor in the neighbourhood's breadth-first order.
       thread_local std::vector<int> side;
       target->region(cx.anchor, cx.center, cx.reach, side);
-      tri = target->nearest_of(side, p.q);
+      const int nearest = target->nearest_of(side, p.q);
+      // The point's own triangle where it is on this side and agrees there to rounding: the value its vertex has in
+      // every other face, bit for bit (a vertex on an edge between two triangles of one chart is not a seam).
+      if (p.element >= 0 && p.element != nearest && std::find(side.begin(), side.end(), p.element) != side.end() &&
+          (target->uv_at(p.element, p.q) - target->uv_at(nearest, p.q)).norm() <= 1e-12)
+        tri = p.element;
+      else
+        tri = nearest;
       s.beyond = (target->engine().closest_on_triangle(static_cast<size_t>(tri), p.q) - p.q).norm();
     } else if (tri < 0) {
       ClosestHit h;
