@@ -7,6 +7,7 @@ add_executable(texmap
   cmd_hypertexture.cpp
   cmd_displace.cpp
   cmd_envmap.cpp
+  cmd_bake.cpp
   cmd_info.cpp
   cmd_lookup.cpp
   cmd_patch.cpp

@@ -108,6 +108,7 @@ Runner add_lookup_command(CLI::App& app);
 Runner add_preview_command(CLI::App& app);
 Runner add_bump_command(CLI::App& app);
 Runner add_envmap_command(CLI::App& app);
+Runner add_bake_command(CLI::App& app);
 Runner add_displace_command(CLI::App& app);
 Runner add_solid_command(CLI::App& app);
 Runner add_hypertexture_command(CLI::App& app);

@@ -59,6 +59,7 @@ int run_texmap(int argc, const char* const* argv) {
   reg(add_hypertexture_command);
   reg(add_patch_command);
   reg(add_envmap_command);
+  reg(add_bake_command);
   reg(add_batch_command);
   // The top-level list shows each command's first line; the rest of its description is the footer of its own --help.
   for (CLI::App* sub : app.get_subcommands({})) {

@@ -1,6 +1,7 @@
 # texmap_mapping: surfaces (S), projections (O), per-corner assignment over a mesh, UV quality; the ray engine
 # (Embree 3, inside ray/ray_engine.cpp only).
 add_library(texmap_mapping STATIC
+  bake/bake.cpp
   bump/bump.cpp
   bump/normal_map.cpp
   bump/surface_derivatives.cpp

@@ -40,6 +40,33 @@ TEST(CliMeshTarget, TransfersTheTargetsUVsAndReportsHitsAndSeams) {
   EXPECT_NE(r.err.find("fitted mesh: --target"), std::string::npos) << r.err;
 }
 
+// The box mapping (--via surface) is affine on every side, so a box-mapped target interpolates it exactly: a refined
+// copy of the target (its faces split on their own planes, as --max-uv-error does) must get from the transfer exactly
+// the UVs the box gives it directly. (Run by hand on CGAL's bunny, 75k faces refined to 77k: largest difference
+// 2.2e-16.)
+TEST(CliMeshTarget, BoxMappedTargetTransfersExactlyOntoARefinedCopy) {
+  test::TempDir d;
+  const std::string target = d.file("box.obj"), fine = d.file("fine.obj"), direct = d.file("direct.obj"), moved = d.file("moved.obj");
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + kData + "/torus.off -o " + target + " --onto box").exit_code, 0);
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + target + " -o " + fine + " --onto sphere --max-uv-error 0.002").exit_code, 0);
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + fine + " -o " + direct + " --onto box").exit_code, 0);
+  auto r = test::run(TEXMAP_BINARY, "project " + fine + " -o " + moved + " --onto mesh --target " + target + " --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["projection"]["misses"], 0);
+  EXPECT_EQ(j["uv_quality"]["flipped_faces"], 0);
+  Warnings w;
+  const Mesh a = read_mesh(direct, w), b = read_mesh(moved, w);
+  ASSERT_EQ(a.om.n_faces(), b.om.n_faces());
+  ASSERT_GT(a.om.n_faces(), 288u);  // the refinement split some of the torus's 288 faces
+  double worst = 0;
+  for (auto f : a.om.faces()) {
+    auto ha = a.om.fh_range(f).begin();
+    for (auto hb : b.om.fh_range(OpenMesh::FaceHandle(f.idx()))) worst = std::max(worst, (a.om.texcoord2D(*ha++) - b.om.texcoord2D(hb)).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(CliMeshTarget, Refusals) {
   test::TempDir d;
   const std::string in = kData + "/sphere.obj", out = d.file("o.obj");

@@ -1,0 +1,182 @@
+// texmap bake LOW --high HIGH -o PREFIX --maps normal,height,ao,position,color [--size N | --size WxH] ...
+#include "cli_common.h"
+#include "io_paths.h"
+#include "report_json.h"
+
+#include "mapping/bake/bake.h"
+#include "mapping/texture/image.h"
+#include "mesh/diagnostics.h"
+#include "mesh/mesh_io.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <mutex>
+#include <sstream>
+
+namespace texmap::cli {
+namespace {
+
+struct BakeCli {
+  std::string low, high, prefix, maps = "normal,height", size = "1024", space = "object", report;
+  double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
+  int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
+  unsigned seed = 1;
+};
+
+unsigned parse_maps(const std::string& text) {
+  unsigned m = 0;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "height") m |= BakeHeight;
+    else if (item == "normal") m |= BakeNormal;
+    else if (item == "position") m |= BakePosition;
+    else if (item == "ao") m |= BakeAO;
+    else if (item == "color") m |= BakeColor;
+    else throw UsageError("--maps: '" + excerpt(item, 40) + "' is not a map (height, normal, position, ao, color)");
+  }
+  if (!m) throw UsageError("--maps: give at least one of height, normal, position, ao, color");
+  return m;
+}
+
+void parse_size(const std::string& text, int& w, int& h) {
+  const size_t x = text.find('x');
+  try {
+    size_t used = 0;
+    if (x == std::string::npos) {
+      w = h = std::stoi(text, &used);
+      if (used != text.size()) throw std::invalid_argument("");
+    } else {
+      w = std::stoi(text.substr(0, x), &used);
+      if (used != x) throw std::invalid_argument("");
+      h = std::stoi(text.substr(x + 1), &used);
+      if (used != text.size() - x - 1) throw std::invalid_argument("");
+    }
+  } catch (const std::exception&) {
+    throw UsageError("--size '" + excerpt(text, 40) + "': give N or WxH texels");
+  }
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError("--size: 1 to 16384 texels a side");
+}
+
+// The file of each map: float EXR for height and position (values in object units), PNG for the others unless
+// --bits 32 (EXR for all).
+std::string map_path(const std::string& prefix, const std::string& name, int bits) {
+  const bool exr = bits == 32 || name == "height" || name == "position";
+  return prefix + "_" + name + (exr ? ".exr" : ".png");
+}
+
+}  // namespace
+
+Runner add_bake_command(CLI::App& app) {
+  auto c = std::make_shared<BakeCli>();
+  CLI::App* sub = app.add_subcommand(
+      "bake",
+      "Bake maps from a detailed mesh (--high) onto a simple mesh's UVs (LOW): for every texel of LOW's UV layout\n"
+      "(texel centres, --samples N x N per texel averaged) the low surface's point and interpolated normal give a\n"
+      "ray from the cage (the low surface pushed out along its normal by --cage-offset, default --max-front)\n"
+      "inward; its first hit on the high mesh within --max-front in front of the low surface and --max-rear behind\n"
+      "it is the texel's sample (defaults: 5% of the larger bounding-box diagonal each, printed). No hit: the texel\n"
+      "keeps the low mesh's own value (height 0, its normal, its point, AO 1) and is counted.\n"
+      "Maps (PREFIX_MAP.ext): height = signed distance along the low normal (float EXR, object units: texmap displace\n"
+      "LOW --map PREFIX_height.exr --scale 1 --midlevel 0 rebuilds the high surface); normal = the high mesh's\n"
+      "interpolated normal at the hit, object space (n * 0.5 + 0.5); position = the hit point (float EXR); ao =\n"
+      "ambient occlusion over the hit's hemisphere (--ao-rays cosine-weighted rays, deterministic, occluded by the high\n"
+      "mesh within --ao-distance); color = the high mesh's vertex colours at the hit. Charts are dilated by --gutter\n"
+      "texels. Only the 0..1 UV tile is baked (faces beyond it are counted).");
+  sub->add_option("low", c->low, "The simple mesh, with UVs")->required();
+  sub->add_option("--high", c->high, "The detailed mesh (a sculpt, a scan)")->required();
+  sub->add_option("-o,--output", c->prefix, "Prefix of the maps written: PREFIX_height.exr, PREFIX_normal.png, ...")->required();
+  sub->add_option("--maps", c->maps, "Comma-separated: height, normal, position, ao, color")->capture_default_str();
+  sub->add_option("--size", c->size, "N (N x N texels) or WxH")->capture_default_str();
+  sub->add_option("--max-front", c->max_front, "Reach in front of the low surface, object units (default 5% of the diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-rear", c->max_rear, "Reach behind the low surface, object units (default 5% of the diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--cage-offset", c->cage_offset, "Where rays start, in front of the low surface (default --max-front)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--space", c->space, "Normal map space (object; tangent is not baked yet)")
+      ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
+  sub->add_option("--samples", c->samples, "N x N rays per texel, averaged")->capture_default_str()->check(CLI::Range(1, 16));
+  sub->add_option("--gutter", c->gutter, "Texels of dilation around every chart")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--bits", c->bits, "8 or 16-bit PNG for normal, ao and color; 32 = float EXR for every map")
+      ->capture_default_str()->check(CLI::IsMember({8, 16, 32}));
+  sub->add_option("--ao-rays", c->ao_rays, "Rays per sample for ao")->capture_default_str()->check(CLI::Range(1, 65536));
+  sub->add_option("--ao-distance", c->ao_distance, "Occlusion reach for ao, object units (default a tenth of the high mesh's diagonal)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", c->seed, "Seed of the ao rays' rotation")->capture_default_str();
+  sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
+  name_fields(*sub, {{"BakeOptions::width", "--size"}, {"BakeOptions::samples", "--samples"}, {"BakeOptions::ao_rays", "--ao-rays"},
+                     {"BakeOptions::gutter", "--gutter"}, {"BakeOptions::maps", "--maps"}, {"ProjectOptions::onto", "texmap project --onto"}});
+  return [c]() {
+    BakeOptions o;
+    o.maps = parse_maps(c->maps);
+    parse_size(c->size, o.width, o.height);
+    if (c->space == "tangent")
+      throw UsageError("--space tangent is not baked yet (MikkTSpace tangents are to come): use --space object");
+    std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
+                                                           {"ao", BakeAO}, {"color", BakeColor}};
+    IoPlan plan;
+    plan.read("low", c->low).read("--high", c->high).write_json("--report", c->report);
+    for (const auto& [name, bit] : names)
+      if (o.maps & bit) plan.write_image("-o (" + name + ")", map_path(c->prefix, name, c->bits));
+    plan.check();
+    o.max_front = c->max_front, o.max_rear = c->max_rear, o.cage_offset = c->cage_offset;
+    o.samples = c->samples, o.gutter = c->gutter, o.ao_rays = c->ao_rays, o.ao_distance = c->ao_distance, o.seed = c->seed;
+    const auto t0 = std::chrono::steady_clock::now();
+    Warnings w;
+    const Mesh low = read_mesh_staged(c->low, w);
+    const Mesh high = read_mesh_staged(c->high, w);
+    print_warnings(w);
+    const auto t1 = std::chrono::steady_clock::now();
+    BakeReport rep;
+    std::map<std::string, Image> images;
+    {
+      Stage stage("bake", static_cast<double>(o.height));
+      std::mutex mu;
+      o.progress = [&](size_t done, size_t) {
+        std::lock_guard<std::mutex> lock(mu);
+        stage.update(static_cast<double>(done));
+      };
+      images = bake_maps(low, high, o, rep);
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "baked %dx%d: --max-front %.9g --max-rear %.9g --cage-offset %.9g; %zu texels hit, %zu missed",
+                  o.width, o.height, rep.max_front, rep.max_rear, rep.cage_offset, rep.hits, rep.misses);
+    print_info(buf);
+    if (rep.misses)
+      print_info("warning: " + std::to_string(rep.misses) + " texel(s) found no high surface within the reach: they keep the low mesh's values "
+                 "(raise --max-front / --max-rear)");
+    if (rep.uv_outside) print_info(std::to_string(rep.uv_outside) + " low triangle(s) reach outside the 0..1 UV tile (only it is baked)");
+    nlohmann::json files;
+    for (const auto& [name, img] : images) {
+      const std::string path = map_path(c->prefix, name, c->bits);
+      write_image(img, path, c->bits == 16);
+      files[name] = path;
+      print_info("wrote " + path);
+    }
+    const auto t3 = std::chrono::steady_clock::now();
+    if (!c->report.empty()) {
+      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      nlohmann::json j;
+      j["low"] = c->low;
+      j["high"] = c->high;
+      j["files"] = files;
+      j["bake"] = {{"width", o.width}, {"height", o.height}, {"samples", o.samples}, {"max_front", rep.max_front},
+                   {"max_rear", rep.max_rear}, {"cage_offset", rep.cage_offset}, {"texels_covered", rep.texels_covered},
+                   {"hits", rep.hits}, {"misses", rep.misses}, {"texels_dilated", rep.texels_dilated}, {"gutter", o.gutter},
+                   {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"space", "object"}};
+      if (o.maps & BakeAO) j["bake"]["ao"] = {{"rays", o.ao_rays}, {"distance", rep.ao_distance}, {"seed", o.seed}};
+      if (o.maps & BakeHeight) {
+        j["bake"]["height_range"] = {rep.height_min, rep.height_max};
+        j["bake"]["rebuild"] = "texmap displace " + c->low + " --map " + map_path(c->prefix, "height", c->bits) + " --scale 1 --midlevel 0";
+      }
+      j["seconds"] = {{"read", sec(t0, t1)}, {"bake", sec(t1, t2)}, {"write", sec(t2, t3)}};
+      write_report(j, c->report);
+    }
+    return kOk;
+  };
+}
+
+}  // namespace texmap::cli

@@ -1,0 +1,222 @@
+// texmap bake against closed forms: heights of a displaced sphere solved on the analytic surface, normals of the
+// analytic surface, ambient occlusion between parallel planes, a high mesh equal to the low one, misses.
+#include "mapping/bake/bake.h"
+#include "mapping/project/project_mesh.h"
+#include "tests/support/shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace texmap {
+namespace {
+
+// The displacement of the high sphere: r = 1 + h(direction).
+double bump(const Vec3d& d) { return 0.02 * std::sin(3 * std::atan2(d[1], d[0])) * std::sin(std::acos(std::clamp(d[2], -1.0, 1.0))); }
+
+// A lat-long sphere with sphere UVs and its exact radial normals as vertex normals.
+Mesh low_sphere(int seg) {
+  Mesh m = shapes::uv_sphere(seg, seg / 2, 1.0, Vec3d(0, 0, 0), true);
+  ProjectOptions o;
+  o.onto = "sphere";
+  o.center = Vec3d(0, 0, 0);
+  project_mesh(m, o);
+  m.attrs.vertex_normals = true;
+  request_attributes(m);
+  for (auto v : m.om.vertices()) m.om.set_normal(v, m.om.point(v).normalized());
+  return m;
+}
+
+Mesh high_sphere(int seg, bool displaced) {
+  Mesh m = shapes::uv_sphere(seg, seg / 2, 1.0, Vec3d(0, 0, 0), true);
+  if (displaced)
+    for (auto v : m.om.vertices()) {
+      const Vec3d d = m.om.point(v).normalized();
+      m.om.set_point(v, d * (1 + bump(d)));
+    }
+  return m;
+}
+
+// The low surface's point and normal at UV (u, v), found in the test by brute force over the low triangles.
+bool low_at(const Mesh& low, const Vec2d& uv, Vec3d& P, Vec3d& N) {
+  for (auto f : low.om.faces()) {
+    std::vector<OpenMesh::HalfedgeHandle> hs;
+    for (auto h : low.om.fh_range(f)) hs.push_back(h);
+    const Vec2d a = low.om.texcoord2D(hs[0]), b = low.om.texcoord2D(hs[1]), c = low.om.texcoord2D(hs[2]);
+    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    if (area == 0) continue;
+    const double l1 = ((uv[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (uv[1] - a[1])) / area;
+    const double l2 = ((b[0] - a[0]) * (uv[1] - a[1]) - (uv[0] - a[0]) * (b[1] - a[1])) / area;
+    const double l0 = 1 - l1 - l2;
+    if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+    const auto pt = [&](int i) { return low.om.point(low.om.to_vertex_handle(hs[i])); };
+    const auto nm = [&](int i) { return Vec3d(low.om.normal(low.om.to_vertex_handle(hs[i]))); };
+    P = l0 * pt(0) + l1 * pt(1) + l2 * pt(2);
+    N = (l0 * nm(0) + l1 * nm(1) + l2 * nm(2)).normalized();
+    return true;
+  }
+  return false;
+}
+
+TEST(Bake, HeightsAndNormalsOfADisplacedSphereMatchTheAnalyticSurface) {
+  const Mesh low = low_sphere(24), high = high_sphere(600, true);
+  BakeOptions o;
+  o.width = o.height = 64;
+  o.maps = BakeHeight | BakeNormal | BakePosition;
+  o.max_front = o.max_rear = 0.1;
+  BakeReport rep;
+  const auto maps = bake_maps(low, high, o, rep);
+  EXPECT_EQ(rep.misses, 0u);
+  EXPECT_GT(rep.hits, 3000u);
+  const Image& hm = maps.at("height");
+  const Image& nm = maps.at("normal");
+  double worst_h = 0, worst_n = 0;
+  int checked = 0;
+  for (int y = 2; y < 62; y += 3)
+    for (int x = 1; x < 64; x += 3) {
+      Vec3d P, N;
+      if (!low_at(low, Vec2d((x + 0.5) / 64, (y + 0.5) / 64), P, N)) continue;
+      // The analytic surface along the ray: F(s) = |P + s N| - 1 - h(dir) = 0, by bisection on [-0.1, 0.1].
+      auto F = [&](double s) {
+        const Vec3d q = P + s * N;
+        return q.norm() - 1 - bump(q.normalized());
+      };
+      double a = -0.1, b = 0.1;
+      ASSERT_LT(F(a) * F(b), 0);
+      for (int it = 0; it < 80; ++it) {
+        const double m = 0.5 * (a + b);
+        (F(a) * F(m) <= 0 ? b : a) = m;
+      }
+      const double s = 0.5 * (a + b);
+      worst_h = std::max(worst_h, std::abs(hm.at(x, y, 0) - s));
+      // The analytic normal: the gradient of |q| - 1 - h(q / |q|), by central differences.
+      const Vec3d q = P + s * N;
+      Vec3d g;
+      for (int k = 0; k < 3; ++k) {
+        Vec3d e(0, 0, 0);
+        e[k] = 1e-6;
+        g[k] = ((q + e).norm() - bump((q + e).normalized()) - (q - e).norm() + bump((q - e).normalized())) / 2e-6;
+      }
+      g.normalize();
+      const Vec3d baked(2.0 * nm.at(x, y, 0) - 1, 2.0 * nm.at(x, y, 1) - 1, 2.0 * nm.at(x, y, 2) - 1);
+      worst_n = std::max(worst_n, std::acos(std::clamp(dot(baked.normalized(), g), -1.0, 1.0)));
+      ++checked;
+    }
+  EXPECT_GT(checked, 300);
+  // The high mesh's own interpolation error: its sagitta (1 - cos(pi/600)) and the bump's curvature over a triangle
+  // (amplitude 0.02 x (3 x pi/600)^2 / 8): well under 1e-4 in height; its interpolated vertex normals err by a few
+  // times the angle a triangle spans of the bump's slope (0.06 x 3 x pi/600 = 1e-3 rad; measured 2.7e-5).
+  EXPECT_LT(worst_h, 1e-4);
+  EXPECT_LT(worst_n, 1e-3);
+  std::printf("displaced sphere: height error %.3g, normal error %.3g rad over %d texels\n", worst_h, worst_n, checked);
+}
+
+TEST(Bake, NormalsOfASmoothSphereWithinAMilliradian) {
+  const Mesh low = low_sphere(24), high = high_sphere(600, false);
+  BakeOptions o;
+  o.width = o.height = 32;
+  o.maps = BakeNormal | BakePosition;
+  BakeReport rep;
+  const auto maps = bake_maps(low, high, o, rep);
+  const Image& nm = maps.at("normal");
+  const Image& pm = maps.at("position");
+  double worst = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const Vec3d p(pm.at(x, y, 0), pm.at(x, y, 1), pm.at(x, y, 2));
+      if (!(p.norm() > 0.5)) continue;  // gutter or background
+      const Vec3d n(2.0 * nm.at(x, y, 0) - 1, 2.0 * nm.at(x, y, 1) - 1, 2.0 * nm.at(x, y, 2) - 1);
+      worst = std::max(worst, std::acos(std::clamp(dot(n.normalized(), p.normalized()), -1.0, 1.0)));
+    }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Bake, AmbientOcclusionBetweenParallelPlanesIsTheClosedForm) {
+  // Low and high: the unit square at z = 0 (40 x 40 quads); above it, facing it, a plane at z = h, wide enough that
+  // every ray that could reach it within D does. Cosine-weighted rays are occluded when cos(theta) > h / D:
+  // the occluded fraction is 1 - (h / D)^2.
+  const double h = 0.1, D = 0.2;
+  Mesh low = shapes::grid(40, 40);
+  Mesh high = shapes::grid(40, 40);
+  {
+    std::vector<OpenMesh::VertexHandle> v;
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 1; ++i) v.push_back(high.om.add_vertex(Vec3d(-1 + 3 * i, -1 + 3 * j, h)));
+    high.om.add_face({v[0], v[2], v[3], v[1]});  // facing down
+  }
+  BakeOptions o;
+  o.width = o.height = 32;
+  o.maps = BakeAO | BakeHeight;
+  o.max_front = o.max_rear = 0.5 * h;
+  o.ao_rays = 256;
+  o.ao_distance = D;
+  BakeReport rep;
+  const auto maps = bake_maps(low, high, o, rep);
+  EXPECT_EQ(rep.misses, 0u);
+  const Image& ao = maps.at("ao");
+  double sum = 0, worst = 0;
+  int n = 0;
+  const double expect = (h / D) * (h / D);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      sum += ao.at(x, y, 0), ++n;
+      worst = std::max(worst, std::abs(ao.at(x, y, 0) - expect));
+      EXPECT_NEAR(maps.at("height").at(x, y, 0), 0.0, 1e-12);
+    }
+  // Monte-Carlo error of one texel: sqrt(p (1 - p) / rays) = 0.027 (3 sigma 0.08); the mean over 1024 texels
+  // (rotated point sets, independent) within 3 sigma / 32.
+  EXPECT_LT(worst, 0.08);
+  EXPECT_NEAR(sum / n, expect, 0.0025 + 0.08 / 32);
+  // The plane alone: nothing occludes.
+  Mesh open = shapes::grid(40, 40);
+  const auto alone = bake_maps(low, open, o, rep);
+  for (float a : alone.at("ao").texels) EXPECT_EQ(a, 1.0f);
+}
+
+TEST(Bake, HighEqualToLowGivesZeroHeightAndItsOwnNormals) {
+  const Mesh low = low_sphere(16);
+  BakeOptions o;
+  o.width = o.height = 48;
+  o.maps = BakeHeight | BakeNormal;
+  BakeReport rep;
+  const auto maps = bake_maps(low, low, o, rep);
+  EXPECT_EQ(rep.misses, 0u);
+  double worst_h = 0, worst_n = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      Vec3d P, N;
+      if (!low_at(low, Vec2d((x + 0.5) / 48, (y + 0.5) / 48), P, N)) continue;
+      worst_h = std::max(worst_h, std::abs(static_cast<double>(maps.at("height").at(x, y, 0))));
+      const Image& nm = maps.at("normal");
+      const Vec3d n(2.0 * nm.at(x, y, 0) - 1, 2.0 * nm.at(x, y, 1) - 1, 2.0 * nm.at(x, y, 2) - 1);
+      worst_n = std::max(worst_n, (n - N).norm());
+    }
+  EXPECT_LT(worst_h, 1e-9);
+  EXPECT_LT(worst_n, 1e-6);  // float texels
+}
+
+TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
+  const Mesh low = low_sphere(16);
+  Mesh small = high_sphere(64, false);
+  for (auto v : small.om.vertices()) small.om.set_point(v, 0.5 * small.om.point(v));
+  BakeOptions o;
+  o.width = o.height = 32;
+  o.maps = BakeHeight | BakeAO;
+  o.max_front = o.max_rear = 0.1;  // the small sphere is 0.5 behind: out of reach
+  BakeReport rep;
+  const auto maps = bake_maps(low, small, o, rep);
+  EXPECT_EQ(rep.hits, 0u);
+  EXPECT_EQ(rep.misses, rep.texels_covered);
+  for (float v : maps.at("height").texels) EXPECT_EQ(v, 0.0f);
+  Mesh bare = shapes::uv_sphere(8, 4);
+  bare.source = "bare_low.obj";
+  try {
+    bake_maps(bare, small, o, rep);
+    FAIL();
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("bare_low.obj"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace texmap
