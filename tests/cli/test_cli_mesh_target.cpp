@@ -47,7 +47,10 @@ TEST(CliMeshTarget, TransfersTheTargetsUVsAndReportsHitsAndSeams) {
 TEST(CliMeshTarget, BoxMappedTargetTransfersExactlyOntoARefinedCopy) {
   test::TempDir d;
   const std::string target = d.file("box.obj"), fine = d.file("fine.obj"), direct = d.file("direct.obj"), moved = d.file("moved.obj");
-  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + kData + "/torus.off -o " + target + " --onto box").exit_code, 0);
+  // Triangles (through STL): a refined non-planar quad's pieces have normals of their own, which may face another
+  // box side than the quad's mean normal did.
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "convert " + kData + "/torus.off " + d.file("torus.stl")).exit_code, 0);
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + d.file("torus.stl") + " -o " + target + " --onto box").exit_code, 0);
   ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + target + " -o " + fine + " --onto sphere --max-uv-error 0.002").exit_code, 0);
   ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + fine + " -o " + direct + " --onto box").exit_code, 0);
   auto r = test::run(TEXMAP_BINARY, "project " + fine + " -o " + moved + " --onto mesh --target " + target + " --report -");
@@ -58,7 +61,7 @@ TEST(CliMeshTarget, BoxMappedTargetTransfersExactlyOntoARefinedCopy) {
   Warnings w;
   const Mesh a = read_mesh(direct, w), b = read_mesh(moved, w);
   ASSERT_EQ(a.om.n_faces(), b.om.n_faces());
-  ASSERT_GT(a.om.n_faces(), 288u);  // the refinement split some of the torus's 288 faces
+  ASSERT_GT(a.om.n_faces(), 576u);  // the refinement split some of the torus's 576 triangles
   double worst = 0;
   for (auto f : a.om.faces()) {
     auto ha = a.om.fh_range(f).begin();
