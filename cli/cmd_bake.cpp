@@ -18,7 +18,7 @@ namespace texmap::cli {
 namespace {
 
 struct BakeCli {
-  std::string low, high, prefix, maps = "normal,height", size = "1024", space = "object", report;
+  std::string low, high, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
   double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
   int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
   unsigned seed = 1;
@@ -80,7 +80,9 @@ Runner add_bake_command(CLI::App& app) {
       "keeps the low mesh's own value (height 0, its normal, its point, AO 1) and is counted.\n"
       "Maps (PREFIX_MAP.ext): height = signed distance along the low normal (float EXR, object units: texmap displace\n"
       "LOW --map PREFIX_height.exr --scale 1 --midlevel 0 rebuilds the high surface); normal = the high mesh's\n"
-      "interpolated normal at the hit, object space (n * 0.5 + 0.5); position = the hit point (float EXR); ao =\n"
+      "interpolated normal at the hit (t * 0.5 + 0.5), in the low mesh's tangent frames (--space tangent: per-corner\n"
+      "T = O_u, angle-weighted over the faces sharing the corner's UV, bitangent sign per face, decoded with the\n"
+      "interpolated N and T as texmap bump's normal maps are) or in object space; position = the hit point (float EXR); ao =\n"
       "ambient occlusion over the hit's hemisphere (--ao-rays cosine-weighted rays, deterministic, occluded by the high\n"
       "mesh within --ao-distance); color = the high mesh's vertex colours at the hit. Charts are dilated by --gutter\n"
       "texels. Only the 0..1 UV tile is baked (faces beyond it are counted).");
@@ -95,8 +97,11 @@ Runner add_bake_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--cage-offset", c->cage_offset, "Where rays start, in front of the low surface (default --max-front)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--space", c->space, "Normal map space (object; tangent is not baked yet)")
+  sub->add_option("--space", c->space,
+                 "Normal map space: tangent (the low mesh's per-corner frames, as texmap bump bakes and decodes them) or object")
       ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
+  sub->add_option("--green", c->green, "Tangent-space green channel: up (OpenGL) or down (DirectX)")
+      ->capture_default_str()->check(CLI::IsMember({"up", "down"}));
   sub->add_option("--samples", c->samples, "N x N rays per texel, averaged")->capture_default_str()->check(CLI::Range(1, 16));
   sub->add_option("--gutter", c->gutter, "Texels of dilation around every chart")->capture_default_str()->check(CLI::Range(0, 1024));
   sub->add_option("--bits", c->bits, "8 or 16-bit PNG for normal, ao and color; 32 = float EXR for every map")
@@ -112,8 +117,8 @@ Runner add_bake_command(CLI::App& app) {
     BakeOptions o;
     o.maps = parse_maps(c->maps);
     parse_size(c->size, o.width, o.height);
-    if (c->space == "tangent")
-      throw UsageError("--space tangent is not baked yet (MikkTSpace tangents are to come): use --space object");
+    o.tangent_space = c->space == "tangent";
+    o.green_up = c->green == "up";
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};
     IoPlan plan;
@@ -166,7 +171,8 @@ Runner add_bake_command(CLI::App& app) {
       j["bake"] = {{"width", o.width}, {"height", o.height}, {"samples", o.samples}, {"max_front", rep.max_front},
                    {"max_rear", rep.max_rear}, {"cage_offset", rep.cage_offset}, {"texels_covered", rep.texels_covered},
                    {"hits", rep.hits}, {"misses", rep.misses}, {"texels_dilated", rep.texels_dilated}, {"gutter", o.gutter},
-                   {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"space", "object"}};
+                   {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"space", c->space}};
+      if (o.tangent_space) j["bake"]["green"] = c->green;
       if (o.maps & BakeAO) j["bake"]["ao"] = {{"rays", o.ao_rays}, {"distance", rep.ao_distance}, {"seed", o.seed}};
       if (o.maps & BakeHeight) {
         j["bake"]["height_range"] = {rep.height_min, rep.height_max};

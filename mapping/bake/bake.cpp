@@ -1,5 +1,7 @@
 #include "bake.h"
 
+#include "mapping/bump/normal_map.h"
+#include "mapping/bump/surface_derivatives.h"
 #include "mapping/ray/ray_engine.h"
 #include "mesh/diagnostics.h"
 #include "mesh/normals.h"
@@ -24,10 +26,12 @@ struct Triangles {
   std::vector<std::array<Vec3d, 3>> normals;
   std::vector<std::array<Vec2d, 3>> uvs;
   std::vector<std::array<Vec4uc, 3>> colors;
+  std::vector<std::array<Vec3d, 3>> tangents;  // tangent space: per corner, unit O_u (as texmap bump's frames)
+  std::vector<double> sign;                    // tangent space: the bitangent sign per triangle
   double diagonal = 0;
 };
 
-Triangles triangles_of(const Mesh& m, bool want_uv) {
+Triangles triangles_of(const Mesh& m, bool want_uv, bool want_tangents = false) {
   const PolyMesh& om = m.om;
   Triangles t;
   t.points.reserve(om.n_vertices());
@@ -41,11 +45,26 @@ Triangles triangles_of(const Mesh& m, bool want_uv) {
     else
       vn = vertex_normals(om, NormalWeighting::Angle);
   }
+  std::vector<CornerFrame> frames;
+  if (want_tangents) frames = corner_frames(m, face_derivatives(om));
   for (auto f : om.faces()) {
     std::vector<OpenMesh::HalfedgeHandle> hs;
     for (auto h : om.fh_range(f)) hs.push_back(h);
     for (size_t k = 1; k + 1 < hs.size(); ++k) {
       const OpenMesh::HalfedgeHandle hh[3] = {hs[0], hs[k], hs[k + 1]};
+      if (want_tangents) {
+        // The frame texmap bump bakes normal maps in and decodes them with: N from the corner frame, T = O_u
+        // normalized, sign = sign((N x T) . O_v) of the first corner.
+        std::array<Vec3d, 3> tg;
+        for (int i = 0; i < 3; ++i) {
+          const CornerFrame& cf = frames[static_cast<size_t>(hh[i].idx())];
+          const double l = cf.Ou.norm();
+          tg[i] = cf.valid && l > 0 ? cf.Ou / l : Vec3d(0, 0, 0);
+        }
+        const CornerFrame& c0 = frames[static_cast<size_t>(hh[0].idx())];
+        t.tangents.push_back(tg);
+        t.sign.push_back(dot(cross(c0.N, tg[0]), c0.Ov) < 0 ? -1.0 : 1.0);
+      }
       std::array<int, 3> tri;
       std::array<Vec3d, 3> n;
       std::array<Vec2d, 3> uv;
@@ -53,7 +72,8 @@ Triangles triangles_of(const Mesh& m, bool want_uv) {
       for (int i = 0; i < 3; ++i) {
         const auto v = om.to_vertex_handle(hh[i]);
         tri[i] = v.idx();
-        n[i] = m.attrs.corner_normals ? Vec3d(om.normal(hh[i])) : vn[static_cast<size_t>(v.idx())];
+        n[i] = want_tangents ? frames[static_cast<size_t>(hh[i].idx())].N
+                             : m.attrs.corner_normals ? Vec3d(om.normal(hh[i])) : vn[static_cast<size_t>(v.idx())];
         const double l = n[i].norm();
         n[i] = l > 0 ? n[i] / l : Vec3d(0, 0, 0);
         if (want_uv) uv[i] = om.texcoord2D(hh[i]);
@@ -105,7 +125,7 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
   if (!(opt.maps & (BakeHeight | BakeNormal | BakePosition | BakeAO | BakeColor))) throw UsageError(field("BakeOptions::maps") + ": no map asked for");
   if ((opt.maps & BakeColor) && !high.attrs.vertex_colors)
     throw MeshError(high.source, "the high mesh has no vertex colours to bake (" + field("BakeOptions::maps") + " color)");
-  const Triangles lo = triangles_of(low, true);
+  const Triangles lo = triangles_of(low, true, opt.tangent_space && (opt.maps & BakeNormal));
   const Triangles hi = triangles_of(high, false);
   const double diag = std::max(lo.diagonal, hi.diagonal);
   rep.max_front = opt.max_front > 0 ? opt.max_front : 0.05 * diag;
@@ -211,7 +231,24 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
             Vec3d Nh = (1 - h.b1 - h.b2) * hn[0] + h.b1 * hn[1] + h.b2 * hn[2];
             const double hl = Nh.norm();
             Nh = hl > 0 ? Nh / hl : Nl;
-            a.n += Nh;
+            if (opt.tangent_space && (opt.maps & BakeNormal)) {
+              // Solve [T B N] t = N_high for the frame the decoder interpolates (unnormalized N and T, B = sign N x T).
+              const auto& tt = lo.tangents[static_cast<size_t>(t)];
+              const Vec3d n_un = b0 * tn[0] + b1 * tn[1] + b2 * tn[2];
+              const Vec3d tg = b0 * tt[0] + b1 * tt[1] + b2 * tt[2];
+              const Vec3d bt = lo.sign[static_cast<size_t>(t)] * cross(n_un, tg);
+              const double det = dot(tg, cross(bt, n_un));
+              Vec3d ts(0, 0, 1);
+              if (std::abs(det) > 1e-300 && std::isfinite(det)) {
+                ts = Vec3d(dot(Nh, cross(bt, n_un)), dot(tg, cross(Nh, n_un)), dot(tg, cross(bt, Nh))) / det;
+                const double tl = ts.norm();
+                ts = tl > 0 ? ts / tl : Vec3d(0, 0, 1);
+              }
+              if (!opt.green_up) ts[1] = -ts[1];
+              a.n += ts;
+            } else {
+              a.n += Nh;
+            }
             if (opt.maps & BakeColor) {
               const auto& hc = hi.colors[static_cast<size_t>(h.triangle)];
               const double w[3] = {1 - h.b1 - h.b2, h.b1, h.b2};
@@ -253,7 +290,7 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
         ++st.covered;
         if (a.hits == 0) {
           ++st.misses;
-          const Vec3d n = a.low_n.norm() > 0 ? a.low_n / a.low_n.norm() : Vec3d(0, 0, 1);
+          const Vec3d n = opt.tangent_space ? Vec3d(0, 0, 1) : a.low_n.norm() > 0 ? a.low_n / a.low_n.norm() : Vec3d(0, 0, 1);
           const Vec3d p = a.low_p / std::max(1, a.misses);
           if (in)
             for (int c = 0; c < 3; ++c) in->texels[idx * 3 + c] = static_cast<float>(0.5 * n[c] + 0.5);

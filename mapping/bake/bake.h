@@ -2,7 +2,8 @@
 // point and interpolated normal of the low surface give a ray from the cage (the low surface pushed out along its
 // normal by the cage offset) inward; its first hit on the high mesh within max_front in front of the low surface and
 // max_rear behind it is the texel's sample. Maps: height (signed distance along the low normal, object units),
-// object-space normal of the high mesh at the hit, position of the hit, ambient occlusion over the hit's hemisphere,
+// normal of the high mesh at the hit (object space, or in the low mesh's tangent frames: the frames texmap bump bakes
+// and decodes with, see mapping/bump/normal_map.h), position of the hit, ambient occlusion over the hit's hemisphere,
 // and the high mesh's vertex colour. Texels with no hit keep a neutral value and are counted.
 #pragma once
 
@@ -27,6 +28,8 @@ struct BakeOptions {
   int ao_rays = 64;
   double ao_distance = 0;              // 0: a tenth of the high mesh's bounding-box diagonal
   unsigned seed = 1;
+  bool tangent_space = false;          // normal map in the low mesh's tangent frames (else object space)
+  bool green_up = true;                // tangent space: OpenGL (+Y up); false: DirectX
   std::function<void(size_t done, size_t total)> progress;  // rows done (may be empty)
 };
 

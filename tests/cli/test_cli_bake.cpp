@@ -43,10 +43,10 @@ TEST(CliBake, Refusals) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("torus.off"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no UVs"), std::string::npos) << r.err;
-  // Unknown map, bad size, tangent space (not baked yet), colour from a high mesh without colours.
+  // Unknown map, bad size, unknown space, colour from a high mesh without colours.
   EXPECT_EQ(test::run(TEXMAP_BINARY, "bake " + low + " --high " + low + " -o " + d.file("x") + " --maps curvature").exit_code, 2);
   EXPECT_EQ(test::run(TEXMAP_BINARY, "bake " + low + " --high " + low + " -o " + d.file("x") + " --size 0").exit_code, 2);
-  EXPECT_EQ(test::run(TEXMAP_BINARY, "bake " + low + " --high " + low + " -o " + d.file("x") + " --space tangent").exit_code, 2);
+  EXPECT_EQ(test::run(TEXMAP_BINARY, "bake " + low + " --high " + low + " -o " + d.file("x") + " --space world").exit_code, 2);
   r = test::run(TEXMAP_BINARY, "bake " + low + " --high " + low + " -o " + d.file("x") + " --maps color");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no vertex colours"), std::string::npos) << r.err;

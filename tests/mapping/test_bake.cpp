@@ -1,6 +1,8 @@
 // texmap bake against closed forms: heights of a displaced sphere solved on the analytic surface, normals of the
 // analytic surface, ambient occlusion between parallel planes, a high mesh equal to the low one, misses.
 #include "mapping/bake/bake.h"
+#include "mapping/bump/normal_map.h"
+#include "mapping/bump/surface_derivatives.h"
 #include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
 
@@ -109,6 +111,56 @@ TEST(Bake, HeightsAndNormalsOfADisplacedSphereMatchTheAnalyticSurface) {
   EXPECT_LT(worst_h, 1e-4);
   EXPECT_LT(worst_n, 1e-3);
   std::printf("displaced sphere: height error %.3g, normal error %.3g rad over %d texels\n", worst_h, worst_n, checked);
+}
+
+// The tangent-space map, decoded by texmap's own decoder (the one texmap bump's normal maps are checked with) in the
+// low mesh's frames at each texel, gives back the object-space map: both directions of the green channel.
+TEST(Bake, TangentSpaceDecodesToTheObjectSpaceNormals) {
+  const Mesh low = low_sphere(16), high = high_sphere(300, true);
+  BakeOptions o;
+  o.width = o.height = 48;
+  o.maps = BakeNormal;
+  BakeReport rep;
+  const auto object = bake_maps(low, high, o, rep).at("normal");
+  const std::vector<CornerFrame> frames = corner_frames(low, face_derivatives(low.om));
+  for (bool green_up : {true, false}) {
+    o.tangent_space = true;
+    o.green_up = green_up;
+    const auto tangent = bake_maps(low, high, o, rep).at("normal");
+    double worst = 0;
+    int checked = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x) {
+        // The texel's triangle and barycentrics, by brute force (fan triangles of each face, as the bake has them).
+        const Vec2d uv((x + 0.5) / 48, (y + 0.5) / 48);
+        for (auto f : low.om.faces()) {
+          std::vector<OpenMesh::HalfedgeHandle> hs;
+          for (auto h : low.om.fh_range(f)) hs.push_back(h);
+          const Vec2d a = low.om.texcoord2D(hs[0]), b = low.om.texcoord2D(hs[1]), c = low.om.texcoord2D(hs[2]);
+          const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+          if (area == 0) continue;
+          const double l1 = ((uv[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (uv[1] - a[1])) / area;
+          const double l2 = ((b[0] - a[0]) * (uv[1] - a[1]) - (uv[0] - a[0]) * (b[1] - a[1])) / area;
+          const double bary[3] = {1 - l1 - l2, l1, l2};
+          if (bary[0] < 1e-9 || l1 < 1e-9 || l2 < 1e-9) continue;  // inside, away from edges (no tie between faces)
+          Vec3d N[3], T[3];
+          for (int i = 0; i < 3; ++i) {
+            const CornerFrame& cf = frames[static_cast<size_t>(hs[i].idx())];
+            N[i] = cf.N, T[i] = cf.Ou.normalized();
+          }
+          const CornerFrame& c0 = frames[static_cast<size_t>(hs[0].idx())];
+          const double sign = dot(cross(c0.N, T[0]), c0.Ov) < 0 ? -1.0 : 1.0;
+          const Vec3d t(2.0 * tangent.at(x, y, 0) - 1, 2.0 * tangent.at(x, y, 1) - 1, 2.0 * tangent.at(x, y, 2) - 1);
+          const Vec3d got = decode_tangent_normal(t, N, T, sign, bary, green_up);
+          const Vec3d want(2.0 * object.at(x, y, 0) - 1, 2.0 * object.at(x, y, 1) - 1, 2.0 * object.at(x, y, 2) - 1);
+          worst = std::max(worst, (got - want.normalized()).norm());
+          ++checked;
+          break;
+        }
+      }
+    EXPECT_GT(checked, 1000);
+    EXPECT_LT(worst, 1e-5) << "green up " << green_up;  // float texels
+  }
 }
 
 TEST(Bake, NormalsOfASmoothSphereWithinAMilliradian) {
