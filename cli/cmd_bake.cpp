@@ -61,9 +61,11 @@ void parse_size(const std::string& text, int& w, int& h) {
 
 // The file of each map: float EXR for height and position (values in object units), PNG for the others unless
 // --bits 32 (EXR for all).
-std::string map_path(const std::string& prefix, const std::string& name, int bits) {
+// `key` is a map's name, or "NAME.TILE" for a UDIM tile: PREFIX_NAME.TILE.ext.
+std::string map_path(const std::string& prefix, const std::string& key, int bits) {
+  const std::string name = key.substr(0, key.find('.'));
   const bool exr = bits == 32 || name == "height" || name == "position";
-  return prefix + "_" + name + (exr ? ".exr" : ".png");
+  return prefix + "_" + key + (exr ? ".exr" : ".png");
 }
 
 }  // namespace
@@ -85,7 +87,8 @@ Runner add_bake_command(CLI::App& app) {
       "interpolated N and T as texmap bump's normal maps are) or in object space; position = the hit point (float EXR); ao =\n"
       "ambient occlusion over the hit's hemisphere (--ao-rays cosine-weighted rays, deterministic, occluded by the high\n"
       "mesh within --ao-distance); color = the high mesh's vertex colours at the hit. Charts are dilated by --gutter\n"
-      "texels. Only the 0..1 UV tile is baked (faces beyond it are counted).");
+      "texels. UDIM: UVs beyond 0..1 in whole tiles give one image per tile, PREFIX_MAP.TILE.ext with TILE = 1001 +\n"
+      "u_tile + 10 v_tile.");
   sub->add_option("low", c->low, "The simple mesh, with UVs")->required();
   sub->add_option("--high", c->high, "The detailed mesh (a sculpt, a scan)")->required();
   sub->add_option("-o,--output", c->prefix, "Prefix of the maps written: PREFIX_height.exr, PREFIX_normal.png, ...")->required();
@@ -133,6 +136,16 @@ Runner add_bake_command(CLI::App& app) {
     const Mesh low = read_mesh_staged(c->low, w);
     const Mesh high = read_mesh_staged(c->high, w);
     print_warnings(w);
+    // UDIM: the tiles the UVs reach name the files; every one is checked against the inputs before the bake.
+    const std::vector<int> tiles = udim_tiles(low);
+    if (!(tiles.size() == 1 && tiles[0] == 1001)) {
+      IoPlan tiled;
+      tiled.read("low", c->low).read("--high", c->high).write_json("--report", c->report);
+      for (const auto& [name, bit] : names)
+        if (o.maps & bit)
+          for (int t : tiles) tiled.write_image("-o (" + name + " tile " + std::to_string(t) + ")", map_path(c->prefix, name + "." + std::to_string(t), c->bits));
+      tiled.check();
+    }
     const auto t1 = std::chrono::steady_clock::now();
     BakeReport rep;
     std::map<std::string, Image> images;
@@ -153,10 +166,17 @@ Runner add_bake_command(CLI::App& app) {
     if (rep.misses)
       print_info("warning: " + std::to_string(rep.misses) + " texel(s) found no high surface within the reach: they keep the low mesh's values "
                  "(raise --max-front / --max-rear)");
-    if (rep.uv_outside) print_info(std::to_string(rep.uv_outside) + " low triangle(s) reach outside the 0..1 UV tile (only it is baked)");
+    if (rep.uv_outside)
+      print_info("warning: " + std::to_string(rep.uv_outside) + " low triangle(s) reach out of their UDIM tile (baked clipped to the tile of "
+                 "their UV centroid) or lie in none (u below 0 or beyond 10, v below 0)");
+    if (rep.tiles.size() > 1 || (rep.tiles.size() == 1 && rep.tiles[0] != 1001)) {
+      std::string list;
+      for (int t : rep.tiles) list += (list.empty() ? "" : ", ") + std::to_string(t);
+      print_info("UDIM tiles: " + list);
+    }
     nlohmann::json files;
     for (const auto& [name, img] : images) {
-      const std::string path = map_path(c->prefix, name, c->bits);
+      const std::string path = map_path(c->prefix, name, c->bits);  // name: MAP or MAP.TILE
       write_image(img, path, c->bits == 16);
       files[name] = path;
       print_info("wrote " + path);
@@ -168,6 +188,7 @@ Runner add_bake_command(CLI::App& app) {
       j["low"] = c->low;
       j["high"] = c->high;
       j["files"] = files;
+      j["tiles"] = rep.tiles;
       j["bake"] = {{"width", o.width}, {"height", o.height}, {"samples", o.samples}, {"max_front", rep.max_front},
                    {"max_rear", rep.max_rear}, {"cage_offset", rep.cage_offset}, {"texels_covered", rep.texels_covered},
                    {"hits", rep.hits}, {"misses", rep.misses}, {"texels_dilated", rep.texels_dilated}, {"gutter", o.gutter},

@@ -113,6 +113,24 @@ struct Accum {
 
 }  // namespace
 
+std::vector<int> udim_tiles(const Mesh& low) {
+  std::vector<int> tiles;
+  if (!low.attrs.corner_uvs) return {1001};
+  for (auto f : low.om.faces()) {
+    std::vector<Vec2d> uv;
+    for (auto h : low.om.fh_range(f)) uv.push_back(low.om.texcoord2D(h));
+    for (size_t k = 1; k + 1 < uv.size(); ++k) {
+      const Vec2d c = (uv[0] + uv[k] + uv[k + 1]) / 3.0;
+      const double tu = std::floor(c[0]), tv = std::floor(c[1]);
+      if (tu >= 0 && tu <= 9 && tv >= 0 && tv < 1000) tiles.push_back(1001 + static_cast<int>(tu) + 10 * static_cast<int>(tv));
+    }
+  }
+  std::sort(tiles.begin(), tiles.end());
+  tiles.erase(std::unique(tiles.begin(), tiles.end()), tiles.end());
+  if (tiles.empty()) tiles.push_back(1001);
+  return tiles;
+}
+
 std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const BakeOptions& opt, BakeReport& rep) {
   if (!low.attrs.corner_uvs)
     throw MeshError(low.source, "the low mesh has no UVs to bake onto (give it UVs first, e.g. with " + field("ProjectOptions::onto") + ")");
@@ -136,244 +154,266 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
   const int W = opt.width, H = opt.height;
   const size_t nt = static_cast<size_t>(W) * H;
 
-  // ---- The UV layout, rasterized at texel centres: the triangle owning each texel (the last one wins where UVs
-  // overlap, as in any renderer's bake) and its affine map from texel position to barycentrics.
-  struct Raster {
-    double ax, bx, cx, ay, by, cy;  // b1 = ax x + bx y + cx, b2 = ay x + by y + cy (pixel units)
-  };
-  std::vector<int> owner(nt, -1);
-  std::vector<Raster> raster(lo.tris.size());
+  // ---- UDIM tiles: a triangle belongs to the tile of its UV centroid, 1001 + u_tile + 10 v_tile (u_tile 0..9,
+  // v_tile >= 0); one set of images per tile. Triangles reaching out of their tile, or into no tile, are counted.
+  std::map<int, std::vector<size_t>> tiles;
   for (size_t t = 0; t < lo.tris.size(); ++t) {
-    double sx[3], sy[3];
-    bool outside = false;
-    for (int i = 0; i < 3; ++i) {
-      sx[i] = lo.uvs[t][i][0] * W, sy[i] = lo.uvs[t][i][1] * H;
-      outside |= lo.uvs[t][i][0] < 0 || lo.uvs[t][i][0] > 1 || lo.uvs[t][i][1] < 0 || lo.uvs[t][i][1] > 1;
+    const Vec2d c = (lo.uvs[t][0] + lo.uvs[t][1] + lo.uvs[t][2]) / 3.0;
+    const double tu = std::floor(c[0]), tv = std::floor(c[1]);
+    if (!(tu >= 0 && tu <= 9 && tv >= 0 && tv < 1000)) {
+      ++rep.uv_outside;
+      continue;
     }
-    rep.uv_outside += outside;
-    const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
-    if (area == 0 || !std::isfinite(area)) continue;
-    rep.mirrored_faces += area < 0;
-    // b1, b2 of (x, y): solve (x, y) - s0 = b1 (s1 - s0) + b2 (s2 - s0).
-    const double e1x = sx[1] - sx[0], e1y = sy[1] - sy[0], e2x = sx[2] - sx[0], e2y = sy[2] - sy[0];
-    Raster& r = raster[t];
-    r.ax = e2y / area, r.bx = -e2x / area, r.cx = -(r.ax * sx[0] + r.bx * sy[0]);
-    r.ay = -e1y / area, r.by = e1x / area, r.cy = -(r.ay * sx[0] + r.by * sy[0]);
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
-    const int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
-    const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
-        const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
-        if (b0 < -1e-12 || b1 < -1e-12 || b2 < -1e-12) continue;
-        owner[static_cast<size_t>(y) * W + x] = static_cast<int>(t);
-      }
+    bool out_of_tile = false;
+    for (int i = 0; i < 3; ++i)
+      out_of_tile |= lo.uvs[t][i][0] < tu - 1e-9 || lo.uvs[t][i][0] > tu + 1 + 1e-9 || lo.uvs[t][i][1] < tv - 1e-9 ||
+                     lo.uvs[t][i][1] > tv + 1 + 1e-9;
+    rep.uv_outside += out_of_tile;
+    tiles[1001 + static_cast<int>(tu) + 10 * static_cast<int>(tv)].push_back(t);
   }
+  if (tiles.empty()) tiles[1001];  // nothing to bake: the maps of the first tile, all background
+  const bool single = tiles.size() == 1 && tiles.begin()->first == 1001;
+  std::map<std::string, Image> all;
+  double all_hmin = std::numeric_limits<double>::infinity(), all_hmax = -all_hmin;
+  for (const auto& [tile, tri_ids] : tiles) {
+    rep.tiles.push_back(tile);
+    const double tile_u = (tile - 1001) % 10, tile_v = (tile - 1001) / 10;
+    // ---- The UV layout, rasterized at texel centres: the triangle owning each texel (the last one wins where UVs
+    // overlap, as in any renderer's bake) and its affine map from texel position to barycentrics.
+    struct Raster {
+      double ax, bx, cx, ay, by, cy;  // b1 = ax x + bx y + cx, b2 = ay x + by y + cy (pixel units)
+    };
+    std::vector<int> owner(nt, -1);
+    std::vector<Raster> raster(lo.tris.size());
+    for (size_t t : tri_ids) {
+      double sx[3], sy[3];
+      for (int i = 0; i < 3; ++i) sx[i] = (lo.uvs[t][i][0] - tile_u) * W, sy[i] = (lo.uvs[t][i][1] - tile_v) * H;
+      const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+      if (area == 0 || !std::isfinite(area)) continue;
+      rep.mirrored_faces += area < 0;
+      // b1, b2 of (x, y): solve (x, y) - s0 = b1 (s1 - s0) + b2 (s2 - s0).
+      const double e1x = sx[1] - sx[0], e1y = sy[1] - sy[0], e2x = sx[2] - sx[0], e2y = sy[2] - sy[0];
+      Raster& r = raster[t];
+      r.ax = e2y / area, r.bx = -e2x / area, r.cx = -(r.ax * sx[0] + r.bx * sy[0]);
+      r.ay = -e1y / area, r.by = e1x / area, r.cy = -(r.ay * sx[0] + r.by * sy[0]);
+      const int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
+      const int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+      const int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
+      const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5, py = y + 0.5;
+          const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
+          if (b0 < -1e-12 || b1 < -1e-12 || b2 < -1e-12) continue;
+          owner[static_cast<size_t>(y) * W + x] = static_cast<int>(t);
+        }
+    }
 
-  // ---- The images, and per texel: N x N rays (parallel over rows), written straight into them.
-  std::map<std::string, Image> out;
-  auto make = [&](const char* name, int channels) {
-    Image& im = out[name];
-    im.width = W, im.height = H, im.channels = channels;
-    im.texels.assign(nt * static_cast<size_t>(channels), 0.0f);
-    return &im;
-  };
-  Image* ih = (opt.maps & BakeHeight) ? make("height", 1) : nullptr;
-  Image* in = (opt.maps & BakeNormal) ? make("normal", 3) : nullptr;
-  Image* ip = (opt.maps & BakePosition) ? make("position", 3) : nullptr;
-  Image* ia = (opt.maps & BakeAO) ? make("ao", 1) : nullptr;
-  Image* ic = (opt.maps & BakeColor) ? make("color", 4) : nullptr;
-  std::vector<char> filled(nt, 0);  // 1: a texel of the layout (hit or not)
-  struct Stats {
-    size_t covered = 0, hits = 0, misses = 0;
-    double hmin = std::numeric_limits<double>::infinity(), hmax = -std::numeric_limits<double>::infinity();
-  };
-  tbb::combinable<Stats> stats;
-  std::atomic<size_t> rows_done{0};
-  const int N = opt.samples;
-  const double eps = 1e-7 * diag;
-  tbb::parallel_for(tbb::blocked_range<int>(0, H, 1), [&](const tbb::blocked_range<int>& rows) {
-    Stats& st = stats.local();
-    for (int y = rows.begin(); y < rows.end(); ++y) {
-      for (int x = 0; x < W; ++x) {
-        const size_t idx = static_cast<size_t>(y) * W + x;
-        const int t = owner[idx];
-        if (t < 0) continue;
-        const Raster& r = raster[static_cast<size_t>(t)];
-        Accum a;
-        for (int sy = 0; sy < N; ++sy)
-          for (int sx = 0; sx < N; ++sx) {
-            const double px = x + (sx + 0.5) / N, py = y + (sy + 0.5) / N;
-            const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
-            const auto& tri = lo.tris[static_cast<size_t>(t)];
-            const auto& tn = lo.normals[static_cast<size_t>(t)];
-            const Vec3d P = b0 * lo.points[tri[0]] + b1 * lo.points[tri[1]] + b2 * lo.points[tri[2]];
-            Vec3d Nl = b0 * tn[0] + b1 * tn[1] + b2 * tn[2];
-            const double nl = Nl.norm();
-            if (!(nl > 0)) {
-              ++a.misses;
-              continue;
-            }
-            Nl /= nl;
-            a.low_n += Nl, a.low_p += P;
-            RayHit h;
-            const Vec3d o = P + rep.cage_offset * Nl;
-            if (!engine.nearest_hit(o, -Nl, 0, rep.cage_offset + rep.max_rear, h) || rep.cage_offset - h.t > rep.max_front) {
-              ++a.misses;
-              continue;
-            }
-            ++a.hits;
-            a.h += rep.cage_offset - h.t;
-            a.p += h.point;
-            const auto& hn = hi.normals[static_cast<size_t>(h.triangle)];
-            Vec3d Nh = (1 - h.b1 - h.b2) * hn[0] + h.b1 * hn[1] + h.b2 * hn[2];
-            const double hl = Nh.norm();
-            Nh = hl > 0 ? Nh / hl : Nl;
-            if (opt.tangent_space && (opt.maps & BakeNormal)) {
-              // Solve [T B N] t = N_high for the frame the decoder interpolates (unnormalized N and T, B = sign N x T).
-              const auto& tt = lo.tangents[static_cast<size_t>(t)];
-              const Vec3d n_un = b0 * tn[0] + b1 * tn[1] + b2 * tn[2];
-              const Vec3d tg = b0 * tt[0] + b1 * tt[1] + b2 * tt[2];
-              const Vec3d bt = lo.sign[static_cast<size_t>(t)] * cross(n_un, tg);
-              const double det = dot(tg, cross(bt, n_un));
-              Vec3d ts(0, 0, 1);
-              if (std::abs(det) > 1e-300 && std::isfinite(det)) {
-                ts = Vec3d(dot(Nh, cross(bt, n_un)), dot(tg, cross(Nh, n_un)), dot(tg, cross(bt, Nh))) / det;
-                const double tl = ts.norm();
-                ts = tl > 0 ? ts / tl : Vec3d(0, 0, 1);
+    // ---- The images, and per texel: N x N rays (parallel over rows), written straight into them.
+    std::map<std::string, Image> out;
+    auto make = [&](const char* name, int channels) {
+      Image& im = out[name];
+      im.width = W, im.height = H, im.channels = channels;
+      im.texels.assign(nt * static_cast<size_t>(channels), 0.0f);
+      return &im;
+    };
+    Image* ih = (opt.maps & BakeHeight) ? make("height", 1) : nullptr;
+    Image* in = (opt.maps & BakeNormal) ? make("normal", 3) : nullptr;
+    Image* ip = (opt.maps & BakePosition) ? make("position", 3) : nullptr;
+    Image* ia = (opt.maps & BakeAO) ? make("ao", 1) : nullptr;
+    Image* ic = (opt.maps & BakeColor) ? make("color", 4) : nullptr;
+    std::vector<char> filled(nt, 0);  // 1: a texel of the layout (hit or not)
+    struct Stats {
+      size_t covered = 0, hits = 0, misses = 0;
+      double hmin = std::numeric_limits<double>::infinity(), hmax = -std::numeric_limits<double>::infinity();
+    };
+    tbb::combinable<Stats> stats;
+    std::atomic<size_t> rows_done{0};
+    const int N = opt.samples;
+    const double eps = 1e-7 * diag;
+    tbb::parallel_for(tbb::blocked_range<int>(0, H, 1), [&](const tbb::blocked_range<int>& rows) {
+      Stats& st = stats.local();
+      for (int y = rows.begin(); y < rows.end(); ++y) {
+        for (int x = 0; x < W; ++x) {
+          const size_t idx = static_cast<size_t>(y) * W + x;
+          const int t = owner[idx];
+          if (t < 0) continue;
+          const Raster& r = raster[static_cast<size_t>(t)];
+          Accum a;
+          for (int sy = 0; sy < N; ++sy)
+            for (int sx = 0; sx < N; ++sx) {
+              const double px = x + (sx + 0.5) / N, py = y + (sy + 0.5) / N;
+              const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
+              const auto& tri = lo.tris[static_cast<size_t>(t)];
+              const auto& tn = lo.normals[static_cast<size_t>(t)];
+              const Vec3d P = b0 * lo.points[tri[0]] + b1 * lo.points[tri[1]] + b2 * lo.points[tri[2]];
+              Vec3d Nl = b0 * tn[0] + b1 * tn[1] + b2 * tn[2];
+              const double nl = Nl.norm();
+              if (!(nl > 0)) {
+                ++a.misses;
+                continue;
               }
-              if (!opt.green_up) ts[1] = -ts[1];
-              a.n += ts;
-            } else {
-              a.n += Nh;
-            }
-            if (opt.maps & BakeColor) {
-              const auto& hc = hi.colors[static_cast<size_t>(h.triangle)];
-              const double w[3] = {1 - h.b1 - h.b2, h.b1, h.b2};
-              for (int i = 0; i < 3; ++i) {
-                a.c += w[i] * Vec3d(hc[i][0], hc[i][1], hc[i][2]) / 255.0;
-                a.alpha += w[i] * hc[i][3] / 255.0;
+              Nl /= nl;
+              a.low_n += Nl, a.low_p += P;
+              RayHit h;
+              const Vec3d o = P + rep.cage_offset * Nl;
+              if (!engine.nearest_hit(o, -Nl, 0, rep.cage_offset + rep.max_rear, h) || rep.cage_offset - h.t > rep.max_front) {
+                ++a.misses;
+                continue;
+              }
+              ++a.hits;
+              a.h += rep.cage_offset - h.t;
+              a.p += h.point;
+              const auto& hn = hi.normals[static_cast<size_t>(h.triangle)];
+              Vec3d Nh = (1 - h.b1 - h.b2) * hn[0] + h.b1 * hn[1] + h.b2 * hn[2];
+              const double hl = Nh.norm();
+              Nh = hl > 0 ? Nh / hl : Nl;
+              if (opt.tangent_space && (opt.maps & BakeNormal)) {
+                // Solve [T B N] t = N_high for the frame the decoder interpolates (unnormalized N and T, B = sign N x T).
+                const auto& tt = lo.tangents[static_cast<size_t>(t)];
+                const Vec3d n_un = b0 * tn[0] + b1 * tn[1] + b2 * tn[2];
+                const Vec3d tg = b0 * tt[0] + b1 * tt[1] + b2 * tt[2];
+                const Vec3d bt = lo.sign[static_cast<size_t>(t)] * cross(n_un, tg);
+                const double det = dot(tg, cross(bt, n_un));
+                Vec3d ts(0, 0, 1);
+                if (std::abs(det) > 1e-300 && std::isfinite(det)) {
+                  ts = Vec3d(dot(Nh, cross(bt, n_un)), dot(tg, cross(Nh, n_un)), dot(tg, cross(bt, Nh))) / det;
+                  const double tl = ts.norm();
+                  ts = tl > 0 ? ts / tl : Vec3d(0, 0, 1);
+                }
+                if (!opt.green_up) ts[1] = -ts[1];
+                a.n += ts;
+              } else {
+                a.n += Nh;
+              }
+              if (opt.maps & BakeColor) {
+                const auto& hc = hi.colors[static_cast<size_t>(h.triangle)];
+                const double w[3] = {1 - h.b1 - h.b2, h.b1, h.b2};
+                for (int i = 0; i < 3; ++i) {
+                  a.c += w[i] * Vec3d(hc[i][0], hc[i][1], hc[i][2]) / 255.0;
+                  a.alpha += w[i] * hc[i][3] / 255.0;
+                }
+              }
+              if (opt.maps & BakeAO) {
+                // Cosine-weighted hemisphere about the high normal: a Hammersley set rotated per texel (deterministic).
+                const auto& ht = hi.tris[static_cast<size_t>(h.triangle)];
+                Vec3d g = cross(hi.points[ht[1]] - hi.points[ht[0]], hi.points[ht[2]] - hi.points[ht[0]]);
+                g = g.norm() > 0 ? g / g.norm() : Nh;
+                if (dot(g, Nh) < 0) g = -g;
+                const Vec3d start = h.point + eps * g;
+                const Vec3d e1 = (std::abs(Nh[0]) < 0.9 ? cross(Nh, Vec3d(1, 0, 0)) : cross(Nh, Vec3d(0, 1, 0))).normalized();
+                const Vec3d e2 = cross(Nh, e1);
+                const double rot_u = hash01(opt.seed * 0x9E3779B97F4A7C15ULL + idx * 131 + static_cast<uint64_t>(sy * N + sx));
+                const double rot_v = hash01(opt.seed * 0xC2B2AE3D27D4EB4FULL + idx * 137 + static_cast<uint64_t>(sy * N + sx));
+                int open = 0;
+                for (int k = 0; k < opt.ao_rays; ++k) {
+                  double u = (k + 0.5) / opt.ao_rays + rot_u, v = radical_inverse(static_cast<uint32_t>(k)) + rot_v;
+                  u -= std::floor(u), v -= std::floor(v);
+                  const double rr = std::sqrt(u), phi = 2 * M_PI * v;
+                  Vec3d d = rr * std::cos(phi) * e1 + rr * std::sin(phi) * e2 + std::sqrt(std::max(0.0, 1 - u)) * Nh;
+                  // A direction of the interpolated normal's hemisphere below the triangle's own plane would enter the
+                  // surface at once (every ray near the horizon of a coarse convex mesh): mirrored above the plane.
+                  const double below = dot(d, g);
+                  if (below < 0) d -= 2 * below * g;
+                  RayHit oh;
+                  open += !engine.nearest_hit(start, d, 0, rep.ao_distance, oh);
+                }
+                a.ao += static_cast<double>(open) / opt.ao_rays;
               }
             }
-            if (opt.maps & BakeAO) {
-              // Cosine-weighted hemisphere about the high normal: a Hammersley set rotated per texel (deterministic).
-              const auto& ht = hi.tris[static_cast<size_t>(h.triangle)];
-              Vec3d g = cross(hi.points[ht[1]] - hi.points[ht[0]], hi.points[ht[2]] - hi.points[ht[0]]);
-              g = g.norm() > 0 ? g / g.norm() : Nh;
-              if (dot(g, Nh) < 0) g = -g;
-              const Vec3d start = h.point + eps * g;
-              const Vec3d e1 = (std::abs(Nh[0]) < 0.9 ? cross(Nh, Vec3d(1, 0, 0)) : cross(Nh, Vec3d(0, 1, 0))).normalized();
-              const Vec3d e2 = cross(Nh, e1);
-              const double rot_u = hash01(opt.seed * 0x9E3779B97F4A7C15ULL + idx * 131 + static_cast<uint64_t>(sy * N + sx));
-              const double rot_v = hash01(opt.seed * 0xC2B2AE3D27D4EB4FULL + idx * 137 + static_cast<uint64_t>(sy * N + sx));
-              int open = 0;
-              for (int k = 0; k < opt.ao_rays; ++k) {
-                double u = (k + 0.5) / opt.ao_rays + rot_u, v = radical_inverse(static_cast<uint32_t>(k)) + rot_v;
-                u -= std::floor(u), v -= std::floor(v);
-                const double rr = std::sqrt(u), phi = 2 * M_PI * v;
-                Vec3d d = rr * std::cos(phi) * e1 + rr * std::sin(phi) * e2 + std::sqrt(std::max(0.0, 1 - u)) * Nh;
-                // A direction of the interpolated normal's hemisphere below the triangle's own plane would enter the
-                // surface at once (every ray near the horizon of a coarse convex mesh): mirrored above the plane.
-                const double below = dot(d, g);
-                if (below < 0) d -= 2 * below * g;
-                RayHit oh;
-                open += !engine.nearest_hit(start, d, 0, rep.ao_distance, oh);
-              }
-              a.ao += static_cast<double>(open) / opt.ao_rays;
-            }
+          // Hits averaged; a texel of the layout without a hit keeps the low mesh's own values (height 0, its normal and
+          // point, AO 1, white).
+          filled[idx] = 1;
+          ++st.covered;
+          if (a.hits == 0) {
+            ++st.misses;
+            const Vec3d n = opt.tangent_space ? Vec3d(0, 0, 1) : a.low_n.norm() > 0 ? a.low_n / a.low_n.norm() : Vec3d(0, 0, 1);
+            const Vec3d p = a.low_p / std::max(1, a.misses);
+            if (in)
+              for (int c = 0; c < 3; ++c) in->texels[idx * 3 + c] = static_cast<float>(0.5 * n[c] + 0.5);
+            if (ip)
+              for (int c = 0; c < 3; ++c) ip->texels[idx * 3 + c] = static_cast<float>(p[c]);
+            if (ia) ia->texels[idx] = 1.0f;
+            if (ic)
+              for (int c = 0; c < 4; ++c) ic->texels[idx * 4 + c] = 1.0f;
+            continue;
           }
-        // Hits averaged; a texel of the layout without a hit keeps the low mesh's own values (height 0, its normal and
-        // point, AO 1, white).
-        filled[idx] = 1;
-        ++st.covered;
-        if (a.hits == 0) {
-          ++st.misses;
-          const Vec3d n = opt.tangent_space ? Vec3d(0, 0, 1) : a.low_n.norm() > 0 ? a.low_n / a.low_n.norm() : Vec3d(0, 0, 1);
-          const Vec3d p = a.low_p / std::max(1, a.misses);
-          if (in)
+          ++st.hits;
+          const double k = 1.0 / a.hits;
+          if (ih) ih->texels[idx] = static_cast<float>(a.h * k);
+          st.hmin = std::min(st.hmin, a.h * k), st.hmax = std::max(st.hmax, a.h * k);
+          if (in) {
+            const Vec3d n = a.n.norm() > 0 ? a.n / a.n.norm() : Vec3d(0, 0, 1);
             for (int c = 0; c < 3; ++c) in->texels[idx * 3 + c] = static_cast<float>(0.5 * n[c] + 0.5);
+          }
           if (ip)
-            for (int c = 0; c < 3; ++c) ip->texels[idx * 3 + c] = static_cast<float>(p[c]);
-          if (ia) ia->texels[idx] = 1.0f;
-          if (ic)
-            for (int c = 0; c < 4; ++c) ic->texels[idx * 4 + c] = 1.0f;
-          continue;
-        }
-        ++st.hits;
-        const double k = 1.0 / a.hits;
-        if (ih) ih->texels[idx] = static_cast<float>(a.h * k);
-        st.hmin = std::min(st.hmin, a.h * k), st.hmax = std::max(st.hmax, a.h * k);
-        if (in) {
-          const Vec3d n = a.n.norm() > 0 ? a.n / a.n.norm() : Vec3d(0, 0, 1);
-          for (int c = 0; c < 3; ++c) in->texels[idx * 3 + c] = static_cast<float>(0.5 * n[c] + 0.5);
-        }
-        if (ip)
-          for (int c = 0; c < 3; ++c) ip->texels[idx * 3 + c] = static_cast<float>(a.p[c] * k);
-        if (ia) ia->texels[idx] = static_cast<float>(a.ao * k);
-        if (ic) {
-          for (int c = 0; c < 3; ++c) ic->texels[idx * 4 + c] = static_cast<float>(a.c[c] * k);
-          ic->texels[idx * 4 + 3] = static_cast<float>(a.alpha * k);
-        }
-      }
-      const size_t done = ++rows_done;
-      if (opt.progress && done % 16 == 0) opt.progress(done, static_cast<size_t>(H));
-    }
-  });
-  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
-  stats.combine_each([&](const Stats& st) {
-    rep.texels_covered += st.covered, rep.hits += st.hits, rep.misses += st.misses;
-    hmin = std::min(hmin, st.hmin), hmax = std::max(hmax, st.hmax);
-  });
-  rep.height_min = rep.hits ? hmin : 0, rep.height_max = rep.hits ? hmax : 0;
-  // Gutter: each pass fills empty texels next to filled ones with the mean of their filled neighbours (normals
-  // renormalized after decoding).
-  for (int pass = 0; pass < opt.gutter; ++pass) {
-    std::vector<size_t> add;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const size_t idx = static_cast<size_t>(y) * W + x;
-        if (filled[idx]) continue;
-        bool any = false;
-        for (int dy = -1; dy <= 1 && !any; ++dy)
-          for (int dx = -1; dx <= 1 && !any; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            any = xx >= 0 && yy >= 0 && xx < W && yy < H && filled[static_cast<size_t>(yy) * W + xx];
+            for (int c = 0; c < 3; ++c) ip->texels[idx * 3 + c] = static_cast<float>(a.p[c] * k);
+          if (ia) ia->texels[idx] = static_cast<float>(a.ao * k);
+          if (ic) {
+            for (int c = 0; c < 3; ++c) ic->texels[idx * 4 + c] = static_cast<float>(a.c[c] * k);
+            ic->texels[idx * 4 + 3] = static_cast<float>(a.alpha * k);
           }
-        if (any) add.push_back(idx);
-      }
-    if (add.empty()) break;
-    for (auto& [name, im] : out) {
-      const int C = im.channels;
-      std::vector<float> vals(add.size() * static_cast<size_t>(C), 0.0f);
-      for (size_t a = 0; a < add.size(); ++a) {
-        const int x = static_cast<int>(add[a] % W), y = static_cast<int>(add[a] / W);
-        int n = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
-            const size_t j = static_cast<size_t>(yy) * W + xx;
-            if (!filled[j]) continue;
-            for (int c = 0; c < C; ++c) vals[a * C + c] += im.texels[j * C + c];
-            ++n;
-          }
-        for (int c = 0; c < C; ++c) vals[a * C + c] /= static_cast<float>(n);
-        if (name == "normal") {
-          Vec3d v(2.0 * vals[a * C] - 1, 2.0 * vals[a * C + 1] - 1, 2.0 * vals[a * C + 2] - 1);
-          v = v.norm() > 0 ? v / v.norm() : Vec3d(0, 0, 1);
-          for (int c = 0; c < 3; ++c) vals[a * C + c] = static_cast<float>(0.5 * v[c] + 0.5);
         }
+        const size_t done = ++rows_done;
+        if (opt.progress && done % 16 == 0) opt.progress(done, static_cast<size_t>(H));
       }
-      for (size_t a = 0; a < add.size(); ++a)
-        for (int c = 0; c < C; ++c) im.texels[add[a] * C + c] = vals[a * C + c];
+    });
+    double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+    stats.combine_each([&](const Stats& st) {
+      rep.texels_covered += st.covered, rep.hits += st.hits, rep.misses += st.misses;
+      hmin = std::min(hmin, st.hmin), hmax = std::max(hmax, st.hmax);
+    });
+    all_hmin = std::min(all_hmin, hmin), all_hmax = std::max(all_hmax, hmax);
+    // Gutter: each pass fills empty texels next to filled ones with the mean of their filled neighbours (normals
+    // renormalized after decoding).
+    for (int pass = 0; pass < opt.gutter; ++pass) {
+      std::vector<size_t> add;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const size_t idx = static_cast<size_t>(y) * W + x;
+          if (filled[idx]) continue;
+          bool any = false;
+          for (int dy = -1; dy <= 1 && !any; ++dy)
+            for (int dx = -1; dx <= 1 && !any; ++dx) {
+              const int xx = x + dx, yy = y + dy;
+              any = xx >= 0 && yy >= 0 && xx < W && yy < H && filled[static_cast<size_t>(yy) * W + xx];
+            }
+          if (any) add.push_back(idx);
+        }
+      if (add.empty()) break;
+      for (auto& [name, im] : out) {
+        const int C = im.channels;
+        std::vector<float> vals(add.size() * static_cast<size_t>(C), 0.0f);
+        for (size_t a = 0; a < add.size(); ++a) {
+          const int x = static_cast<int>(add[a] % W), y = static_cast<int>(add[a] / W);
+          int n = 0;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int xx = x + dx, yy = y + dy;
+              if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+              const size_t j = static_cast<size_t>(yy) * W + xx;
+              if (!filled[j]) continue;
+              for (int c = 0; c < C; ++c) vals[a * C + c] += im.texels[j * C + c];
+              ++n;
+            }
+          for (int c = 0; c < C; ++c) vals[a * C + c] /= static_cast<float>(n);
+          if (name == "normal") {
+            Vec3d v(2.0 * vals[a * C] - 1, 2.0 * vals[a * C + 1] - 1, 2.0 * vals[a * C + 2] - 1);
+            v = v.norm() > 0 ? v / v.norm() : Vec3d(0, 0, 1);
+            for (int c = 0; c < 3; ++c) vals[a * C + c] = static_cast<float>(0.5 * v[c] + 0.5);
+          }
+        }
+        for (size_t a = 0; a < add.size(); ++a)
+          for (int c = 0; c < C; ++c) im.texels[add[a] * C + c] = vals[a * C + c];
+      }
+      for (size_t idx : add) filled[idx] = 1;
+      rep.texels_dilated += add.size();
     }
-    for (size_t idx : add) filled[idx] = 1;
-    rep.texels_dilated += add.size();
+  for (auto& [name, im] : out) all[single ? name : name + "." + std::to_string(tile)] = std::move(im);
   }
+  rep.height_min = rep.hits ? all_hmin : 0, rep.height_max = rep.hits ? all_hmax : 0;
   if (opt.progress) opt.progress(static_cast<size_t>(H), static_cast<size_t>(H));
-  return out;
+  return all;
 }
 
 }  // namespace texmap

@@ -37,14 +37,21 @@ struct BakeReport {
   size_t texels_covered = 0;  // texel samples inside some low triangle
   size_t hits = 0, misses = 0;
   size_t texels_dilated = 0;  // filled by the gutter
-  size_t uv_outside = 0;      // low triangles with UVs outside [0,1]^2 (only the 1001 tile is baked)
+  size_t uv_outside = 0;      // low triangles reaching out of their UDIM tile (baked clipped to it), or in none
+  std::vector<int> tiles;     // the UDIM tiles baked (1001 + u_tile + 10 v_tile)
   size_t mirrored_faces = 0;  // low triangles whose UV orientation is reversed (baked per face all the same)
   double max_front = 0, max_rear = 0, cage_offset = 0, ao_distance = 0;
   double height_min = 0, height_max = 0;
 };
 
+// The UDIM tiles a low mesh's UVs reach (each fan triangle in the tile of its UV centroid), ascending; {1001} when
+// they stay in 0..1. The names bake_maps gives its images follow from it, so a caller can check every output path
+// before baking.
+std::vector<int> udim_tiles(const Mesh& low);
+
 // Throws MeshError naming low.source when the low mesh has no UVs, UsageError for bad options. Returns one image per
-// map asked for ("height" 1 channel, "normal" 3 (n * 0.5 + 0.5), "position" 3, "ao" 1, "color" 3 or 4).
+// map asked for ("height" 1 channel, "normal" 3 (n * 0.5 + 0.5), "position" 3, "ao" 1, "color" 4), named "MAP" when
+// the UVs stay in the first tile (0..1), else "MAP.TILE" for every UDIM tile the low mesh's UVs reach.
 std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const BakeOptions& opt, BakeReport& report);
 
 }  // namespace texmap

@@ -34,6 +34,28 @@ TEST(CliBake, WritesEveryMapAskedForWithAReport) {
   EXPECT_NE(r.err.find("--max-front"), std::string::npos) << r.err;  // the defaults are printed
 }
 
+TEST(CliBake, UdimTilesGetOneImageEach) {
+  test::TempDir d;
+  // Two unit quads side by side; the second's UVs in the next tile (1002). High: the same strip lifted by 0.01.
+  test::write_text(d.file("low.obj"),
+                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 1 0\nvt 2 0\nvt 2 1\nvt 1 1\n"
+                   "f 1/1 2/2 3/3 4/4\nf 2/5 5/6 6/7 3/8\n");
+  test::write_text(d.file("high.obj"), "v -1 -1 0.01\nv 3 -1 0.01\nv 3 2 0.01\nv -1 2 0.01\nf 1 2 3 4\n");
+  auto r = test::run(TEXMAP_BINARY, "bake " + d.file("low.obj") + " --high " + d.file("high.obj") + " -o " + d.file("t") +
+                                        " --maps height --size 16 --max-front 0.05 --max-rear 0.05 --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["tiles"], nlohmann::json({1001, 1002}));
+  EXPECT_EQ(j["bake"]["misses"], 0);
+  for (const char* f : {"t_height.1001.exr", "t_height.1002.exr"}) {
+    ASSERT_TRUE(test::file_exists(d.file(f))) << f;
+    const Image h = read_image(d.file(f));
+    for (float v : h.texels) EXPECT_NEAR(v, 0.01f, 1e-6f) << f;
+  }
+  EXPECT_FALSE(test::file_exists(d.file("t_height.exr")));
+}
+
 TEST(CliBake, Refusals) {
   test::TempDir d;
   const std::string low = d.file("low.obj");
