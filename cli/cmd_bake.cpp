@@ -18,7 +18,7 @@ namespace texmap::cli {
 namespace {
 
 struct BakeCli {
-  std::string low, high, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
+  std::string low, high, cage, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
   double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
   int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
   unsigned seed = 1;
@@ -100,6 +100,7 @@ Runner add_bake_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--cage-offset", c->cage_offset, "Where rays start, in front of the low surface (default --max-front)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--cage", c->cage, "Rays from the corresponding point of this mesh (the low mesh's topology, moved) toward the low surface");
   sub->add_option("--space", c->space,
                  "Normal map space: tangent (the low mesh's per-corner frames, as texmap bump bakes and decodes them) or object")
       ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
@@ -120,12 +121,13 @@ Runner add_bake_command(CLI::App& app) {
     BakeOptions o;
     o.maps = parse_maps(c->maps);
     parse_size(c->size, o.width, o.height);
+    if (!c->cage.empty() && c->cage_offset >= 0) throw UsageError("--cage and --cage-offset: give one");
     o.tangent_space = c->space == "tangent";
     o.green_up = c->green == "up";
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};
     IoPlan plan;
-    plan.read("low", c->low).read("--high", c->high).write_json("--report", c->report);
+    plan.read("low", c->low).read("--high", c->high).read("--cage", c->cage).write_json("--report", c->report);
     for (const auto& [name, bit] : names)
       if (o.maps & bit) plan.write_image("-o (" + name + ")", map_path(c->prefix, name, c->bits));
     plan.check();
@@ -135,12 +137,17 @@ Runner add_bake_command(CLI::App& app) {
     Warnings w;
     const Mesh low = read_mesh_staged(c->low, w);
     const Mesh high = read_mesh_staged(c->high, w);
+    Mesh cage;
+    if (!c->cage.empty()) {
+      cage = read_mesh_staged(c->cage, w);
+      o.cage = &cage;
+    }
     print_warnings(w);
     // UDIM: the tiles the UVs reach name the files; every one is checked against the inputs before the bake.
     const std::vector<int> tiles = udim_tiles(low);
     if (!(tiles.size() == 1 && tiles[0] == 1001)) {
       IoPlan tiled;
-      tiled.read("low", c->low).read("--high", c->high).write_json("--report", c->report);
+      tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).write_json("--report", c->report);
       for (const auto& [name, bit] : names)
         if (o.maps & bit)
           for (int t : tiles) tiled.write_image("-o (" + name + " tile " + std::to_string(t) + ")", map_path(c->prefix, name + "." + std::to_string(t), c->bits));

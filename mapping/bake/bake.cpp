@@ -145,6 +145,20 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
     throw MeshError(high.source, "the high mesh has no vertex colours to bake (" + field("BakeOptions::maps") + " color)");
   const Triangles lo = triangles_of(low, true, opt.tangent_space && (opt.maps & BakeNormal));
   const Triangles hi = triangles_of(high, false);
+  Triangles cage;
+  if (opt.cage) {
+    // The cage: the low mesh's topology (the same faces on the same vertices), moved.
+    const PolyMesh& cm = opt.cage->om;
+    if (cm.n_vertices() != low.om.n_vertices() || cm.n_faces() != low.om.n_faces())
+      throw MeshError(opt.cage->source, "the cage must have the low mesh's topology (" + std::to_string(low.om.n_vertices()) + " vertices, " +
+                                            std::to_string(low.om.n_faces()) + " faces); it has " + std::to_string(cm.n_vertices()) +
+                                            " vertices and " + std::to_string(cm.n_faces()) + " faces");
+    cage = triangles_of(*opt.cage, false);
+    if (cage.tris.size() != lo.tris.size()) throw MeshError(opt.cage->source, "the cage must have the low mesh's topology");
+    for (size_t t = 0; t < cage.tris.size(); ++t)
+      if (cage.tris[t] != lo.tris[t])
+        throw MeshError(opt.cage->source, "the cage must have the low mesh's topology: its fan triangle " + std::to_string(t) + " has other vertices");
+  }
   const double diag = std::max(lo.diagonal, hi.diagonal);
   rep.max_front = opt.max_front > 0 ? opt.max_front : 0.05 * diag;
   rep.max_rear = opt.max_rear > 0 ? opt.max_rear : 0.05 * diag;
@@ -255,14 +269,24 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
               }
               Nl /= nl;
               a.low_n += Nl, a.low_p += P;
+              // The ray: from the cage point toward the low point (--cage), else from the low point pushed out by the cage
+              // offset, inward along the normal; its first hit within max_front in front and max_rear behind.
+              Vec3d o = P + rep.cage_offset * Nl, dir = -Nl;
+              double front = rep.cage_offset;  // distance from o to P along dir
+              if (opt.cage) {
+                const auto& ct = cage.tris[static_cast<size_t>(t)];
+                const Vec3d C = b0 * cage.points[ct[0]] + b1 * cage.points[ct[1]] + b2 * cage.points[ct[2]];
+                const double len = (P - C).norm();
+                if (len > 1e-12 * diag) o = C, dir = (P - C) / len, front = len;
+                else o = P, front = 0;
+              }
               RayHit h;
-              const Vec3d o = P + rep.cage_offset * Nl;
-              if (!engine.nearest_hit(o, -Nl, 0, rep.cage_offset + rep.max_rear, h) || rep.cage_offset - h.t > rep.max_front) {
+              if (!engine.nearest_hit(o, dir, 0, front + rep.max_rear, h) || front - h.t > rep.max_front) {
                 ++a.misses;
                 continue;
               }
               ++a.hits;
-              a.h += rep.cage_offset - h.t;
+              a.h += dot(h.point - P, Nl);
               a.p += h.point;
               const auto& hn = hi.normals[static_cast<size_t>(h.triangle)];
               Vec3d Nh = (1 - h.b1 - h.b2) * hn[0] + h.b1 * hn[1] + h.b2 * hn[2];

@@ -23,6 +23,7 @@ struct BakeOptions {
   unsigned maps = BakeHeight | BakeNormal;
   double max_front = 0, max_rear = 0;  // 0: from the bounding boxes (printed in the report)
   double cage_offset = -1;             // < 0: max_front (the ray starts at the front limit)
+  const Mesh* cage = nullptr;          // rays from the corresponding point of this mesh (the low mesh's topology) instead
   int samples = 1;                     // N x N rays per texel, averaged
   int gutter = 4;                      // texels of dilation around every chart
   int ao_rays = 64;

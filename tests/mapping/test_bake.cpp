@@ -247,6 +247,37 @@ TEST(Bake, HighEqualToLowGivesZeroHeightAndItsOwnNormals) {
   EXPECT_LT(worst_n, 1e-6);  // float texels
 }
 
+TEST(Bake, ACageFileGivesTheRaysTheirStart) {
+  const Mesh low = low_sphere(24), high = high_sphere(400, true);
+  Mesh cage = low;
+  for (auto v : cage.om.vertices()) cage.om.set_point(v, 1.1 * cage.om.point(v));
+  BakeOptions o;
+  o.width = o.height = 48;
+  o.maps = BakeHeight;
+  o.max_front = o.max_rear = 0.1;
+  BakeReport ra, rb;
+  const Image offset = bake_maps(low, high, o, ra).at("height");
+  o.cage = &cage;
+  const Image caged = bake_maps(low, high, o, rb).at("height");
+  EXPECT_EQ(rb.misses, 0u);
+  EXPECT_EQ(rb.hits, ra.hits);
+  // Rays from 1.1 P toward P run radially, the offset's along the interpolated normal: both within the bump's slope
+  // (0.06) times the angle between them (at most the normal interpolation's, 1e-2) of each other.
+  double worst = 0;
+  for (size_t i = 0; i < offset.texels.size(); ++i) worst = std::max(worst, std::abs(double(offset.texels[i]) - caged.texels[i]));
+  EXPECT_LT(worst, 1e-3);
+  // Another topology is refused, naming the cage.
+  Mesh other = low_sphere(16);
+  other.source = "wrong_cage.obj";
+  o.cage = &other;
+  try {
+    bake_maps(low, high, o, rb);
+    FAIL();
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("wrong_cage.obj"), std::string::npos);
+  }
+}
+
 TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
   const Mesh low = low_sphere(16);
   Mesh small = high_sphere(64, false);
