@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
@@ -18,7 +19,7 @@ namespace texmap::cli {
 namespace {
 
 struct BakeCli {
-  std::string low, high, cage, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
+  std::string low, high, cage, high_map, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
   double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
   int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
   unsigned seed = 1;
@@ -101,6 +102,8 @@ Runner add_bake_command(CLI::App& app) {
   sub->add_option("--cage-offset", c->cage_offset, "Where rays start, in front of the low surface (default --max-front)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--cage", c->cage, "Rays from the corresponding point of this mesh (the low mesh's topology, moved) toward the low surface");
+  sub->add_option("--high-map", c->high_map,
+                 "color: the high mesh's texture (sampled at the hit's UV, EWA over one texel's footprint) instead of its vertex colours");
   sub->add_option("--space", c->space,
                  "Normal map space: tangent (the low mesh's per-corner frames, as texmap bump bakes and decodes them) or object")
       ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
@@ -127,7 +130,7 @@ Runner add_bake_command(CLI::App& app) {
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};
     IoPlan plan;
-    plan.read("low", c->low).read("--high", c->high).read("--cage", c->cage).write_json("--report", c->report);
+    plan.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report);
     for (const auto& [name, bit] : names)
       if (o.maps & bit) plan.write_image("-o (" + name + ")", map_path(c->prefix, name, c->bits));
     plan.check();
@@ -143,11 +146,17 @@ Runner add_bake_command(CLI::App& app) {
       o.cage = &cage;
     }
     print_warnings(w);
+    std::unique_ptr<Texture> high_map;
+    if (!c->high_map.empty()) {
+      if (!(o.maps & BakeColor)) throw UsageError("--high-map is the colour map's source: add color to --maps");
+      high_map = std::make_unique<Texture>(read_image_staged(c->high_map));
+      o.high_map = high_map.get();
+    }
     // UDIM: the tiles the UVs reach name the files; every one is checked against the inputs before the bake.
     const std::vector<int> tiles = udim_tiles(low);
     if (!(tiles.size() == 1 && tiles[0] == 1001)) {
       IoPlan tiled;
-      tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).write_json("--report", c->report);
+      tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report);
       for (const auto& [name, bit] : names)
         if (o.maps & bit)
           for (int t : tiles) tiled.write_image("-o (" + name + " tile " + std::to_string(t) + ")", map_path(c->prefix, name + "." + std::to_string(t), c->bits));

@@ -141,10 +141,13 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
   if (opt.ao_rays < 1 || opt.ao_rays > 65536) throw UsageError(field("BakeOptions::ao_rays") + " must be 1..65536");
   if (opt.gutter < 0 || opt.gutter > 1024) throw UsageError(field("BakeOptions::gutter") + " must be 0..1024");
   if (!(opt.maps & (BakeHeight | BakeNormal | BakePosition | BakeAO | BakeColor))) throw UsageError(field("BakeOptions::maps") + ": no map asked for");
-  if ((opt.maps & BakeColor) && !high.attrs.vertex_colors)
-    throw MeshError(high.source, "the high mesh has no vertex colours to bake (" + field("BakeOptions::maps") + " color)");
+  if ((opt.maps & BakeColor) && !opt.high_map && !high.attrs.vertex_colors)
+    throw MeshError(high.source, "the high mesh has no vertex colours to bake (" + field("BakeOptions::maps") + " color; or give " +
+                                     field("BakeOptions::high_map") + ")");
+  if (opt.high_map && !high.attrs.corner_uvs)
+    throw MeshError(high.source, "the high mesh has no UVs to read " + field("BakeOptions::high_map") + " at");
   const Triangles lo = triangles_of(low, true, opt.tangent_space && (opt.maps & BakeNormal));
-  const Triangles hi = triangles_of(high, false);
+  const Triangles hi = triangles_of(high, opt.high_map != nullptr);
   Triangles cage;
   if (opt.cage) {
     // The cage: the low mesh's topology (the same faces on the same vertices), moved.
@@ -310,7 +313,31 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
               } else {
                 a.n += Nh;
               }
-              if (opt.maps & BakeColor) {
+              if ((opt.maps & BakeColor) && opt.high_map) {
+                // The high mesh's texture at the hit's UV, filtered over one low texel's footprint carried onto the high
+                // mesh's UVs: d(uv_high)/dx = grad(uv_high) . dP/dx on the hit triangle (dP/dx from the low triangle's texel map).
+                const auto& ht = hi.tris[static_cast<size_t>(h.triangle)];
+                const auto& hu = hi.uvs[static_cast<size_t>(h.triangle)];
+                const double w[3] = {1 - h.b1 - h.b2, h.b1, h.b2};
+                const Vec2d uvh = w[0] * hu[0] + w[1] * hu[1] + w[2] * hu[2];
+                const Vec3d q0 = hi.points[ht[0]], e1 = hi.points[ht[1]] - q0, e2 = hi.points[ht[2]] - q0;
+                const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det = g11 * g22 - g12 * g12;
+                Footprint fp;
+                if (det > 0) {
+                  const Vec3d db1 = (g22 * e1 - g12 * e2) / det, db2 = (g11 * e2 - g12 * e1) / det;
+                  const Vec2d d1 = hu[1] - hu[0], d2 = hu[2] - hu[0];
+                  const Vec3d gu = d1[0] * db1 + d2[0] * db2, gv = d1[1] * db1 + d2[1] * db2;
+                  const Vec3d dPdx = r.ax * (lo.points[tri[1]] - lo.points[tri[0]]) + r.ay * (lo.points[tri[2]] - lo.points[tri[0]]);
+                  const Vec3d dPdy = r.bx * (lo.points[tri[1]] - lo.points[tri[0]]) + r.by * (lo.points[tri[2]] - lo.points[tri[0]]);
+                  fp.dudx = dot(gu, dPdx) / N, fp.dvdx = dot(gv, dPdx) / N, fp.dudy = dot(gu, dPdy) / N, fp.dvdy = dot(gv, dPdy) / N;
+                }
+                float texel_px[4] = {1, 1, 1, 1};
+                opt.high_map->lookup(opt.high_map_filter, uvh[0], uvh[1], fp, texel_px);
+                const int ch = opt.high_map->channels();
+                if (ch >= 3) a.c += Vec3d(texel_px[0], texel_px[1], texel_px[2]);
+                else a.c += Vec3d(texel_px[0], texel_px[0], texel_px[0]);
+                a.alpha += ch == 4 ? texel_px[3] : ch == 2 ? texel_px[1] : 1.0;
+              } else if (opt.maps & BakeColor) {
                 const auto& hc = hi.colors[static_cast<size_t>(h.triangle)];
                 const double w[3] = {1 - h.b1 - h.b2, h.b1, h.b2};
                 for (int i = 0; i < 3; ++i) {

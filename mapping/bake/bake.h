@@ -8,6 +8,7 @@
 #pragma once
 
 #include "mapping/texture/image.h"
+#include "mapping/texture/texture.h"
 #include "mesh/mesh.h"
 
 #include <functional>
@@ -24,6 +25,8 @@ struct BakeOptions {
   double max_front = 0, max_rear = 0;  // 0: from the bounding boxes (printed in the report)
   double cage_offset = -1;             // < 0: max_front (the ray starts at the front limit)
   const Mesh* cage = nullptr;          // rays from the corresponding point of this mesh (the low mesh's topology) instead
+  const Texture* high_map = nullptr;   // color: the high mesh's texture at the hit's UV (else its vertex colours)
+  Filter high_map_filter = Filter::EWA;  // over the footprint of one low texel mapped onto the high mesh's UVs
   int samples = 1;                     // N x N rays per texel, averaged
   int gutter = 4;                      // texels of dilation around every chart
   int ao_rays = 64;

@@ -4,6 +4,7 @@
 #include "mapping/bump/normal_map.h"
 #include "mapping/bump/surface_derivatives.h"
 #include "mapping/project/project_mesh.h"
+#include "mapping/texture/texture.h"
 #include "tests/support/shapes.h"
 
 #include <gtest/gtest.h>
@@ -276,6 +277,46 @@ TEST(Bake, ACageFileGivesTheRaysTheirStart) {
   } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("wrong_cage.obj"), std::string::npos);
   }
+}
+
+TEST(Bake, ACheckerTextureMovesToANewLayoutWhereTheGeometrySays) {
+  // High: the unit square with UV = (x, y) and an 8 x 8 checker (64 x 64 texels). Low: the same square with the
+  // layout turned a quarter (UV = (y, 1 - x)). A low texel at (u, v) is the point (x, y) = (1 - v, u): its colour
+  // must be the checker's there, away from the checker's edges (within two of its texels, the filter's reach).
+  Mesh high = shapes::grid(20, 20);
+  Mesh low = shapes::grid(7, 7);
+  for (auto h : low.om.halfedges()) {
+    if (low.om.is_boundary(h)) continue;
+    const Vec3d p = low.om.point(low.om.to_vertex_handle(h));
+    low.om.set_texcoord2D(h, Vec2d(p[1], 1 - p[0]));
+  }
+  Image checker;
+  checker.width = checker.height = 64, checker.channels = 3;
+  checker.texels.resize(64 * 64 * 3);
+  auto cell = [](double x, double y) { return (static_cast<int>(std::floor(8 * x)) + static_cast<int>(std::floor(8 * y))) % 2; };
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int c = 0; c < 3; ++c) checker.at(x, y, c) = static_cast<float>(cell((x + 0.5) / 64, (y + 0.5) / 64));
+  const Texture tex(checker);
+  BakeOptions o;
+  o.width = o.height = 32;
+  o.maps = BakeColor;
+  o.high_map = &tex;
+  BakeReport rep;
+  const Image got = bake_maps(low, high, o, rep).at("color");
+  EXPECT_EQ(rep.misses, 0u);
+  int checked = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const double u = (x + 0.5) / 32, v = (y + 0.5) / 32;
+      const double px = 1 - v, py = u;
+      const double ex = std::abs(8 * px - std::round(8 * px)) / 8, ey = std::abs(8 * py - std::round(8 * py)) / 8;
+      if (std::min(ex, ey) < 2.0 / 64) continue;
+      EXPECT_NEAR(got.at(x, y, 0), cell(px, py), 0.02) << x << " " << y;
+      EXPECT_NEAR(got.at(x, y, 3), 1.0, 1e-6);
+      ++checked;
+    }
+  EXPECT_GT(checked, 200);
 }
 
 TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
