@@ -3,6 +3,7 @@
 #include "mapping/bake/bake.h"
 #include "mapping/bump/normal_map.h"
 #include "mapping/bump/surface_derivatives.h"
+#include "mapping/displace/displace.h"
 #include "mapping/project/project_mesh.h"
 #include "mapping/texture/texture.h"
 #include "tests/support/shapes.h"
@@ -162,6 +163,43 @@ TEST(Bake, TangentSpaceDecodesToTheObjectSpaceNormals) {
     EXPECT_GT(checked, 1000);
     EXPECT_LT(worst, 1e-5) << "green up " << green_up;  // float texels
   }
+}
+
+// Bake then displace: the low sphere displaced by its baked height map lands on the analytic high surface, within
+// what the map's resolution allows. The height map of a faceted low mesh has a kink at every low vertex (the flat faces
+// fall away from the sphere linearly, at up to tan(sqrt(2) pi / 24) = 0.19 across a quad's diagonal), which a map
+// sampled at texel centres rounds off by up to that slope times half a texel's diagonal: 0.19 x sqrt(2) pi / SIZE.
+// The error must stay under that and halve when the map's size doubles.
+TEST(Bake, DisplacingTheLowMeshByItsBakedHeightRebuildsTheHighSurface) {
+  const Mesh low = low_sphere(24), high = high_sphere(600, true);
+  double err[2] = {0, 0};
+  for (int level = 0; level < 2; ++level) {
+    const int size = 256 << level;
+    BakeOptions o;
+    o.width = o.height = size;
+    o.maps = BakeHeight;
+    o.max_front = o.max_rear = 0.1;
+    BakeReport rep;
+    Image height = bake_maps(low, high, o, rep).at("height");
+    const Texture map(std::move(height), WrapMode{Wrap::Periodic, Wrap::Clamp});
+    Mesh out = low;
+    DisplaceOptions d;
+    d.tolerance = 5e-4;
+    d.filter = Filter::Bilinear;  // point samples of the map (the anti-aliasing filters average it over each vertex's footprint)
+    const DisplaceReport dr = displace_mesh(out, map, d);
+    EXPECT_TRUE(dr.tolerance_reached) << dr.stop_reason;
+    size_t checked = 0;
+    for (auto v : out.om.vertices()) {
+      const Vec3d p = out.om.point(v);
+      if (std::hypot(p[0], p[1]) < 0.3) continue;  // the pole caps: a whole turn of u within a few texel rows
+      err[level] = std::max(err[level], std::abs(p.norm() - 1 - bump(p.normalized())));
+      ++checked;
+    }
+    EXPECT_GT(checked, 1000u);
+    EXPECT_LT(err[level], 0.19 * std::sqrt(2.0) * M_PI / size) << size;
+    std::printf("bake %d -> displace: %zu faces, vertices within %.3g of the analytic high surface\n", size, dr.faces_out, err[level]);
+  }
+  EXPECT_LT(err[1], 0.6 * err[0]);
 }
 
 TEST(Bake, NormalsOfASmoothSphereWithinAMilliradian) {
