@@ -116,28 +116,30 @@ TEST(Bake, HeightsAndNormalsOfADisplacedSphereMatchTheAnalyticSurface) {
 }
 
 // The tangent-space map, decoded by texmap's own decoder (the one texmap bump's normal maps are checked with) in the
-// low mesh's frames at each texel, gives back the object-space map: both directions of the green channel.
-TEST(Bake, TangentSpaceDecodesToTheObjectSpaceNormals) {
-  const Mesh low = low_sphere(16), high = high_sphere(300, true);
+// low mesh's frames at each texel, gives back the object-space map (largest difference over the texels checked).
+double tangent_decode_error(const Mesh& low, const Mesh& high, int size, bool green_up, int& checked) {
   BakeOptions o;
-  o.width = o.height = 48;
+  o.width = o.height = size;
   o.maps = BakeNormal;
+  o.max_front = o.max_rear = 0.2;
   BakeReport rep;
   const auto object = bake_maps(low, high, o, rep).at("normal");
   const std::vector<CornerFrame> frames = corner_frames(low, face_derivatives(low.om));
-  for (bool green_up : {true, false}) {
-    o.tangent_space = true;
-    o.green_up = green_up;
-    const auto tangent = bake_maps(low, high, o, rep).at("normal");
-    double worst = 0;
-    int checked = 0;
-    for (int y = 0; y < 48; ++y)
-      for (int x = 0; x < 48; ++x) {
-        // The texel's triangle and barycentrics, by brute force (fan triangles of each face, as the bake has them).
-        const Vec2d uv((x + 0.5) / 48, (y + 0.5) / 48);
-        for (auto f : low.om.faces()) {
-          std::vector<OpenMesh::HalfedgeHandle> hs;
-          for (auto h : low.om.fh_range(f)) hs.push_back(h);
+  o.tangent_space = true;
+  o.green_up = green_up;
+  const auto tangent = bake_maps(low, high, o, rep).at("normal");
+  double worst = 0;
+  checked = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      // The texel's triangle and barycentrics, by brute force over the fan triangles.
+      const Vec2d uv((x + 0.5) / size, (y + 0.5) / size);
+      bool done = false;
+      for (auto f : low.om.faces()) {
+        std::vector<OpenMesh::HalfedgeHandle> all;
+        for (auto h : low.om.fh_range(f)) all.push_back(h);
+        for (size_t k = 1; k + 1 < all.size() && !done; ++k) {
+          const OpenMesh::HalfedgeHandle hs[3] = {all[0], all[k], all[k + 1]};
           const Vec2d a = low.om.texcoord2D(hs[0]), b = low.om.texcoord2D(hs[1]), c = low.om.texcoord2D(hs[2]);
           const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
           if (area == 0) continue;
@@ -157,12 +159,72 @@ TEST(Bake, TangentSpaceDecodesToTheObjectSpaceNormals) {
           const Vec3d want(2.0 * object.at(x, y, 0) - 1, 2.0 * object.at(x, y, 1) - 1, 2.0 * object.at(x, y, 2) - 1);
           worst = std::max(worst, (got - want.normalized()).norm());
           ++checked;
-          break;
+          done = true;
         }
+        if (done) break;
       }
+    }
+  return worst;
+}
+
+TEST(Bake, TangentSpaceDecodesToTheObjectSpaceNormals) {
+  const Mesh low = low_sphere(16), high = high_sphere(300, true);
+  for (bool green_up : {true, false}) {
+    int checked = 0;
+    EXPECT_LT(tangent_decode_error(low, high, 48, green_up, checked), 1e-5) << "green up " << green_up;  // float texels
     EXPECT_GT(checked, 1000);
-    EXPECT_LT(worst, 1e-5) << "green up " << green_up;  // float texels
   }
+}
+
+// Mirrored UVs: the strip [0, 2] x [0, 1] whose right half is laid out mirrored beside the left (u = x / 2 on the left,
+// u = 1 - (x - 1) / 2 on the right): its faces get the other bitangent sign, are counted, and decode right.
+TEST(Bake, MirroredHalvesGetTheirOwnBitangentSign) {
+  Mesh low = shapes::grid(8, 4, 2.0, 1.0);
+  size_t mirrored = 0;
+  for (auto f : low.om.faces()) {
+    bool right = true;
+    for (auto h : low.om.fh_range(f)) right &= low.om.point(low.om.to_vertex_handle(h))[0] >= 1 - 1e-12;
+    for (auto h : low.om.fh_range(f)) {
+      const Vec3d p = low.om.point(low.om.to_vertex_handle(h));
+      low.om.set_texcoord2D(h, Vec2d(right ? 1 - (p[0] - 1) / 2 : p[0] / 2, p[1]));
+    }
+    mirrored += right ? 2 : 0;  // two fan triangles per quad
+  }
+  // High: a bumpy sheet over the strip.
+  Mesh high = shapes::grid(120, 60, 2.0, 1.0);
+  for (auto v : high.om.vertices()) {
+    Vec3d p = high.om.point(v);
+    p[2] = 0.03 * std::sin(3 * p[0]) * std::cos(4 * p[1]);
+    high.om.set_point(v, p);
+  }
+  BakeOptions o;
+  o.width = o.height = 8;
+  o.maps = BakeHeight;
+  BakeReport rep;
+  bake_maps(low, high, o, rep);
+  EXPECT_EQ(rep.mirrored_faces, mirrored);
+  int checked = 0;
+  EXPECT_LT(tangent_decode_error(low, high, 64, true, checked), 1e-5);
+  EXPECT_GT(checked, 2000);
+  // The frames in closed form on this flat strip: N = +z everywhere; T = +x on the left, -x on the mirrored right;
+  // B = +y on both (the bitangent sign -1 on the right is what keeps it so). So the tangent-space value is
+  // (n.x, n.y, n.z) of the object-space normal on the left and (-n.x, n.y, n.z) on the right.
+  o.width = o.height = 64;
+  o.maps = BakeNormal;
+  const Image obj = bake_maps(low, high, o, rep).at("normal");
+  o.tangent_space = true;
+  const Image tan = bake_maps(low, high, o, rep).at("normal");
+  double worst = 0;
+  for (int y = 1; y < 63; ++y)
+    for (int x = 1; x < 63; ++x) {
+      if (x == 31 || x == 32) continue;  // the fold between the halves
+      const bool right = x >= 32;
+      for (int c = 0; c < 3; ++c) {
+        const double n = 2.0 * obj.at(x, y, c) - 1, t = 2.0 * tan.at(x, y, c) - 1;
+        worst = std::max(worst, std::abs(t - (c == 0 && right ? -n : n)));
+      }
+    }
+  EXPECT_LT(worst, 1e-5);
 }
 
 // Bake then displace: the low sphere displaced by its baked height map lands on the analytic high surface, within
