@@ -1,6 +1,7 @@
 // texmap bake LOW --high HIGH -o PREFIX --maps normal,height,ao,position,color [--size N | --size WxH] ...
 #include "cli_common.h"
 #include "io_paths.h"
+#include "preview_options.h"
 #include "report_json.h"
 
 #include "mapping/bake/bake.h"
@@ -19,7 +20,7 @@ namespace texmap::cli {
 namespace {
 
 struct BakeCli {
-  std::string low, high, cage, high_map, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
+  std::string low, high, cage, high_map, preview, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
   double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
   int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
   unsigned seed = 1;
@@ -118,6 +119,7 @@ Runner add_bake_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", c->seed, "Seed of the ao rays' rotation")->capture_default_str();
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
+  sub->add_option("--preview", c->preview, "Also render LOW wearing the colour map (else ao, else normal) to this PNG");
   name_fields(*sub, {{"BakeOptions::width", "--size"}, {"BakeOptions::samples", "--samples"}, {"BakeOptions::ao_rays", "--ao-rays"},
                      {"BakeOptions::gutter", "--gutter"}, {"BakeOptions::maps", "--maps"}, {"ProjectOptions::onto", "texmap project --onto"}});
   return [c]() {
@@ -130,7 +132,7 @@ Runner add_bake_command(CLI::App& app) {
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};
     IoPlan plan;
-    plan.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report);
+    plan.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report).write_image("--preview", c->preview);
     for (const auto& [name, bit] : names)
       if (o.maps & bit) plan.write_image("-o (" + name + ")", map_path(c->prefix, name, c->bits));
     plan.check();
@@ -156,7 +158,7 @@ Runner add_bake_command(CLI::App& app) {
     const std::vector<int> tiles = udim_tiles(low);
     if (!(tiles.size() == 1 && tiles[0] == 1001)) {
       IoPlan tiled;
-      tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report);
+      tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report).write_image("--preview", c->preview);
       for (const auto& [name, bit] : names)
         if (o.maps & bit)
           for (int t : tiles) tiled.write_image("-o (" + name + " tile " + std::to_string(t) + ")", map_path(c->prefix, name + "." + std::to_string(t), c->bits));
@@ -196,6 +198,20 @@ Runner add_bake_command(CLI::App& app) {
       write_image(img, path, c->bits == 16);
       files[name] = path;
       print_info("wrote " + path);
+    }
+    if (!c->preview.empty()) {
+      // LOW wearing the first of color, ao, normal that was baked (its first tile's image).
+      std::string worn;
+      for (const char* name : {"color", "ao", "normal"})
+        if (worn.empty())
+          for (const auto& [key, path] : files.items())
+            if (key.rfind(name, 0) == 0) {
+              worn = path.get<std::string>();
+              break;
+            }
+      PreviewCli p;
+      if (!worn.empty()) p.texture = worn;
+      write_preview(low, c->preview, p);
     }
     const auto t3 = std::chrono::steady_clock::now();
     if (!c->report.empty()) {
