@@ -76,10 +76,10 @@ Runner add_bake_command(CLI::App& app) {
   auto c = std::make_shared<BakeCli>();
   CLI::App* sub = app.add_subcommand(
       "bake",
-      "Bake maps from a detailed mesh (--high) onto a simple mesh's UVs (LOW): for every texel of LOW's UV layout\n"
-      "(texel centres, --samples N x N per texel averaged) the low surface's point and interpolated normal give a\n"
-      "ray from the cage (the low surface pushed out along its normal by --cage-offset, default --max-front)\n"
-      "inward; its first hit on the high mesh within --max-front in front of the low surface and --max-rear behind\n"
+      "Bake height, normal, ambient-occlusion, position and colour maps from a detailed mesh onto a simple mesh's UVs.\n"
+      "For every texel of LOW's UV layout (texel centres, --samples N x N per texel averaged) the low surface's point and interpolated normal give a\n"
+      "ray from the cage (the low surface pushed out along its normal by --cage-offset, default --max-front, or the\n"
+      "corresponding point of --cage FILE) inward; its first hit on the high mesh within --max-front in front of the low surface and --max-rear behind\n"
       "it is the texel's sample (defaults: 5% of the larger bounding-box diagonal each, printed). No hit: the texel\n"
       "keeps the low mesh's own value (height 0, its normal, its point, AO 1) and is counted.\n"
       "Maps (PREFIX_MAP.ext): height = signed distance along the low normal (float EXR, object units: texmap displace\n"
@@ -88,7 +88,8 @@ Runner add_bake_command(CLI::App& app) {
       "T = O_u, angle-weighted over the faces sharing the corner's UV, bitangent sign per face, decoded with the\n"
       "interpolated N and T as texmap bump's normal maps are) or in object space; position = the hit point (float EXR); ao =\n"
       "ambient occlusion over the hit's hemisphere (--ao-rays cosine-weighted rays, deterministic, occluded by the high\n"
-      "mesh within --ao-distance); color = the high mesh's vertex colours at the hit. Charts are dilated by --gutter\n"
+      "mesh within --ao-distance); color = the high mesh's vertex colours at the hit, or its --high-map texture at\n"
+      "the hit's UV. Charts are dilated by --gutter\n"
       "texels. UDIM: UVs beyond 0..1 in whole tiles give one image per tile, PREFIX_MAP.TILE.ext with TILE = 1001 +\n"
       "u_tile + 10 v_tile.");
   sub->add_option("low", c->low, "The simple mesh, with UVs")->required();
