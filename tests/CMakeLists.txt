@@ -12,6 +12,9 @@ add_library(texmap_cgalref STATIC support/cgal_reference.cpp)
 target_include_directories(texmap_cgalref PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(texmap_cgalref PUBLIC texmap_mesh PRIVATE CGAL::CGAL)
 
+add_executable(texmap_tangent_frames tools/tangent_frames.cpp)
+target_link_libraries(texmap_tangent_frames PRIVATE texmap_testsupport texmap_mapping)
+
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)
 
