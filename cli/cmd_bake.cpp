@@ -84,9 +84,9 @@ Runner add_bake_command(CLI::App& app) {
       "keeps the low mesh's own value (height 0, its normal, its point, AO 1) and is counted.\n"
       "Maps (PREFIX_MAP.ext): height = signed distance along the low normal (float EXR, object units: texmap displace\n"
       "LOW --map PREFIX_height.exr --scale 1 --midlevel 0 rebuilds the high surface); normal = the high mesh's\n"
-      "interpolated normal at the hit (t * 0.5 + 0.5), in the low mesh's tangent frames (--space tangent: per-corner\n"
-      "T = O_u, angle-weighted over the faces sharing the corner's UV, bitangent sign per face, decoded with the\n"
-      "interpolated N and T as texmap bump's normal maps are) or in object space; position = the hit point (float EXR); ao =\n"
+      "interpolated normal at the hit (t * 0.5 + 0.5), in the low mesh's tangent frames (--space tangent: MikkTSpace\n"
+      "tangents, the bitangent sign of each face's UV orientation, decoded with the interpolated N and T as\n"
+      "MikkTSpace renderers and texmap bump do) or in object space; position = the hit point (float EXR); ao =\n"
       "ambient occlusion over the hit's hemisphere (--ao-rays cosine-weighted rays, deterministic, occluded by the high\n"
       "mesh within --ao-distance); color = the high mesh's vertex colours at the hit, or its --high-map texture at\n"
       "the hit's UV. Charts are dilated by --gutter\n"
@@ -107,7 +107,7 @@ Runner add_bake_command(CLI::App& app) {
   sub->add_option("--high-map", c->high_map,
                  "color: the high mesh's texture (sampled at the hit's UV, EWA over one texel's footprint) instead of its vertex colours");
   sub->add_option("--space", c->space,
-                 "Normal map space: tangent (the low mesh's per-corner frames, as texmap bump bakes and decodes them) or object")
+                 "Normal map space: tangent (MikkTSpace tangents of the low mesh, as texmap bump bakes normal maps) or object")
       ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
   sub->add_option("--green", c->green, "Tangent-space green channel: up (OpenGL) or down (DirectX)")
       ->capture_default_str()->check(CLI::IsMember({"up", "down"}));

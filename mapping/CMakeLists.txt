@@ -4,6 +4,7 @@ add_library(texmap_mapping STATIC
   bake/bake.cpp
   bump/bump.cpp
   bump/normal_map.cpp
+  bump/tangent_frames.cpp
   bump/surface_derivatives.cpp
   displace/displace.cpp
   envmap/cube_map.cpp

@@ -72,6 +72,10 @@ add_executable(texmap_bench_ray bench/bench_ray.cpp)
 target_link_libraries(texmap_bench_ray PRIVATE texmap_testsupport texmap_cgalref texmap_mapping TBB::tbb)
 add_test(NAME bench_ray_smoke COMMAND texmap_bench_ray --triangles 20000 --queries 20000)
 
+# texmap's tangents against the MikkTSpace reference (npm's mikktspace under node; skipped without node or the registry).
+add_test(NAME mikktspace_oracle COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/mikktspace_compare.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(mikktspace_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 add_subdirectory(fuzz)
 
 # find_package(texmap) from another project: install into a temporary prefix, build tests/consumer against it, run it.

@@ -2,6 +2,7 @@
 
 #include "mapping/bump/normal_map.h"
 #include "mapping/bump/surface_derivatives.h"
+#include "mapping/bump/tangent_frames.h"
 #include "mapping/ray/ray_engine.h"
 #include "mesh/diagnostics.h"
 #include "mesh/normals.h"
@@ -46,24 +47,24 @@ Triangles triangles_of(const Mesh& m, bool want_uv, bool want_tangents = false) 
       vn = vertex_normals(om, NormalWeighting::Angle);
   }
   std::vector<CornerFrame> frames;
-  if (want_tangents) frames = corner_frames(m, face_derivatives(om));
+  std::vector<CornerTangent> mikk;
+  if (want_tangents) {
+    const FaceDerivatives fd = face_derivatives(om);
+    frames = corner_frames(m, fd);
+    mikk = corner_tangents(m, fd, frames);
+  }
   for (auto f : om.faces()) {
     std::vector<OpenMesh::HalfedgeHandle> hs;
     for (auto h : om.fh_range(f)) hs.push_back(h);
     for (size_t k = 1; k + 1 < hs.size(); ++k) {
       const OpenMesh::HalfedgeHandle hh[3] = {hs[0], hs[k], hs[k + 1]};
       if (want_tangents) {
-        // The frame texmap bump bakes normal maps in and decodes them with: N from the corner frame, T = O_u
-        // normalized, sign = sign((N x T) . O_v) of the first corner.
+        // The frame texmap bump bakes normal maps in and decodes them with: N from the corner frame, T by
+        // MikkTSpace's construction (tangent_frames.h), the sign of the first corner's face.
         std::array<Vec3d, 3> tg;
-        for (int i = 0; i < 3; ++i) {
-          const CornerFrame& cf = frames[static_cast<size_t>(hh[i].idx())];
-          const double l = cf.Ou.norm();
-          tg[i] = cf.valid && l > 0 ? cf.Ou / l : Vec3d(0, 0, 0);
-        }
-        const CornerFrame& c0 = frames[static_cast<size_t>(hh[0].idx())];
+        for (int i = 0; i < 3; ++i) tg[i] = mikk[static_cast<size_t>(hh[i].idx())].T;
         t.tangents.push_back(tg);
-        t.sign.push_back(dot(cross(c0.N, tg[0]), c0.Ov) < 0 ? -1.0 : 1.0);
+        t.sign.push_back(mikk[static_cast<size_t>(hh[0].idx())].sign);
       }
       std::array<int, 3> tri;
       std::array<Vec3d, 3> n;

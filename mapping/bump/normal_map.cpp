@@ -1,5 +1,7 @@
 #include "normal_map.h"
 
+#include "mapping/bump/tangent_frames.h"
+
 #include "mesh/diagnostics.h"
 
 #include <tbb/parallel_for.h>
@@ -43,6 +45,7 @@ Image bake_normal_map(const Mesh& mesh, const Texture& map, const BumpOptions& b
   const int S = opt.size;
   const FaceDerivatives fd = face_derivatives(om);
   const std::vector<CornerFrame> frames = corner_frames(mesh, fd);
+  const std::vector<CornerTangent> tangents = corner_tangents(mesh, fd, frames);
   std::vector<Vec3d> texel(static_cast<size_t>(S) * S, Vec3d(0, 0, 1));
   std::vector<char> filled(texel.size(), 0);
   // Fan triangles of every face.
@@ -64,11 +67,10 @@ Image bake_normal_map(const Mesh& mesh, const Texture& map, const BumpOptions& b
         t.c[i].uv = om.texcoord2D(hh[i]);
         t.c[i].N = cf.N;
         t.c[i].Ou = cf.Ou, t.c[i].Ov = cf.Ov;
-        const double l = cf.Ou.norm();
-        t.c[i].T = l > 0 ? cf.Ou / l : Vec3d(0, 0, 0);
+        t.c[i].T = tangents[static_cast<size_t>(hh[i].idx())].T;  // MikkTSpace's tangent (tangent_frames.h)
       }
       if (!ok) continue;  // no derivatives: left to the dilation / flat background
-      t.sign = dot(cross(t.c[0].N, t.c[0].T), t.c[0].Ov) < 0 ? -1.0 : 1.0;
+      t.sign = tangents[static_cast<size_t>(hh[0].idx())].sign;
       tris.push_back(t);
     }
   }

@@ -1,8 +1,8 @@
 // Tangent-space normal maps: every face rasterized in UV space at N x N, the bump normal N' per texel, expressed in
-// the tangent frame (T, B, N) the way MikkTSpace-based renderers decode it: per-corner tangents T = O_u made
-// perpendicular to N (O_u itself is the angle-weighted mean over the faces sharing the corner's UV, as MikkTSpace
-// averages its face tangents), sign = sign((N x T) . O_v); the decoder interpolates N and T unnormalized across the
-// face, takes B = sign (N x T) per pixel and computes normalize(t.x T + t.y B + t.z N). The baked t solves exactly
+// the tangent frame (T, B, N) the way MikkTSpace-based renderers decode it: per-corner tangents T by MikkTSpace's
+// construction (tangent_frames.h; within 3.5e-4 rad of the reference, tests/bench/mikktspace_compare.sh), the
+// bitangent sign of the face's UV orientation; the decoder interpolates N and T unnormalized across the face, takes
+// B = sign (N x T) per pixel and computes normalize(t.x T + t.y B + t.z N). The baked t solves exactly
 // that for N', so decoding gives N' back up to quantization. Charts are dilated by a gutter so mip-mapping does not
 // pull in the background.
 #pragma once

@@ -2,6 +2,7 @@
 const { generateTangents } = require('mikktspace');
 const dir = process.argv[2];
 const fs = require('fs');
+let failed = false;
 for (const f of ['sphere', 'plane']) {
   const rows = fs.readFileSync('' + dir + '/' + f + '.txt', 'utf8').trim().split('\n').map(l => l.split(' ').map(Number));
   const pos = new Float32Array(rows.length * 3), nor = new Float32Array(rows.length * 3), uv = new Float32Array(rows.length * 2);
@@ -16,5 +17,8 @@ for (const f of ['sphere', 'plane']) {
     const ang = Math.acos(Math.min(1, Math.max(-1, T[0]*O[0]+T[1]*O[1]+T[2]*O[2])));
     worst = Math.max(worst, ang); signs += (Math.sign(w) === Math.sign(r[11])) ? 0 : 1;
   });
+  if (worst > 1e-3 || signs > 0) failed = true;
   console.log(f + ': ' + rows.length + ' corners; largest angle between MikkTSpace and texmap tangents ' + worst.toExponential(3) + ' rad; sign disagreements ' + signs);
 }
+
+if (failed) { console.log('FAILED: more than 1e-3 rad from MikkTSpace, or a sign disagreement'); process.exit(1); }

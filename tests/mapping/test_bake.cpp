@@ -3,6 +3,7 @@
 #include "mapping/bake/bake.h"
 #include "mapping/bump/normal_map.h"
 #include "mapping/bump/surface_derivatives.h"
+#include "mapping/bump/tangent_frames.h"
 #include "mapping/displace/displace.h"
 #include "mapping/project/project_mesh.h"
 #include "mapping/texture/texture.h"
@@ -124,7 +125,9 @@ double tangent_decode_error(const Mesh& low, const Mesh& high, int size, bool gr
   o.max_front = o.max_rear = 0.2;
   BakeReport rep;
   const auto object = bake_maps(low, high, o, rep).at("normal");
-  const std::vector<CornerFrame> frames = corner_frames(low, face_derivatives(low.om));
+  const FaceDerivatives fd = face_derivatives(low.om);
+  const std::vector<CornerFrame> frames = corner_frames(low, fd);
+  const std::vector<CornerTangent> tangents = corner_tangents(low, fd, frames);
   o.tangent_space = true;
   o.green_up = green_up;
   const auto tangent = bake_maps(low, high, o, rep).at("normal");
@@ -148,12 +151,8 @@ double tangent_decode_error(const Mesh& low, const Mesh& high, int size, bool gr
           const double bary[3] = {1 - l1 - l2, l1, l2};
           if (bary[0] < 1e-9 || l1 < 1e-9 || l2 < 1e-9) continue;  // inside, away from edges (no tie between faces)
           Vec3d N[3], T[3];
-          for (int i = 0; i < 3; ++i) {
-            const CornerFrame& cf = frames[static_cast<size_t>(hs[i].idx())];
-            N[i] = cf.N, T[i] = cf.Ou.normalized();
-          }
-          const CornerFrame& c0 = frames[static_cast<size_t>(hs[0].idx())];
-          const double sign = dot(cross(c0.N, T[0]), c0.Ov) < 0 ? -1.0 : 1.0;
+          for (int i = 0; i < 3; ++i) N[i] = frames[static_cast<size_t>(hs[i].idx())].N, T[i] = tangents[static_cast<size_t>(hs[i].idx())].T;
+          const double sign = tangents[static_cast<size_t>(hs[0].idx())].sign;
           const Vec3d t(2.0 * tangent.at(x, y, 0) - 1, 2.0 * tangent.at(x, y, 1) - 1, 2.0 * tangent.at(x, y, 2) - 1);
           const Vec3d got = decode_tangent_normal(t, N, T, sign, bary, green_up);
           const Vec3d want(2.0 * object.at(x, y, 0) - 1, 2.0 * object.at(x, y, 1) - 1, 2.0 * object.at(x, y, 2) - 1);

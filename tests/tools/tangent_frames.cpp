@@ -1,5 +1,6 @@
 // texmap_tangent_frames [plane]: texmap's per-corner tangent frames, for the MikkTSpace comparison.
 #include "mapping/bump/surface_derivatives.h"
+#include "mapping/bump/tangent_frames.h"
 #include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
 #include <cstdio>
@@ -15,18 +16,18 @@ int main(int argc, char** argv) {
     for (auto f : m.om.faces()) { bool right = true; for (auto h : m.om.fh_range(f)) right &= m.om.point(m.om.to_vertex_handle(h))[0] >= 1 - 1e-12;
       for (auto h : m.om.fh_range(f)) { Vec3d p = m.om.point(m.om.to_vertex_handle(h)); m.om.set_texcoord2D(h, Vec2d(right ? 1 - (p[0]-1)/2 : p[0]/2, p[1])); } }
   }
-  const auto frames = corner_frames(m, face_derivatives(m.om));
+  const FaceDerivatives fd = face_derivatives(m.om);
+  const auto frames = corner_frames(m, fd);
+  const auto tangents = corner_tangents(m, fd, frames);
   // Unwelded fan triangles: position normal uv ourT sign per corner.
   for (auto f : m.om.faces()) {
     std::vector<OpenMesh::HalfedgeHandle> hs; for (auto h : m.om.fh_range(f)) hs.push_back(h);
     for (size_t k = 1; k + 1 < hs.size(); ++k) {
       OpenMesh::HalfedgeHandle hh[3] = {hs[0], hs[k], hs[k+1]};
-      const CornerFrame& c0 = frames[hh[0].idx()];
-      const Vec3d T0 = c0.Ou.normalized();
-      double sign = dot(cross(c0.N, T0), c0.Ov) < 0 ? -1 : 1;
+      const double sign = tangents[hh[0].idx()].sign;
       for (int i = 0; i < 3; ++i) {
         const auto& cf = frames[hh[i].idx()];
-        Vec3d p = m.om.point(m.om.to_vertex_handle(hh[i])); Vec2d uv = m.om.texcoord2D(hh[i]); Vec3d T = cf.Ou.normalized();
+        Vec3d p = m.om.point(m.om.to_vertex_handle(hh[i])); Vec2d uv = m.om.texcoord2D(hh[i]); Vec3d T = tangents[hh[i].idx()].T;
         // T made perpendicular to N as the decoder effectively uses it
         printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %g\n", p[0],p[1],p[2], cf.N[0],cf.N[1],cf.N[2], uv[0],uv[1], T[0],T[1],T[2], sign);
       }
