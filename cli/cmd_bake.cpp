@@ -185,6 +185,9 @@ Runner add_bake_command(CLI::App& app) {
     if (rep.misses)
       print_info("warning: " + std::to_string(rep.misses) + " texel(s) found no high surface within the reach: they keep the low mesh's values "
                  "(raise --max-front / --max-rear)");
+    if (rep.overlapping_texels)
+      print_info("warning: " + std::to_string(rep.overlapping_texels) + " texel(s) lie under the UVs of two low triangles (" +
+                 std::to_string(rep.overlapping_faces) + " triangles overlap): each keeps the later triangle's sample");
     if (rep.uv_outside)
       print_info("warning: " + std::to_string(rep.uv_outside) + " low triangle(s) reach out of their UDIM tile (baked clipped to the tile of "
                  "their UV centroid) or lie in none (u below 0 or beyond 10, v below 0)");
@@ -225,7 +228,8 @@ Runner add_bake_command(CLI::App& app) {
       j["bake"] = {{"width", o.width}, {"height", o.height}, {"samples", o.samples}, {"max_front", rep.max_front},
                    {"max_rear", rep.max_rear}, {"cage_offset", rep.cage_offset}, {"texels_covered", rep.texels_covered},
                    {"hits", rep.hits}, {"misses", rep.misses}, {"texels_dilated", rep.texels_dilated}, {"gutter", o.gutter},
-                   {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"space", c->space}};
+                   {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"overlapping_texels", rep.overlapping_texels},
+                   {"overlapping_faces", rep.overlapping_faces}, {"space", c->space}};
       if (o.tangent_space) j["bake"]["green"] = c->green;
       if (o.maps & BakeAO) j["bake"]["ao"] = {{"rays", o.ao_rays}, {"distance", rep.ao_distance}, {"seed", o.seed}};
       if (o.maps & BakeHeight) {

@@ -203,6 +203,7 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
     };
     std::vector<int> owner(nt, -1);
     std::vector<Raster> raster(lo.tris.size());
+    std::vector<char> overlapping(lo.tris.size(), 0);
     for (size_t t : tri_ids) {
       double sx[3], sy[3];
       for (int i = 0; i < 3; ++i) sx[i] = (lo.uvs[t][i][0] - tile_u) * W, sy[i] = (lo.uvs[t][i][1] - tile_v) * H;
@@ -223,10 +224,22 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
           const double px = x + 0.5, py = y + 0.5;
           const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
           if (b0 < -1e-12 || b1 < -1e-12 || b2 < -1e-12) continue;
-          owner[static_cast<size_t>(y) * W + x] = static_cast<int>(t);
+          int& own = owner[static_cast<size_t>(y) * W + x];
+          if (own >= 0 && b0 > 1e-9 && b1 > 1e-9 && b2 > 1e-9) {
+            // Overlapping UVs: the texel is inside both triangles (not on an edge they share). The later one wins;
+            // both are counted.
+            const Raster& q = raster[static_cast<size_t>(own)];
+            const double c1 = q.ax * px + q.bx * py + q.cx, c2 = q.ay * px + q.by * py + q.cy;
+            if (c1 > 1e-9 && c2 > 1e-9 && 1 - c1 - c2 > 1e-9) {
+              ++rep.overlapping_texels;
+              overlapping[static_cast<size_t>(own)] = overlapping[t] = 1;
+            }
+          }
+          own = static_cast<int>(t);
         }
     }
 
+    for (char c : overlapping) rep.overlapping_faces += c;
     // ---- The images, and per texel: N x N rays (parallel over rows), written straight into them.
     std::map<std::string, Image> out;
     auto make = [&](const char* name, int channels) {

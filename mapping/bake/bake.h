@@ -44,6 +44,8 @@ struct BakeReport {
   size_t uv_outside = 0;      // low triangles reaching out of their UDIM tile (baked clipped to it), or in none
   std::vector<int> tiles;     // the UDIM tiles baked (1001 + u_tile + 10 v_tile)
   size_t mirrored_faces = 0;  // low triangles whose UV orientation is reversed (baked per face all the same)
+  size_t overlapping_texels = 0;  // texels inside two low triangles' UVs (the later triangle's sample is kept)
+  size_t overlapping_faces = 0;   // low triangles with such texels
   double max_front = 0, max_rear = 0, cage_offset = 0, ao_distance = 0;
   double height_min = 0, height_max = 0;
 };

@@ -418,6 +418,38 @@ TEST(Bake, ACheckerTextureMovesToANewLayoutWhereTheGeometrySays) {
   EXPECT_GT(checked, 200);
 }
 
+TEST(Bake, OverlappingUVsAreCounted) {
+  // Two unit quads side by side in space, both laid out on the whole UV square: every texel is under both.
+  Mesh low;
+  low.attrs.corner_uvs = true;
+  request_attributes(low);
+  std::vector<OpenMesh::VertexHandle> v;
+  for (int i = 0; i < 6; ++i) v.push_back(low.om.add_vertex(Vec3d(i % 3, i / 3, 0)));
+  const Vec2d uvs[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (int q = 0; q < 2; ++q) {
+    auto f = low.om.add_face({v[q], v[q + 1], v[q + 4], v[q + 3]});
+    int k = 0;
+    for (auto h : low.om.fh_range(f)) {
+      // fh_range starts at the halfedge to the second vertex given.
+      low.om.set_texcoord2D(h, uvs[(k + 1) % 4]);
+      ++k;
+    }
+  }
+  Mesh high = shapes::grid(10, 5, 2.0, 1.0);
+  BakeOptions o;
+  o.width = o.height = 16;
+  o.maps = BakeHeight;
+  BakeReport rep;
+  bake_maps(low, high, o, rep);
+  // Every texel centre inside both quads' triangles except those on a diagonal (16 of 256 here, shared by a quad's
+  // two triangles and so inside neither strictly).
+  EXPECT_EQ(rep.overlapping_texels, 256u - 16u);
+  EXPECT_EQ(rep.overlapping_faces, 4u);
+  const Mesh single = shapes::grid(4, 4);
+  bake_maps(single, high, o, rep = BakeReport{});
+  EXPECT_EQ(rep.overlapping_texels, 0u);
+}
+
 TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
   const Mesh low = low_sphere(16);
   Mesh small = high_sphere(64, false);
