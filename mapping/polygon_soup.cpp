@@ -46,6 +46,23 @@ Vec3d unit_or_zero(const Vec3d& v) {
   return l > 0 ? v / l : Vec3d(0, 0, 0);
 }
 
+namespace {
+// A new vertex of `o` at position t along edge (a, b) of `g`, its per-vertex attributes interpolated there (normals
+// renormalized, colours rounded); returns its index. Shared by split (t = 1/2) and cut_faces.
+int append_edge_vertex(Polygons& o, const Polygons& g, int a, int b, double t) {
+  const int idx = static_cast<int>(o.P_own.size());
+  o.P_own.push_back((1 - t) * g.P[a] + t * g.P[b]);
+  if (!g.N.empty()) o.N.push_back(unit_or_zero((1 - t) * g.N[a] + t * g.N[b]));
+  if (!g.color.empty()) {
+    Vec4uc c;
+    for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>(std::lround((1 - t) * g.color[a][i] + t * g.color[b][i]));
+    o.color.push_back(c);
+  }
+  if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero((1 - t) * g.attr_vn[a] + t * g.attr_vn[b]));
+  return idx;
+}
+}  // namespace
+
 // Splits every marked edge at its midpoint; faces with a marked edge are fan-triangulated and each triangle is
 // split by the red-green patterns (1, 2 or 3 marked edges), so no T-junctions arise.
 Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure) {
@@ -79,15 +96,7 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
   // New vertices at marked edges' midpoints.
   for (auto& [key, idx] : marks) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    idx = static_cast<int>(o.P_own.size());
-    o.P_own.push_back(0.5 * (g.P[a] + g.P[b]));
-    if (!g.N.empty()) o.N.push_back(unit_or_zero(g.N[a] + g.N[b]));
-    if (!g.color.empty()) {
-      Vec4uc c;
-      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>((g.color[a][i] + g.color[b][i] + 1) / 2);
-      o.color.push_back(c);
-    }
-    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero(g.attr_vn[a] + g.attr_vn[b]));
+    idx = append_edge_vertex(o, g, a, b, 0.5);
   }
   if (!g.on_axis.empty()) o.on_axis.resize(o.P_own.size(), 0), std::copy(g.on_axis.begin(), g.on_axis.end(), o.on_axis.begin());
   struct C {
@@ -185,16 +194,7 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
   const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
   for (auto& [key, cut] : cuts) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-    const double t = cut.first;
-    cut.second = static_cast<int>(o.P_own.size());
-    o.P_own.push_back((1 - t) * g.P[a] + t * g.P[b]);
-    if (!g.N.empty()) o.N.push_back(unit_or_zero((1 - t) * g.N[a] + t * g.N[b]));
-    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero((1 - t) * g.attr_vn[a] + t * g.attr_vn[b]));
-    if (!g.color.empty()) {
-      Vec4uc c;
-      for (int i = 0; i < 4; ++i) c[i] = static_cast<unsigned char>(std::lround((1 - t) * g.color[a][i] + t * g.color[b][i]));
-      o.color.push_back(c);
-    }
+    cut.second = append_edge_vertex(o, g, a, b, cut.first);
     if (!o.on_axis.empty()) o.on_axis.push_back(0);
   }
   struct C {

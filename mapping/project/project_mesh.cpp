@@ -115,6 +115,13 @@ bool map_local(const S& s, const Vec3d& centroid_local, Via via, const Vec3d& p,
   return true;
 }
 
+// Where a point lands for a face's own bookkeeping (a mesh target's face centre, a seam search): the asked-for
+// O-mapping, else along the surface's own normal; false when neither reaches.
+template <class S>
+bool land(const S& s, const Vec3d& centroid_local, Via via, const Vec3d& p, const Vec3d& n, Sample& out) {
+  return map_local(s, centroid_local, via, p, n, FaceContext{}, out) || map_local(s, centroid_local, Via::Surface, p, n, FaceContext{}, out);
+}
+
 template <class S>
 FaceContext face_context(const Context<S>& cx, const Polygons& g, size_t f) {
   if constexpr (!S::face_dependent) {
@@ -249,8 +256,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
           for (uint32_t k = b; k < e; ++k) nc += !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]];
           Sample centre;
           const Vec3d pc = poly_center(g, f), ncu = unit_or_zero(nc);
-          const bool landed = map_local(surf, cx.centroid_local, cx.opt->via, pc, ncu, FaceContext{}, centre) ||
-                              map_local(surf, cx.centroid_local, Via::Surface, pc, ncu, FaceContext{}, centre);
+          const bool landed = land(surf, cx.centroid_local, cx.opt->via, pc, ncu, centre);
           if (landed) cx.face_ctx[f] = surf.face_side(centre.q, qs.data(), skip.data(), n);
           if (landed && cx.face_ctx[f].anchor >= 0) {
             bool across = false;
@@ -493,9 +499,7 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
   auto normal = [&](uint32_t k) { return !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]]; };
   auto is_beyond = [&](size_t f, const Vec3d& p, const Vec3d& n) {
     Sample s;
-    if (!map_local(surf, cx.centroid_local, cx.opt->via, p, n, FaceContext{}, s) &&
-        !map_local(surf, cx.centroid_local, Via::Surface, p, n, FaceContext{}, s))
-      return false;
+    if (!land(surf, cx.centroid_local, cx.opt->via, p, n, s)) return false;
     return surf.map(s.q, cx.face_ctx[f]).beyond > tol;
   };
   std::vector<std::vector<std::pair<uint64_t, double>>> found(g.faces());

@@ -92,12 +92,12 @@ double compare(const Soup& s, int n, unsigned seed, bool grazing_and_vertices) {
       ++agreed_misses;
       return;
     }
-    // A ray that grazes an edge may be seen by one and not the other only if it touches the mesh there.
+    // Only one of them hit: the brute force in double decides, and Embree must agree with it (a ray that only
+    // touches an edge may be seen by one method and not the other).
     if (a != b) {
-      const Vec3d p = a ? h.point : cp;
-      ClosestHit c;
-      e.closest_point(p, diag, c);
-      EXPECT_LT(c.distance, tol) << "one engine missed a ray the other hit away from any edge";
+      const double tb = brute_force_t(s, o, d);
+      if (a) EXPECT_NEAR(h.t, tb, tol) << "Embree hit a ray the brute force misses";
+      else EXPECT_LT(tb, 0) << "Embree missed a ray the brute force hits at t " << tb;
       return;
     }
     ++hits;

@@ -70,7 +70,6 @@ struct MeshSurface {
     }
     const Vec2d uv = target->uv_at(tri, p.q, &s.du, &s.dv);
     s.u = uv[0], s.v = uv[1];
-    s.element = tri;
     return s;
   }
   // Below this a point is on its side of a seam (not beyond it): rounding of the target's coordinates.

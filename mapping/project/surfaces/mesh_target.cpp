@@ -28,19 +28,6 @@ std::shared_ptr<const MeshTarget> MeshTarget::build(const Mesh& target) {
   std::vector<Vec3d> pts(om.n_vertices());
   for (auto v : om.vertices()) pts[static_cast<size_t>(v.idx())] = om.point(v);
   std::vector<std::array<int, 3>> tris;
-  // Charts: union of faces across edges (keyed by the file's vertices, so non-manifold copies still meet) whose
-  // corner UVs agree at both ends.
-  const size_t nf = om.n_faces();
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
-  struct Side {
-    int face;
-    int a, b;  // file vertices, a < b
-    Vec2d ua, ub;
-  };
-  std::unordered_map<uint64_t, std::vector<Side>> edges;
-  edges.reserve(om.n_edges());
-  auto file_vertex = [&](int v) { return target.source_vertex.empty() ? v : target.source_vertex[static_cast<size_t>(v)]; };
   for (auto f : om.faces()) {
     std::vector<int> vs;
     std::vector<Vec2d> uvs;
@@ -52,75 +39,49 @@ std::shared_ptr<const MeshTarget> MeshTarget::build(const Mesh& target) {
     for (size_t k = 1; k + 1 < vs.size(); ++k) {
       tris.push_back({vs[0], vs[k], vs[k + 1]});
       t->tri_uv_.push_back({uvs[0], uvs[k], uvs[k + 1]});
-      t->face_.push_back(f.idx());
     }
-    for (size_t k = 0; k < vs.size(); ++k) {
-      const size_t k2 = (k + 1) % vs.size();
-      int a = file_vertex(vs[k]), b = file_vertex(vs[k2]);
-      Vec2d ua = uvs[k], ub = uvs[k2];
+  }
+  // Triangle edges keyed by the file's vertices (so non-manifold copies still meet): two triangles are adjacent
+  // across an edge whose corner UVs agree at both ends (fan edges inside a polygon always do); an edge where they
+  // differ is a seam. Charts are the components of that adjacency.
+  struct TriSide {
+    int tri, edge;
+    Vec2d ua, ub;
+  };
+  std::unordered_map<uint64_t, std::vector<TriSide>> sides;
+  sides.reserve(tris.size() * 2);
+  auto file_vertex = [&](int v) { return target.source_vertex.empty() ? v : target.source_vertex[static_cast<size_t>(v)]; };
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      int a = file_vertex(tris[i][k]), b = file_vertex(tris[i][(k + 1) % 3]);
+      Vec2d ua = t->tri_uv_[i][k], ub = t->tri_uv_[i][(k + 1) % 3];
       if (a > b) std::swap(a, b), std::swap(ua, ub);
       const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
-      edges[key].push_back(Side{f.idx(), a, b, ua, ub});
+      sides[key].push_back(TriSide{static_cast<int>(i), k, ua, ub});
     }
-  }
-  for (const auto& [key, sides] : edges) {
+  std::vector<int> parent(tris.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  t->adjacent_.assign(tris.size(), {-1, -1, -1});
+  for (const auto& [key, list] : sides) {
     (void)key;
     bool seam = false;
-    for (size_t i = 1; i < sides.size(); ++i) {
-      if (sides[i].ua == sides[0].ua && sides[i].ub == sides[0].ub) {
-        const int ra = find_root(parent, sides[0].face), rb = find_root(parent, sides[i].face);
+    for (size_t i = 0; i < list.size(); ++i)
+      for (size_t j = 0; j < list.size(); ++j) {
+        if (i == j) continue;
+        if (!(list[i].ua == list[j].ua && list[i].ub == list[j].ub)) {
+          seam = true;
+          continue;
+        }
+        int& nb = t->adjacent_[static_cast<size_t>(list[i].tri)][static_cast<size_t>(list[i].edge)];
+        if (nb < 0) nb = list[j].tri;
+        const int ra = find_root(parent, list[i].tri), rb = find_root(parent, list[j].tri);
         if (ra != rb) parent[static_cast<size_t>(rb)] = ra;
-      } else {
-        seam = true;
       }
-    }
     t->seam_edges_ += seam;
   }
-  std::vector<int> chart_of_root(nf, -1);
-  int charts = 0;
-  std::vector<int> face_chart(nf);
-  for (size_t f = 0; f < nf; ++f) {
-    const int r = find_root(parent, static_cast<int>(f));
-    if (chart_of_root[static_cast<size_t>(r)] < 0) chart_of_root[static_cast<size_t>(r)] = charts++;
-    face_chart[f] = chart_of_root[static_cast<size_t>(r)];
-  }
-  t->charts_ = static_cast<size_t>(charts);
-  t->chart_.resize(tris.size());
-  for (size_t i = 0; i < tris.size(); ++i) t->chart_[i] = face_chart[static_cast<size_t>(t->face_[i])];
-  // Triangle adjacency across UV-continuous edges (fan edges inside a polygon included).
-  {
-    struct TriSide {
-      int tri, edge;
-      Vec2d ua, ub;
-    };
-    std::unordered_map<uint64_t, std::vector<TriSide>> sides;
-    sides.reserve(tris.size() * 2);
-    for (size_t i = 0; i < tris.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        int a = file_vertex(tris[i][k]), b = file_vertex(tris[i][(k + 1) % 3]);
-        Vec2d ua = t->tri_uv_[i][k], ub = t->tri_uv_[i][(k + 1) % 3];
-        if (a > b) std::swap(a, b), std::swap(ua, ub);
-        const uint64_t key = (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
-        sides[key].push_back(TriSide{static_cast<int>(i), k, ua, ub});
-      }
-    t->adjacent_.assign(tris.size(), {-1, -1, -1});
-    for (const auto& [key, list] : sides) {
-      (void)key;
-      for (size_t i = 0; i < list.size(); ++i)
-        for (size_t j = 0; j < list.size(); ++j)
-          if (i != j && list[i].ua == list[j].ua && list[i].ub == list[j].ub && t->adjacent_[list[i].tri][list[i].edge] < 0)
-            t->adjacent_[static_cast<size_t>(list[i].tri)][static_cast<size_t>(list[i].edge)] = list[j].tri;
-    }
-  }
-  t->engine_ = std::make_unique<RayEngine>(std::move(pts), std::move(tris), t->chart_);
+  for (size_t i = 0; i < tris.size(); ++i) t->charts_ += find_root(parent, static_cast<int>(i)) == static_cast<int>(i);
+  t->engine_ = std::make_unique<RayEngine>(std::move(pts), std::move(tris));
   return t;
-}
-
-Vec3d MeshTarget::center() const {
-  Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (size_t i = 0; i < engine_->triangle_count(); ++i)
-    for (int k = 0; k < 3; ++k) lo.minimize(engine_->point(engine_->triangle(i)[k])), hi.maximize(engine_->point(engine_->triangle(i)[k]));
-  return 0.5 * (lo + hi);
 }
 
 void MeshTarget::region(int from, const Vec3d& center, double reach, std::vector<int>& out) const {

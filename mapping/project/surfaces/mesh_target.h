@@ -21,12 +21,9 @@ class MeshTarget {
 
   const RayEngine& engine() const { return *engine_; }
   const std::string& source() const { return source_; }
-  size_t triangle_count() const { return tri_uv_.size(); }
+  size_t triangle_count() const { return tri_uv_.size(); }  // after fan triangulation
   size_t chart_count() const { return charts_; }
   size_t seam_edges() const { return seam_edges_; }
-  int chart(int triangle) const { return chart_[static_cast<size_t>(triangle)]; }
-  int face_of(int triangle) const { return face_[static_cast<size_t>(triangle)]; }
-  Vec3d center() const;  // the centre of its bounding box (the frame origin)
   double diagonal() const { return engine_->diagonal(); }
 
   // The UV-continuous neighbourhood of triangle `from`: the triangles reached from it across edges whose corner UVs
@@ -43,7 +40,6 @@ class MeshTarget {
  private:
   std::unique_ptr<RayEngine> engine_;
   std::vector<std::array<Vec2d, 3>> tri_uv_;
-  std::vector<int> chart_, face_;
   std::vector<std::array<int, 3>> adjacent_;  // per triangle edge (corners k, k+1): the triangle across it if UVs agree, else -1
   size_t charts_ = 0, seam_edges_ = 0;
   std::string source_;

@@ -33,11 +33,9 @@ Surface fit_at(size_t k, const FitInput& in, const ProjectOptions& opt, std::ind
   return s;
 }
 template <size_t... I>
-std::string names(std::index_sequence<I...>, unsigned pin) {
-  std::string out;
-  ((pin == 0 || (std::variant_alternative_t<I, Surface>::accepts & pin)
-        ? (out += (out.empty() ? "" : ", ") + std::string(std::variant_alternative_t<I, Surface>::name), 0)
-        : 0),
+std::vector<std::string> names(std::index_sequence<I...>, unsigned pin) {
+  std::vector<std::string> out;
+  ((pin == 0 || (std::variant_alternative_t<I, Surface>::accepts & pin) ? (out.emplace_back(std::variant_alternative_t<I, Surface>::name), 0) : 0),
    ...);
   return out;
 }
@@ -52,16 +50,12 @@ using Indices = std::make_index_sequence<std::variant_size_v<Surface>>;
 
 // The index in `Surface` of the surface called `name`, if any.
 inline std::optional<size_t> surface_index(std::string_view name) { return surface_detail::index_of(name, surface_detail::Indices{}); }
-// "plane, cylinder, ..." : every surface's name; with pin != 0, only those that read that option.
-inline std::string surface_names(unsigned pin = 0) { return surface_detail::names(surface_detail::Indices{}, pin); }
-inline std::vector<std::string> surface_name_list() {
-  std::vector<std::string> out;
-  std::string all = surface_names();
-  for (size_t a = 0; a <= all.size();) {
-    const size_t b = std::min(all.find(", ", a), all.size());
-    out.push_back(all.substr(a, b - a));
-    a = b + 2;
-  }
+// Every surface's name, in the registry's order; with pin != 0, only those that read that option.
+inline std::vector<std::string> surface_name_list(unsigned pin = 0) { return surface_detail::names(surface_detail::Indices{}, pin); }
+// The same joined: "plane, cylinder, ...".
+inline std::string surface_names(unsigned pin = 0) {
+  std::string out;
+  for (const std::string& n : surface_name_list(pin)) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 inline unsigned surface_accepts(size_t index) { return surface_detail::accepts_at(index, surface_detail::Indices{}); }

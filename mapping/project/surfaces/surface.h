@@ -36,7 +36,6 @@ struct SurfaceUV {
   bool u_defined = true;  // false at a pole or on the axis: u is then taken from the face's other corners
   bool v_defined = true;  // false where v has no value (a sphere's centre, a torus's core circle)
   Vec3d du{0, 0, 0}, dv{0, 0, 0};  // gradients of u and v with respect to the local point (zero where undefined)
-  int element = -1;                // mesh targets: the triangle whose map gave (u, v)
   double beyond = 0;               // mesh targets: how far the point lies beyond that triangle (across a seam)
 };
 
