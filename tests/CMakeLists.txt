@@ -15,6 +15,9 @@ target_link_libraries(texmap_cgalref PUBLIC texmap_mesh PRIVATE CGAL::CGAL)
 add_executable(texmap_tangent_frames tools/tangent_frames.cpp)
 target_link_libraries(texmap_tangent_frames PRIVATE texmap_testsupport texmap_mapping)
 
+add_executable(texmap_normal_map_error tools/normal_map_error.cpp)
+target_link_libraries(texmap_normal_map_error PRIVATE texmap_mapping)
+
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)
 
