@@ -16,6 +16,7 @@ add_executable(texmap
   preview_options.cpp
   texture_options.cpp
   cmd_project.cpp
+  scene_job.cpp
   cmd_solid.cpp
   projection_cli.cpp
   parse_values.cpp

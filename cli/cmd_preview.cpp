@@ -2,6 +2,7 @@
 #include "cli_common.h"
 #include "io_paths.h"
 #include "preview_options.h"
+#include "mesh/gltf_scene.h"
 #include "write_options.h"
 
 #include "mesh/mesh_io.h"
@@ -42,7 +43,9 @@ Runner add_preview_command(CLI::App& app) {
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
-    write_preview(mesh, c->output, c->p);
+    PreviewCli p = c->p;
+    if (p.up.empty() && is_gltf_path(c->input)) p.up = "y";  // glTF is Y-up
+    write_preview(mesh, c->output, p);
     if (!c->uv_layout.empty()) write_uv_layout(mesh, c->uv_layout, c->layout_size);
     return kOk;
   };

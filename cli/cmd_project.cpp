@@ -8,6 +8,7 @@
 #include "projection_cli.h"
 #include "preview_options.h"
 #include "report_json.h"
+#include "scene_job.h"
 #include "write_options.h"
 
 #include <CLI/CLI.hpp>
@@ -24,7 +25,19 @@ struct ProjectCli {
   ProjectionCli proj;
   bool in_place = false;
   WriteOptions write;
+  std::vector<std::string> meshes;  // --mesh
 };
+
+// A scene's pictures: the scene as written, read back as one mesh in world space.
+void write_pictures(const std::string& output, const std::string& preview, const std::string& uv_layout) {
+  if (preview.empty() && uv_layout.empty()) return;
+  Warnings w;
+  const Mesh all = read_mesh(output, w);
+  PreviewCli p;
+  p.up = "y";  // glTF's up
+  if (!preview.empty()) write_preview(all, preview, p);
+  if (!uv_layout.empty()) write_uv_layout(all, uv_layout, 512);
+}
 
 }  // namespace
 
@@ -53,7 +66,9 @@ Runner add_project_command(CLI::App& app) {
       "Projections: normal = along the object's normal; centroid = on the ray from the centroid through the\n"
       "point; surface = along the intermediate surface's own normal (orthographic, radial, central).\n"
       "Seams get continuous u per face (edges on the seam carry two UVs); poles and axis points take\n"
-      "their face's mean u.");
+      "their face's mean u.\n"
+      "glTF scenes (.gltf/.glb in and out): every mesh (or each --mesh NAME) is projected in its own space with\n"
+      "its own fitted surface and report entry; nodes, materials and the other meshes are written as they were.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .drc keep UVs)")->required();
   add_projection_options(*sub, c->proj, true);
@@ -61,6 +76,7 @@ Runner add_project_command(CLI::App& app) {
   sub->add_option("--preview", c->preview, "Also render the result to this PNG (a checker on two views; see texmap preview)");
   sub->add_option("--uv-layout", c->uv_layout, "Also draw the result's UV layout to this PNG");
   add_write_options(*sub, c->write, c->in_place);
+  add_mesh_selection(*sub, c->meshes);
   return [c]() {
     IoPlan()
         .read("input", c->input)
@@ -71,6 +87,35 @@ Runner add_project_command(CLI::App& app) {
         .write_image("--uv-layout", c->uv_layout)
         .check();
     ProjectOptions opt = to_options(c->proj);
+    auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    if (scene_job(c->input, c->output, c->meshes)) {
+      // Each primitive of the scene on its own, in its own space: its own fitted surface and report entry.
+      const auto t0 = std::chrono::steady_clock::now();
+      const SceneResult r = run_scene(c->input, c->output, c->meshes, c->write, [&](Mesh& mesh, const GltfPrimitive& p) {
+        Progress progress("project " + p.label(), opt.max_uv_error > 0 ? opt.max_rounds : 0);
+        ProjectOptions o = opt;
+        o.progress = progress.callback();
+        const ProjectReport rep = project_mesh(mesh, o);
+        progress.finish();
+        print_info(p.label() + ": " + describe_surface(rep.surface));
+        print_projection_warnings(rep, o);
+        return nlohmann::json{{"projection", project_report_json(rep, o)}, {"uv_quality", uv_quality_json(measure_uv_quality(mesh))}};
+      });
+      const auto t1 = std::chrono::steady_clock::now();
+      print_write_report(r.write, c->output);
+      write_pictures(c->output, c->preview, c->uv_layout);
+      if (!c->report.empty()) {
+        nlohmann::json j;
+        j["input"] = c->input;
+        j["output"] = c->output;
+        j["meshes"] = r.meshes;
+        j["meshes_kept"] = r.kept;
+        j["write"] = write_report_json(r.write);
+        j["seconds"] = {{"total", sec(t0, t1)}};
+        write_report(j, c->report);
+      }
+      return kOk;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);
@@ -95,7 +140,6 @@ Runner add_project_command(CLI::App& app) {
       j["projection"] = project_report_json(rep, opt);
       j["uv_quality"] = uv_quality_json(measure_uv_quality(mesh));
       j["write"] = write_report_json(wr);
-      auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       j["seconds"] = {{"read", sec(t0, t1)}, {"project", sec(t1, t2)}, {"write", sec(t2, t3)}};
       write_report(j, c->report);
     }

@@ -3,6 +3,7 @@
 #include "cli_common.h"
 
 #include "mapping/texture/image.h"
+#include "mesh/gltf_scene.h"
 #include "mesh/mesh_io.h"
 
 #include <filesystem>
@@ -11,7 +12,17 @@ namespace texmap::cli {
 namespace fs = std::filesystem;
 
 IoPlan& IoPlan::read(const std::string& option, const std::string& path) {
-  if (!path.empty() && path != "-") inputs_.push_back({option, path});
+  if (path.empty() || path == "-") return *this;
+  const bool first = inputs_.empty();
+  Entry e{option, path};
+  e.first = first;
+  inputs_.push_back(e);
+  if (is_gltf_path(path))
+    for (const std::string& r : gltf_resources(path)) {
+      Entry res{option + " (a file it refers to)", r};
+      res.first = first;
+      inputs_.push_back(res);
+    }
   return *this;
 }
 
@@ -22,7 +33,10 @@ IoPlan& IoPlan::reads(const std::string& option, const std::vector<std::string>&
 
 IoPlan& IoPlan::write_mesh(const std::string& option, const std::string& path, unsigned adds, const WriteOptions& w,
                            bool in_place) {
-  if (!path.empty()) outputs_.push_back({option, path, Entry::Mesh, adds, in_place, w.drop_attributes});
+  if (path.empty()) return *this;
+  outputs_.push_back({option, path, Entry::Mesh, adds, in_place, w.drop_attributes});
+  const std::string bin = gltf_buffer_path(path);
+  if (!bin.empty()) outputs_.push_back({option + " (its buffer)", bin, Entry::Sidecar, 0, in_place, false});
   return *this;
 }
 
@@ -71,7 +85,7 @@ void IoPlan::check() const {
     for (size_t i = 0; i < inputs_.size(); ++i) {
       const Entry& in = inputs_[i];
       if (!same_file(in.path, o.path)) continue;
-      if (o.in_place && i == 0) continue;  // --in-place: the mesh output may replace the mesh input
+      if (o.in_place && in.first) continue;  // --in-place: the mesh output (and its .bin) may replace the mesh input's
       throw UsageError(named(o.option, o.path) + " is the same file as the input " + named(in.option, in.path) +
                        (o.kind == Entry::Mesh && i == 0 ? "; pass --in-place to replace it" : ": it would be overwritten"));
     }

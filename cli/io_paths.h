@@ -16,7 +16,8 @@ enum MeshAdds : unsigned { kAddsNothing = 0, kAddsUVs = 1, kAddsNormals = 2, kAd
 
 class IoPlan {
  public:
-  // Paths that are empty are skipped (an option not given); "-" (stdout) is never a file.
+  // Paths that are empty are skipped (an option not given); "-" (stdout) is never a file. A .gltf/.glb input brings
+  // the files it refers to (buffers, images) as inputs too, and a .gltf output its .bin as an output.
   IoPlan& read(const std::string& option, const std::string& path);
   IoPlan& reads(const std::string& option, const std::vector<std::string>& paths);
   // The mesh output; `in_place` lets it be the (first) mesh input.
@@ -30,9 +31,10 @@ class IoPlan {
  private:
   struct Entry {
     std::string option, path;
-    enum Kind { Mesh, Image, Json } kind = Mesh;
+    enum Kind { Mesh, Image, Json, Sidecar } kind = Mesh;  // Sidecar: a .gltf output's .bin
     unsigned adds = 0;
     bool in_place = false, drop_attributes = false;
+    bool first = false;  // an input: the first one, or a file it refers to (a .gltf's buffers and images)
   };
   std::vector<Entry> inputs_, outputs_;
 };

@@ -20,6 +20,8 @@ void add_preview_options(CLI::App& sub, PreviewCli& p) {
   sub.add_option("--checker", p.checker, "Checker squares per unit of u and v")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--supersample", p.supersample, "Samples per pixel along each axis (anti-aliasing)")->capture_default_str()->check(CLI::Range(1, 8));
   sub.add_flag("--vertex-colors", p.vertex_colors, "Draw the mesh's vertex colours (when it has them) instead of the checker");
+  sub.add_option("--up", p.up, "The world's up axis, drawn upright: z, or y (glTF scenes; the default for a .gltf/.glb input)")
+      ->check(CLI::IsMember({"y", "z"}));
   sub.add_flag("--mesh-normals", p.mesh_normals, "Shade with the mesh's own normals (interpolated) instead of flat faces");
   add_texture_options(sub, p.tex, false);
 }
@@ -33,6 +35,10 @@ void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& 
   if (wh[0] < 8 || wh[1] < 8 || wh[0] > 16384 || wh[1] > 16384) throw UsageError("--size must be between 8x8 and 16384x16384");
   o.width = static_cast<int>(wh[0]);
   o.height = static_cast<int>(wh[1]);
+  if (p.up == "y") {  // the default views turned from Z-up to Y-up: (x, y, z) -> (x, z, -y)
+    o.up = Vec3d(0, 1, 0);
+    for (Vec3d& v : o.views) v = Vec3d(v[0], v[2], -v[1]);
+  }
   if (!p.views.empty()) {
     o.views.clear();
     for (const auto& v : p.views) o.views.push_back(parse_vec3(v, "--view"));

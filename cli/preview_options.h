@@ -23,6 +23,7 @@ struct PreviewCli {
   int supersample = RenderOptions{}.supersample;
   bool vertex_colors = false;  // draw the mesh's vertex colours (commands that bake colours set it)
   bool mesh_normals = false;   // shade with the mesh's own normals (bump sets it)
+  std::string up;              // the world's up axis: z, or y (glTF's; the default views turn with it); "" = z
   TextureCli tex;
 };
 

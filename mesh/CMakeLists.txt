@@ -7,6 +7,10 @@ add_library(texmap_mesh STATIC
   draco_format.cpp
   file_facts.cpp
   file_bytes.cpp
+  gltf_assemble.cpp
+  gltf_document.cpp
+  gltf_primitive.cpp
+  gltf_scene.cpp
   mesh.cpp
   mesh_io.cpp
   mesh_soup.cpp
@@ -20,4 +24,4 @@ set_target_properties(texmap_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(texmap_mesh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
 set_target_properties(texmap_mesh PROPERTIES EXPORT_NAME mesh)
 target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
-target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco)
+target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco nlohmann_json::nlohmann_json)

@@ -336,7 +336,10 @@ size_t address_space_now() {
 
 MeshSoup read_drc_soup(const std::string& path, Warnings& warnings) {
   const FileBytes file(path);
-  const std::string_view data = file.view();
+  return decode_drc_limited(path, file.view(), warnings);
+}
+
+MeshSoup decode_drc_limited(const std::string& path, std::string_view data, Warnings& warnings) {
   if (kSanitized || std::getenv("TEXMAP_DRACO_IN_PROCESS")) return decode_drc_in_process(path, data, warnings);
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw MeshError(path, std::string("cannot start the Draco decoder: ") + std::strerror(errno));

@@ -19,6 +19,7 @@ struct WriteOptions {
   int draco_normal_bits = 12;
   int draco_color_bits = 8;
   int draco_speed = 5;           // 0 (smallest file) .. 10 (fastest)
+  bool gltf_draco = false;       // glTF/GLB: compress every primitive (KHR_draco_mesh_compression), else plain accessors
 };
 
 struct WriteReport {
@@ -39,6 +40,9 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings);
 MeshSoup read_stl_soup(const std::string& path, Warnings& warnings);
 // Decodes in a child process under a memory and time limit (draco_format.cpp says why).
 MeshSoup read_drc_soup(const std::string& path, Warnings& warnings);
+// Draco bytes held in memory (a glTF primitive's KHR_draco_mesh_compression buffer view), decoded under the same
+// limits; `path` names the data in messages (the file and the element).
+MeshSoup decode_drc_limited(const std::string& path, std::string_view data, Warnings& warnings);
 // The decode itself, in this process, without limits (the fuzz target calls it; `path` only names the file).
 MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, Warnings& warnings);
 
@@ -47,5 +51,8 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
 // OFF and STL: geometry only (STL through OpenMesh).
 void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+// glTF 2.0 (.gltf with its .bin beside it, or .glb): the mesh as a scene of one node (gltf_scene.h for scenes).
+MeshSoup read_gltf_soup(const std::string& path, Warnings& warnings);  // every instance, in world space
+void write_gltf(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 
 }  // namespace texmap

@@ -13,7 +13,8 @@ MeshFormat format_of(const std::string& path) {
   if (ext == ".off") return MeshFormat::OFF;
   if (ext == ".stl") return MeshFormat::STL;
   if (ext == ".drc") return MeshFormat::DRC;
-  throw UsageError("'" + path + "': unknown mesh format '" + ext + "' (use .obj, .ply, .off, .stl or .drc)");
+  if (ext == ".gltf" || ext == ".glb") return MeshFormat::GLTF;
+  throw UsageError("'" + path + "': unknown mesh format '" + ext + "' (use .obj, .ply, .off, .stl, .drc, .gltf or .glb)");
 }
 
 const char* format_name(MeshFormat f) {
@@ -23,6 +24,7 @@ const char* format_name(MeshFormat f) {
     case MeshFormat::OFF: return "off";
     case MeshFormat::STL: return "stl";
     case MeshFormat::DRC: return "drc";
+    case MeshFormat::GLTF: return "gltf";
   }
   return "?";
 }
@@ -36,6 +38,7 @@ MeshSoup read_soup(const std::string& path, Warnings& warnings) {
     case MeshFormat::OFF: soup = read_off_soup(path, warnings); break;
     case MeshFormat::STL: soup = read_stl_soup(path, warnings); break;
     case MeshFormat::DRC: soup = read_drc_soup(path, warnings); break;
+    case MeshFormat::GLTF: soup = read_gltf_soup(path, warnings); break;
   }
   if (soup.positions.empty()) throw MeshError(path, "the file holds no vertices");
   return soup;
@@ -55,6 +58,7 @@ WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOpt
     case MeshFormat::OFF:
     case MeshFormat::STL: write_off_stl(mesh, path, opt, r); break;
     case MeshFormat::DRC: write_drc(mesh, path, opt, r); break;
+    case MeshFormat::GLTF: write_gltf(mesh, path, opt, r); break;
   }
   if (!mesh.sharpness.empty() && f != MeshFormat::OBJ)
     r.notes.push_back(std::string("the subdivision crease/corner tags are not written: ") + format_name(f) +

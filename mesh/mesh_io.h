@@ -1,11 +1,12 @@
-// Reading and writing meshes by file extension: .obj .ply .off .stl .drc
+// Reading and writing meshes by file extension: .obj .ply .off .stl .drc .gltf .glb (a glTF scene read as one mesh
+// is every instance in world space; gltf_scene.h works on each primitive)
 #pragma once
 
 #include "formats.h"
 
 namespace texmap {
 
-enum class MeshFormat { OBJ, PLY, OFF, STL, DRC };
+enum class MeshFormat { OBJ, PLY, OFF, STL, DRC, GLTF };  // GLTF: .gltf and .glb
 
 // The format named by the path's extension (case-insensitive); throws UsageError for an unknown one.
 MeshFormat format_of(const std::string& path);

@@ -20,7 +20,7 @@ struct Camera {
   }
 };
 
-Camera make_camera(const Mesh& mesh, Vec3d view, int w, int h, double fov_deg) {
+Camera make_camera(const Mesh& mesh, Vec3d view, const Vec3d& world_up, int w, int h, double fov_deg) {
   Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (auto v : mesh.om.vertices()) lo.minimize(mesh.om.point(v)), hi.maximize(mesh.om.point(v));
   const Vec3d target = 0.5 * (lo + hi);
@@ -31,7 +31,9 @@ Camera make_camera(const Mesh& mesh, Vec3d view, int w, int h, double fov_deg) {
   Camera c;
   c.eye = target + view * (radius / std::sin(half) * 1.02);
   c.f = -view;
-  const Vec3d up = std::abs(c.f[2]) > 0.99 ? Vec3d(0, 1, 0) : Vec3d(0, 0, 1);
+  const Vec3d wu = world_up.norm() > 0 ? world_up.normalized() : Vec3d(0, 0, 1);
+  // Looking along the up axis: any other axis is up on the picture.
+  const Vec3d up = std::abs(dot(c.f, wu)) > 0.99 ? (std::abs(wu[1]) > 0.9 ? Vec3d(0, 0, -1) : Vec3d(0, 1, 0)) : wu;
   c.r = cross(c.f, up).normalized();
   c.u = cross(c.r, c.f);
   c.focal = 0.5 * std::min(w, h) / std::tan(half);
@@ -48,7 +50,7 @@ Vec3d checker(double u, double v, int cells) {
 void render_one(const Mesh& mesh, const RenderOptions& opt, const Vec3d& view, int x0, int w, int h, int bw,
                 std::vector<Vec3d>& color, std::vector<float>& depth) {
   const PolyMesh& om = mesh.om;
-  const Camera cam = make_camera(mesh, view, w, h, opt.fov_deg);
+  const Camera cam = make_camera(mesh, view, opt.up, w, h, opt.fov_deg);
   const Vec3d light = (-cam.f + 0.35 * cam.u + 0.25 * cam.r).normalized();
   const bool uvs = mesh.attrs.corner_uvs;
   const bool colors = opt.vertex_colors && mesh.attrs.vertex_colors;

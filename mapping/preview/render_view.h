@@ -13,6 +13,7 @@ namespace texmap {
 struct RenderOptions {
   int width = 800, height = 400;  // the picture: the views side by side (two 400 x 400 by default)
   std::vector<Vec3d> views{{1, -1.3, 0.8}, {-1, 1.3, 0.8}};  // directions from the mesh's centre to each camera; side by side
+  Vec3d up{0, 0, 1};             // the world's up, drawn upright (glTF scenes and many scans: +Y)
   int supersample = 3;           // samples per pixel along each axis
   int checker_cells = 8;         // checker squares per unit of u and of v
   const Texture* texture = nullptr;  // a map instead of the checker

@@ -1,0 +1,35 @@
+// glTF primitives to and from texmap's data, behind gltf_scene.h: a primitive's accessors (or its Draco bytes) as a
+// soup, and the output document assembled from the input's JSON with the rewritten primitives' new accessors.
+#pragma once
+
+#include "formats.h"
+#include "gltf_document.h"
+#include "gltf_scene.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace texmap::gltf {
+
+// The primitive in its own space: glTF vertices with equal positions welded into one soup vertex, UVs (v flipped
+// to texmap's convention) and normals per corner, COLOR_0 per vertex; strips and fans as triangles.
+MeshSoup primitive_soup(const Document& d, const GltfPrimitive& g, Warnings& warnings);
+
+// Appends `part` to `all` with positions through the column-major matrix `m`, normals through its inverse
+// transpose, and the winding reversed where m mirrors (glTF's rule for a negative determinant). any_*: whether
+// the whole has UVs, normals, colours (a part without them gets none per corner, white).
+void append_transformed(MeshSoup& all, const MeshSoup& part, const std::array<double, 16>& m, bool any_uv,
+                        bool any_normal, bool any_color);
+
+struct Written {
+  std::string json_text, bin;
+};
+// The output: the input's JSON, the primitives with `rewrite[i]` written from that mesh (plain, or Draco with
+// opt.gltf_draco), every accessor and buffer view still referenced copied into one buffer, image URIs made relative
+// to `path`'s folder. Counts and notes go to `report`.
+Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<std::optional<Mesh>>& rewrite,
+                 const std::string& path, const WriteOptions& opt, WriteReport& report);
+
+}  // namespace texmap::gltf
