@@ -6,6 +6,7 @@
 #include "preview_options.h"
 #include "projection_cli.h"
 #include "report_json.h"
+#include "scene_job.h"
 #include "texture_options.h"
 #include "write_options.h"
 
@@ -26,38 +27,59 @@ struct BumpCli {
   double scale = 1;
   int size = 1024, gutter = 4, bits = 8;
   bool in_place = false, limit = false;
+  std::vector<std::string> meshes;  // --mesh
   PatchCli patch;
   TextureCli tex;
   ProjectionCli proj;
   WriteOptions write;
 };
 
+// The bump of one mesh (and its normal map, when asked for: from the mesh's own normals, before they are replaced);
+// returns the report's "bump" entry.
+nlohmann::json bump_one(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, const Texture& map,
+                        Filter filter, Image* nm, NormalMapReport* nr) {
+  BumpOptions bo;
+  bo.scale = c.scale;
+  bo.filter = filter;
+  bo.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
+  if (nm) {
+    NormalMapOptions no;
+    no.size = c.size;
+    no.gutter = c.gutter;
+    no.green_up = c.green == "up";
+    Stage bake("bake normal map");
+    *nm = bake_normal_map(mesh, map, bo, no, *nr);
+  }
+  const BumpReport br = frames ? bump_normals(mesh, *frames, map, bo) : bump_normals(mesh, map, bo);
+  if (br.faces_without_uv_area)
+    print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
+  return {{"scale", c.scale},
+          {"filter", to_string(filter)},
+          {"derivative", "central differences at footprint scale"},
+          {"frame", frames ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
+          {"corners", br.corners},
+          {"faces_without_uv_area", br.faces_without_uv_area},
+          {"corners_unperturbed", br.corners_unperturbed},
+          {"normals_written", br.per_vertex ? "per vertex" : "per corner"},
+          {"max_tilt_deg", br.max_tilt_deg},
+          {"mean_tilt_deg", br.mean_tilt_deg}};
+}
+
+nlohmann::json normal_map_json(const BumpCli& c, const NormalMapReport& nr) {
+  return {{"file", c.normal_map}, {"size", c.size}, {"green", c.green}, {"texels_covered", nr.texels_covered},
+          {"texels_dilated", nr.texels_dilated}};
+}
+
 // The bump and everything after it, on the mesh read (or tessellated: `frames` are then the limit surface's).
 ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, WrapMode default_wrap,
                         nlohmann::json& j, Filter filter, std::chrono::steady_clock::time_point t0) {
   const WrapMode wrap = parse_wrap(c.tex, default_wrap);
   Texture map(read_image_staged(c.map), wrap);
-  BumpOptions bo;
-  bo.scale = c.scale;
-  bo.filter = filter;
-  bo.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   const auto t1 = std::chrono::steady_clock::now();
   NormalMapReport nr;
   Image nm;
-  if (!c.normal_map.empty()) {
-    NormalMapOptions no;
-    no.size = c.size;
-    no.gutter = c.gutter;
-    no.green_up = c.green == "up";
-    {
-      Stage bake("bake normal map");
-      nm = bake_normal_map(mesh, map, bo, no, nr);
-    }  // from the input's own normals, before they are replaced
-  }
-  const BumpReport br = frames ? bump_normals(mesh, *frames, map, bo) : bump_normals(mesh, map, bo);
+  const nlohmann::json bump = bump_one(c, mesh, frames, map, filter, c.normal_map.empty() ? nullptr : &nm, &nr);
   const auto t2 = std::chrono::steady_clock::now();
-  if (br.faces_without_uv_area)
-    print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
   const WriteReport wr = write_mesh_staged(mesh, c.output, c.write);
   print_write_report(wr, c.output);
   if (!c.normal_map.empty()) {
@@ -72,22 +94,53 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
   if (!c.report.empty()) {
     j["input"] = c.input;
     j["output"] = c.output;
-    j["bump"] = {{"scale", c.scale},
-                 {"filter", to_string(filter)},
-                 {"derivative", "central differences at footprint scale"},
-                 {"frame", frames ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
-                 {"corners", br.corners},
-                 {"faces_without_uv_area", br.faces_without_uv_area},
-                 {"corners_unperturbed", br.corners_unperturbed},
-                 {"normals_written", br.per_vertex ? "per vertex" : "per corner"},
-                 {"max_tilt_deg", br.max_tilt_deg},
-                 {"mean_tilt_deg", br.mean_tilt_deg}};
-    if (!c.normal_map.empty())
-      j["normal_map"] = {{"file", c.normal_map}, {"size", c.size}, {"green", c.green}, {"texels_covered", nr.texels_covered},
-                         {"texels_dilated", nr.texels_dilated}};
+    j["bump"] = bump;
+    if (!c.normal_map.empty()) j["normal_map"] = normal_map_json(c, nr);
     j["write"] = write_report_json(wr);
     auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"bump", sec(t1, t2)}};
+    write_report(j, c.report);
+  }
+  return kOk;
+}
+
+// A glTF scene: every selected primitive bumped in its own space (projected first where it has no UVs).
+ExitCode bump_scene(const BumpCli& c, Filter filter, std::chrono::steady_clock::time_point t0) {
+  if (c.limit) throw UsageError("--limit bumps a subdivision cage's limit surface: it does not apply to a glTF scene");
+  const Image image = read_image_staged(c.map);
+  NormalMapReport nr;
+  Image nm;
+  size_t run = 0;
+  const SceneResult r = run_scene(c.input, c.output, c.meshes, c.write, [&](Mesh& mesh, const GltfPrimitive& p) {
+    if (!c.normal_map.empty() && run++ > 0)
+      throw UsageError("--normal-map writes one map: select one mesh of the scene with --mesh");
+    nlohmann::json e;
+    const WrapMode default_wrap = ensure_uvs(mesh, c.proj, c.input + " (" + p.label() + ")", e);
+    const Texture map(image, parse_wrap(c.tex, default_wrap));
+    e["bump"] = bump_one(c, mesh, nullptr, map, filter, c.normal_map.empty() ? nullptr : &nm, &nr);
+    return e;
+  });
+  print_write_report(r.write, c.output);
+  if (!c.normal_map.empty()) {
+    write_image(nm, c.normal_map, c.bits == 16);
+    print_info("wrote " + c.normal_map);
+  }
+  if (!c.preview.empty()) {
+    Warnings w;
+    PreviewCli p;
+    p.mesh_normals = true;
+    p.up = "y";
+    write_preview(read_mesh(c.output, w), c.preview, p);
+  }
+  if (!c.report.empty()) {
+    nlohmann::json j;
+    j["input"] = c.input;
+    j["output"] = c.output;
+    j["meshes"] = r.meshes;
+    j["meshes_kept"] = r.kept;
+    if (!c.normal_map.empty()) j["normal_map"] = normal_map_json(c, nr);
+    j["write"] = write_report_json(r.write);
+    j["seconds"] = {{"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     write_report(j, c.report);
   }
   return kOk;
@@ -111,7 +164,9 @@ Runner add_bump_command(CLI::App& app) {
       "from the interpolated N and T), --green up = OpenGL (default), down = DirectX.\n"
       "--limit: the input is a subdivision cage or a .bpt patch set (as texmap patch): its limit surface is tessellated\n"
       "(--rate / --tolerance) and mapped (--uv patch atlas or face-varying), and the bump uses the surface's exact\n"
-      "frame: N = Du x Dv normalized, O_u and O_v from Du, Dv through the UV mapping's Jacobian.");
+      "frame: N = Du x Dv normalized, O_u and O_v from Du, Dv through the UV mapping's Jacobian.\n"
+      "glTF scenes (.gltf/.glb in and out): every mesh (or each --mesh NAME) is bumped in its own space; the others,\n"
+      "the nodes and the materials are written as they were.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write with the bumped normals")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
@@ -128,6 +183,7 @@ Runner add_bump_command(CLI::App& app) {
   sub->add_flag("--limit", c->limit, "Bump the limit surface of the input's patches (the patch options below apply)");
   add_patch_options(*sub, c->patch, true, "--atlas-gutter", "--limit-max-faces");
   add_write_options(*sub, c->write, c->in_place);
+  add_mesh_selection(*sub, c->meshes);
   name_fields(*sub, {{"NormalMapOptions::size", "--size"}});
   return [c]() {
     IoPlan()
@@ -166,6 +222,7 @@ Runner add_bump_command(CLI::App& app) {
       return bump_and_write(*c, t.mesh, &frames, WrapMode{}, j, filter, t0);
     }
     if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
+    if (scene_job(c->input, c->output, c->meshes)) return bump_scene(*c, filter, t0);
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);

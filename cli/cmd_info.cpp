@@ -3,12 +3,16 @@
 #include "io_paths.h"
 
 #include "mesh/file_facts.h"
+#include "mesh/gltf_scene.h"
+#include "mesh/udim.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_stats.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <functional>
+#include <optional>
 
 namespace texmap::cli {
 namespace {
@@ -43,6 +47,7 @@ nlohmann::json stats_json(const Mesh& mesh, const MeshStats& s) {
   if (a.corner_uvs) {
     j["uv"] = {{"min", {s.uv_min[0], s.uv_min[1]}}, {"max", {s.uv_max[0], s.uv_max[1]}}, {"seam_edges", s.seam_edges},
                {"flipped_faces", s.flipped_uv_faces}, {"zero_area_faces", s.zero_uv_faces}};
+    j["uv"]["udim_tiles"] = udim_tiles(mesh);
   }
   return j;
 }
@@ -98,7 +103,56 @@ void print_text(const Mesh& mesh, const MeshStats& s) {
     std::printf("UV range        [%.9g, %.9g] .. [%.9g, %.9g]\n", s.uv_min[0], s.uv_min[1], s.uv_max[0], s.uv_max[1]);
     std::printf("UV seam edges   %zu\n", s.seam_edges);
     std::printf("UV flipped      %zu faces\nUV zero area    %zu faces\n", s.flipped_uv_faces, s.zero_uv_faces);
+    const std::vector<int> tiles = udim_tiles(mesh);
+    std::string list;
+    for (int t : tiles) list += (list.empty() ? "" : " ") + std::to_string(t);
+    std::printf("UDIM tiles      %s\n", list.c_str());
   }
+}
+
+// A glTF scene: its nodes (as a tree), meshes and primitives, materials, images.
+nlohmann::json scene_json(const GltfScene& scene) {
+  const GltfSceneSummary s = scene.summary();
+  nlohmann::json j;
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const GltfNode& n : s.nodes)
+    nodes.push_back({{"name", n.name}, {"mesh", n.mesh}, {"children", n.children}, {"transformed", n.has_matrix}});
+  j["nodes"] = nodes;
+  j["roots"] = s.roots;
+  nlohmann::json prims = nlohmann::json::array();
+  for (const GltfPrimitive& p : scene.primitives())
+    prims.push_back({{"mesh", p.mesh}, {"primitive", p.primitive}, {"name", p.mesh_name}, {"nodes", p.nodes},
+                     {"material", p.material_name}, {"attributes", p.attributes}, {"vertices", p.vertices},
+                     {"triangles", p.triangles}, {"draco", p.draco}, {"instances", p.world.size()}});
+  j["primitives"] = prims;
+  j["meshes"] = s.meshes;
+  j["skipped_primitives"] = s.skipped_primitives;
+  j["materials"] = s.materials;
+  j["images"] = s.images;
+  j["extensions_used"] = s.extensions_used;
+  return j;
+}
+
+void print_scene(const GltfScene& scene) {
+  const GltfSceneSummary s = scene.summary();
+  std::printf("scene           %zu nodes, %zu meshes, %zu triangle primitives, %zu materials, %zu images\n", s.nodes.size(),
+              s.meshes, scene.primitives().size(), s.materials.size(), s.images.size());
+  std::function<void(int, int)> tree = [&](int n, int depth) {
+    const GltfNode& node = s.nodes[static_cast<size_t>(n)];
+    std::printf("  %*s%s%s%s\n", 2 * depth, "", node.name.c_str(), node.has_matrix ? " (transformed)" : "",
+                node.mesh >= 0 ? (" -> mesh " + std::to_string(node.mesh)).c_str() : "");
+    for (int c : node.children) tree(c, depth + 1);
+  };
+  for (int r : s.roots) tree(r, 1);
+  for (const GltfPrimitive& p : scene.primitives()) {
+    std::string attrs;
+    for (const auto& a : p.attributes) attrs += (attrs.empty() ? "" : " ") + a;
+    std::printf("  %s: %zu vertices, %zu triangles, material %s, %s%s\n", p.label().c_str(), p.vertices, p.triangles,
+                p.material_name.empty() ? "(none)" : ("'" + p.material_name + "'").c_str(), attrs.c_str(), p.draco ? ", Draco" : "");
+  }
+  for (const auto& m : s.materials) std::printf("  material '%s'\n", m.c_str());
+  for (const auto& i : s.images) std::printf("  image %s\n", i.c_str());
+  if (s.skipped_primitives) std::printf("  %zu point/line primitives (kept, not mapped)\n", s.skipped_primitives);
 }
 
 }  // namespace
@@ -106,7 +160,7 @@ void print_text(const Mesh& mesh, const MeshStats& s) {
 Runner add_info_command(CLI::App& app) {
   auto opt = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand("info", "Print what a mesh holds: counts, extent, attributes, topology, UV health");
-  sub->add_option("mesh", opt->input, "Mesh to read (.obj .ply .off .stl .drc)")->required();
+  sub->add_option("mesh", opt->input, "Mesh to read (.obj .ply .off .stl .drc .gltf .glb: a scene is described too, its meshes counted together in world space)")->required();
   sub->add_option("--json", opt->json, "Write the same facts as JSON to FILE ('-' for stdout) instead of text");
   return [opt]() {
     IoPlan().read("mesh", opt->input).write_json("--json", opt->json).check();
@@ -116,8 +170,14 @@ Runner add_info_command(CLI::App& app) {
     Mesh mesh = build_mesh(std::move(soup), w);
     print_warnings(w);
     const MeshStats s = compute_stats(mesh);
+    std::optional<GltfScene> scene;
+    if (is_gltf_path(opt->input)) {
+      Warnings sw;
+      scene = GltfScene::read(opt->input, sw);
+    }
     if (!opt->json.empty()) {
       nlohmann::json j = stats_json(mesh, s);
+      if (scene) j["scene"] = scene_json(*scene);
       j["file_as_read"] = file_json(facts, s);
       nlohmann::json warn = nlohmann::json::array();
       for (auto& d : w.items) warn.push_back(d.str());
@@ -126,6 +186,7 @@ Runner add_info_command(CLI::App& app) {
     } else {
       print_text(mesh, s);
       print_file_text(facts, s);
+      if (scene) print_scene(*scene);
     }
     return kOk;
   };

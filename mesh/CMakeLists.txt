@@ -15,6 +15,7 @@ add_library(texmap_mesh STATIC
   mesh_io.cpp
   mesh_soup.cpp
   mesh_stats.cpp
+  udim.cpp
   obj_format.cpp
   off_stl_format.cpp
   ply_format.cpp

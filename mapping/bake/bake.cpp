@@ -1,5 +1,7 @@
 #include "bake.h"
 
+#include "mesh/udim.h"
+
 #include "mapping/bump/normal_map.h"
 #include "mapping/bump/surface_derivatives.h"
 #include "mapping/bump/tangent_frames.h"
@@ -113,24 +115,6 @@ struct Accum {
 };  // one texel's samples, summed
 
 }  // namespace
-
-std::vector<int> udim_tiles(const Mesh& low) {
-  std::vector<int> tiles;
-  if (!low.attrs.corner_uvs) return {1001};
-  for (auto f : low.om.faces()) {
-    std::vector<Vec2d> uv;
-    for (auto h : low.om.fh_range(f)) uv.push_back(low.om.texcoord2D(h));
-    for (size_t k = 1; k + 1 < uv.size(); ++k) {
-      const Vec2d c = (uv[0] + uv[k] + uv[k + 1]) / 3.0;
-      const double tu = std::floor(c[0]), tv = std::floor(c[1]);
-      if (tu >= 0 && tu <= 9 && tv >= 0 && tv < 1000) tiles.push_back(1001 + static_cast<int>(tu) + 10 * static_cast<int>(tv));
-    }
-  }
-  std::sort(tiles.begin(), tiles.end());
-  tiles.erase(std::unique(tiles.begin(), tiles.end()), tiles.end());
-  if (tiles.empty()) tiles.push_back(1001);
-  return tiles;
-}
 
 std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const BakeOptions& opt, BakeReport& rep) {
   if (!low.attrs.corner_uvs)

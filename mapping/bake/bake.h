@@ -10,6 +10,7 @@
 #include "mapping/texture/image.h"
 #include "mapping/texture/texture.h"
 #include "mesh/mesh.h"
+#include "mesh/udim.h"
 
 #include <functional>
 #include <map>
@@ -50,10 +51,9 @@ struct BakeReport {
   double height_min = 0, height_max = 0;
 };
 
-// The UDIM tiles a low mesh's UVs reach (each fan triangle in the tile of its UV centroid), ascending; {1001} when
-// they stay in 0..1. The names bake_maps gives its images follow from it, so a caller can check every output path
-// before baking.
-std::vector<int> udim_tiles(const Mesh& low);
+// The images bake_maps names follow udim_tiles(low) (mesh/udim.h), so a caller can check every output path before
+// baking.
+
 
 // Throws MeshError naming low.source when the low mesh has no UVs, UsageError for bad options. Returns one image per
 // map asked for ("height" 1 channel, "normal" 3 (n * 0.5 + 0.5), "position" 3, "ao" 1, "color" 4), named "MAP" when
