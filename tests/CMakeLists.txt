@@ -3,9 +3,9 @@ include(GoogleTest)
 
 # far_reference: OpenSubdiv Far's own evaluation (adaptive PatchTable, uniform refinement), the tests' and
 # benchmarks' second method against Bfr; test-only, so not in the product.
-add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/patch_distance.cpp support/far_reference.cpp)
+add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/gltf_builder.cpp support/patch_distance.cpp support/far_reference.cpp)
 target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)
+target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh nlohmann_json::nlohmann_json PRIVATE OpenSubdiv::osdCPU TBB::tbb)
 
 # CGAL's AABB_tree as the ray engine's independent reference (its own library: CGAL's flags and compile time stay here).
 add_library(texmap_cgalref STATIC support/cgal_reference.cpp)

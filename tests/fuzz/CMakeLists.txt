@@ -2,7 +2,7 @@
 #   -DTEXMAP_FUZZ=ON with clang: one libFuzzer executable per target, texmap_fuzz_<name> (top-level CMakeLists.txt
 #   builds only what they need in that mode);
 #   otherwise: texmap_fuzz_replay, run by ctest over corpus/ and regressions/.
-set(TEXMAP_FUZZ_TARGETS obj ply off stl drc bpt image roundtrip)
+set(TEXMAP_FUZZ_TARGETS obj ply off stl drc bpt image roundtrip gltf)
 set(_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(TEXMAP_FUZZ)

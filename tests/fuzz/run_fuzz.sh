@@ -13,7 +13,7 @@ SEED=${FUZZ_SEED:-1}
 JOBS=${FUZZ_JOBS:-2}
 B=${FUZZ_BUILD_DIR:-build-fuzz}
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(obj ply off stl drc bpt image roundtrip)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(obj ply off stl drc bpt image roundtrip gltf)
 
 CCACHE=()
 command -v ccache >/dev/null && CCACHE=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
