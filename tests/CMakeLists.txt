@@ -79,6 +79,13 @@ add_test(NAME bench_ray_smoke COMMAND texmap_bench_ray --triangles 20000 --queri
 add_test(NAME mikktspace_oracle COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/mikktspace_compare.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(mikktspace_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Every kind of glTF texmap writes through the Khronos validator (npm gltf-validator under node), and the interchange
+# with Blender 3.4 (its export read, texmap's output imported); each skipped where its tool is missing.
+add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf_validator.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME blender_gltf_interchange COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_gltf_interchange.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(blender_gltf_interchange PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 add_subdirectory(fuzz)
 
 # find_package(texmap) from another project: install into a temporary prefix, build tests/consumer against it, run it.
