@@ -266,11 +266,41 @@ std::string percent_encode_path(const std::string& s) {
   return out;
 }
 
+// Every accessor and buffer view reference the assembler will remap must name one that exists: the reader checks
+// the primitives it models; skins, animations, images and unused accessors are checked here, before any change.
+void check_references(const Document& d, json& j) {
+  const size_t n_acc = d.count("accessors"), n_view = d.count("bufferViews");
+  for_each_accessor_ref(j, [&](json& r) {
+    if (!r.is_number_integer() || r.get<long long>() < 0 || static_cast<unsigned long long>(r.get<long long>()) >= n_acc)
+      d.fail("a reference to accessor " + r.dump() + ", which does not exist (there are " + std::to_string(n_acc) + ")");
+  });
+  auto view = [&](const json& o, const std::string& what) {
+    if (!o.is_object() || !o.contains("bufferView")) return;
+    const json& r = o["bufferView"];
+    if (!r.is_number_integer() || r.get<long long>() < 0 || static_cast<unsigned long long>(r.get<long long>()) >= n_view)
+      d.fail(what + " refers to buffer view " + r.dump() + ", which does not exist (there are " + std::to_string(n_view) + ")");
+  };
+  for (size_t a = 0; a < n_acc; ++a) {
+    const json& acc = j["accessors"][a];
+    view(acc, "accessor " + std::to_string(a));
+    if (acc.is_object() && acc.contains("sparse") && acc["sparse"].is_object())
+      for (const char* part : {"indices", "values"})
+        if (acc["sparse"].contains(part)) view(acc["sparse"][part], "accessor " + std::to_string(a) + " sparse " + part);
+  }
+  for (size_t i = 0; i < d.count("images"); ++i) view(j["images"][i], "image " + std::to_string(i));
+  if (j.contains("meshes"))
+    for (const auto& m : j["meshes"])
+      for (const auto& p : m["primitives"])
+        if (p.contains("extensions") && p["extensions"].is_object() && p["extensions"].contains("KHR_draco_mesh_compression"))
+          view(p["extensions"]["KHR_draco_mesh_compression"], "KHR_draco_mesh_compression");
+}
+
 }  // namespace
 
 Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<std::optional<Mesh>>& rewrite,
                  const std::string& path, const WriteOptions& opt, WriteReport& report) {
   json j = d.j;
+  check_references(d, j);
   Output out;
   std::set<std::string> dropped;
   bool any_draco = false;

@@ -124,6 +124,14 @@ GltfScene& GltfScene::operator=(GltfScene&&) noexcept = default;
 const std::vector<GltfPrimitive>& GltfScene::primitives() const { return impl_->prims; }
 
 GltfScene GltfScene::read(const std::string& path, Warnings& warnings) {
+  try {
+    return read_checked(path, warnings);
+  } catch (const gltf::json::exception& e) {  // a member of an unexpected type that a check above did not catch
+    throw MeshError(path, std::string("malformed glTF: ") + e.what());
+  }
+}
+
+GltfScene GltfScene::read_checked(const std::string& path, Warnings& warnings) {
   GltfScene s;
   Impl& im = *s.impl_;
   im.doc = gltf::Document::load(path);
@@ -270,7 +278,12 @@ GltfSceneSummary GltfScene::summary() const {
 
 Mesh GltfScene::mesh(size_t i, Warnings& warnings) const {
   const GltfPrimitive& g = impl_->prims.at(i);
-  MeshSoup soup = gltf::primitive_soup(impl_->doc, g, warnings);
+  MeshSoup soup;
+  try {
+    soup = gltf::primitive_soup(impl_->doc, g, warnings);
+  } catch (const gltf::json::exception& e) {
+    throw MeshError(impl_->doc.path, g.label() + ": malformed glTF: " + e.what());
+  }
   Mesh m = build_mesh(std::move(soup), warnings);
   m.source = impl_->doc.path;
   return m;
@@ -283,15 +296,25 @@ MeshSoup GltfScene::world_soup(Warnings& warnings) const {
   all.file = impl_->doc.path;
   bool any_uv = false, any_normal = false, any_color = false;
   std::vector<MeshSoup> parts;
-  std::vector<Matrix> parts_world;
+  // Instancing multiplies a file's vertices: a bound on the merged whole keeps a small hostile file (one mesh under
+  // many nodes) from asking for unbounded memory.
+  constexpr size_t kMaxWorldVertices = size_t(1) << 27;
+  size_t total = 0;
   for (const GltfPrimitive& g : impl_->prims) {
-    MeshSoup s = gltf::primitive_soup(impl_->doc, g, warnings);
-    any_uv |= !s.corner_uv.empty(), any_normal |= !s.corner_normal.empty(), any_color |= !s.colors.empty();
-    for (const Matrix& w : g.world) parts.push_back(s), parts_world.push_back(w);
+    try {
+      parts.push_back(gltf::primitive_soup(impl_->doc, g, warnings));
+    } catch (const gltf::json::exception& e) {
+      throw MeshError(impl_->doc.path, g.label() + ": malformed glTF: " + e.what());
+    }
+    const MeshSoup& p = parts.back();
+    any_uv |= !p.corner_uv.empty(), any_normal |= !p.corner_normal.empty(), any_color |= !p.colors.empty();
+    total += p.positions.size() * g.world.size();
+    if (total > kMaxWorldVertices)
+      throw MeshError(impl_->doc.path, "the scene's instances hold more than " + std::to_string(kMaxWorldVertices) +
+                                           " vertices in world space (read it per mesh: project and convert do)");
   }
-  for (size_t k = 0; k < parts.size(); ++k) {
-    gltf::append_transformed(all, parts[k], parts_world[k], any_uv, any_normal, any_color);
-  }
+  for (size_t k = 0; k < parts.size(); ++k)
+    for (const Matrix& w : impl_->prims[k].world) gltf::append_transformed(all, parts[k], w, any_uv, any_normal, any_color);
   return all;
 }
 
@@ -330,7 +353,12 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
     if (!rewrite[i] && impl_->prims[i].draco != opt.gltf_draco) rewrite[i] = mesh(i, w);
   }
   for (const auto& d : w.items) report.notes.push_back(d.message);
-  const gltf::Written out = gltf::assemble(impl_->doc, impl_->prims, rewrite, path, opt, report);
+  gltf::Written out;
+  try {
+    out = gltf::assemble(impl_->doc, impl_->prims, rewrite, path, opt, report);
+  } catch (const gltf::json::exception& e) {
+    throw MeshError(impl_->doc.path, std::string("malformed glTF: ") + e.what());
+  }
   if (glb) {
     AtomicFile af(path);
     OutFile f(af.temp_path(), path);

@@ -75,6 +75,7 @@ class GltfScene {
   WriteReport write(const std::string& path, const WriteOptions& opt) const;
 
  private:
+  static GltfScene read_checked(const std::string& path, Warnings& warnings);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
