@@ -1,6 +1,7 @@
 // texmap bake LOW --high HIGH -o PREFIX --maps normal,height,ao,position,color [--size N | --size WxH] ...
 #include "cli_common.h"
 #include "io_paths.h"
+#include "texture_options.h"
 #include "preview_options.h"
 #include "report_json.h"
 
@@ -152,7 +153,7 @@ Runner add_bake_command(CLI::App& app) {
     std::unique_ptr<Texture> high_map;
     if (!c->high_map.empty()) {
       if (!(o.maps & BakeColor)) throw UsageError("--high-map is the colour map's source: add color to --maps");
-      high_map = std::make_unique<Texture>(read_image_staged(c->high_map));
+      high_map = read_map_staged_ptr(c->high_map, WrapMode{}, TextureCli{}, &high);
       o.high_map = high_map.get();
     }
     // UDIM: the tiles the UVs reach name the files; every one is checked against the inputs before the bake.

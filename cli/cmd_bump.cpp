@@ -74,7 +74,7 @@ nlohmann::json normal_map_json(const BumpCli& c, const NormalMapReport& nr) {
 ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, WrapMode default_wrap,
                         nlohmann::json& j, Filter filter, std::chrono::steady_clock::time_point t0) {
   const WrapMode wrap = parse_wrap(c.tex, default_wrap);
-  Texture map(read_image_staged(c.map), wrap);
+  Texture map = read_map_staged(c.map, wrap, c.tex, &mesh);
   const auto t1 = std::chrono::steady_clock::now();
   NormalMapReport nr;
   Image nm;
@@ -107,7 +107,6 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
 // A glTF scene: every selected primitive bumped in its own space (projected first where it has no UVs).
 ExitCode bump_scene(const BumpCli& c, Filter filter, std::chrono::steady_clock::time_point t0) {
   if (c.limit) throw UsageError("--limit bumps a subdivision cage's limit surface: it does not apply to a glTF scene");
-  const Image image = read_image_staged(c.map);
   NormalMapReport nr;
   Image nm;
   size_t run = 0;
@@ -116,7 +115,7 @@ ExitCode bump_scene(const BumpCli& c, Filter filter, std::chrono::steady_clock::
       throw UsageError("--normal-map writes one map: select one mesh of the scene with --mesh");
     nlohmann::json e;
     const WrapMode default_wrap = ensure_uvs(mesh, c.proj, c.input + " (" + p.label() + ")", e);
-    const Texture map(image, parse_wrap(c.tex, default_wrap));
+    const Texture map = read_map_staged(c.map, parse_wrap(c.tex, default_wrap), c.tex, &mesh);
     e["bump"] = bump_one(c, mesh, nullptr, map, filter, c.normal_map.empty() ? nullptr : &nm, &nr);
     return e;
   });

@@ -43,7 +43,7 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   PatchCli pc = c.patch;
   pc.max_faces = c.max_faces;  // displace's own --max-faces bounds the limit surface's tessellation too
   const LoadedPatches lp = load_patches(c.input, pc);
-  Texture map(read_image_staged(c.map), parse_wrap(c.tex, WrapMode{}));
+  Texture map = read_map_staged(c.map, parse_wrap(c.tex, WrapMode{}), c.tex);
   const int channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   if (channel >= map.channels())
     throw UsageError("--channel " + std::to_string(channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
@@ -152,7 +152,7 @@ Runner add_displace_command(CLI::App& app) {
     nlohmann::json j;
     c->proj.max_faces = c->max_faces;
     const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
-    Texture map(read_image_staged(c->map), parse_wrap(c->tex, default_wrap));
+    Texture map = read_map_staged(c->map, parse_wrap(c->tex, default_wrap), c->tex, &mesh);
     DisplaceOptions o;
     o.scale = c->scale;
     o.midlevel = c->midlevel;

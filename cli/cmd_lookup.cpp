@@ -3,6 +3,7 @@
 #include "io_paths.h"
 #include "parse_values.h"
 #include "texture_options.h"
+#include "mesh/udim.h"
 
 #include "mesh/diagnostics.h"
 
@@ -43,7 +44,9 @@ Runner add_lookup_command(CLI::App& app) {
     const Footprint fp{fp4[0], fp4[1], fp4[2], fp4[3]};
     std::vector<std::vector<double>> uvs;
     for (const auto& s : c->uv) uvs.push_back(parse_list(s, 2, ',', "--uv", "U,V"));
-    Texture tex(read_image_staged(c->map), w);
+    std::vector<int> tiles;  // UDIM: the tiles the --uv points fall in must exist (or --missing-tile)
+    for (const auto& uv : uvs) tiles.push_back(udim_tile(uv[0], uv[1]));
+    Texture tex = read_map_staged(c->map, w, c->tex, tiles);
     if (c->tex.channel >= tex.channels()) throw UsageError("--channel " + std::to_string(c->tex.channel) + ": the map has " + std::to_string(tex.channels()) + " channel(s)");
     nlohmann::json j = nlohmann::json::array();
     for (const auto& uv : uvs) {

@@ -3,6 +3,8 @@
 #include "cli_common.h"
 
 #include "mapping/texture/image.h"
+#include "mapping/texture/udim_texture.h"
+#include "mesh/udim.h"
 #include "mesh/gltf_scene.h"
 #include "mesh/mesh_io.h"
 
@@ -13,6 +15,10 @@ namespace fs = std::filesystem;
 
 IoPlan& IoPlan::read(const std::string& option, const std::string& path) {
   if (path.empty() || path == "-") return *this;
+  if (is_udim_pattern(path)) {  // a UDIM map: each tile file is an input
+    for (const auto& [tile, file] : udim_tile_files(path)) read(option + " (tile " + std::to_string(tile) + ")", file);
+    return *this;
+  }
   const bool first = inputs_.empty();
   Entry e{option, path};
   e.first = first;

@@ -49,7 +49,7 @@ void write_preview(const Mesh& mesh, const std::string& path, const PreviewCli& 
   o.supersample = p.supersample;
   std::unique_ptr<Texture> tex;
   if (p.texture != "checker") {
-    tex = std::make_unique<Texture>(read_image_staged(p.texture), parse_wrap(p.tex, WrapMode{Wrap::Periodic, Wrap::Clamp}));
+    tex = read_map_staged_ptr(p.texture, parse_wrap(p.tex, WrapMode{Wrap::Periodic, Wrap::Clamp}), p.tex, &mesh);
     o.texture = tex.get();
     o.filter = parse_filter(p.tex);
   }

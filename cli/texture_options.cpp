@@ -2,7 +2,11 @@
 
 #include "cli_common.h"
 
+#include "mapping/texture/udim_texture.h"
 #include "mesh/diagnostics.h"
+#include "mesh/udim.h"
+
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +20,10 @@ const char* const kFilterHelp =
 
 void add_texture_options(CLI::App& sub, TextureCli& t, bool with_channel) {
   if (with_channel) name_fields(sub, {{"channel", "--channel"}});
+  name_fields(sub, {{"UdimOptions::missing", "--missing-tile"}});
+  sub.add_option("--missing-tile", t.missing_tile,
+                 "UDIM maps (tex.<UDIM>.exr, tex_<UVTILE>.png, tex_<u>_<v>.tif): the value read in a tile that has no "
+                 "file (default: such a tile is an error naming it)");
   sub.add_option("--filter", t.filter, kFilterHelp)->capture_default_str()->check(CLI::IsMember({"nearest", "bilinear", "trilinear", "sat", "ewa"}));
   sub.add_option("--wrap", t.wrap,
                  "Wrap mode past the map's edges, MODE or U_MODE,V_MODE, each periodic | clamp | mirror | black "
@@ -27,6 +35,39 @@ void add_texture_options(CLI::App& sub, TextureCli& t, bool with_channel) {
 }
 
 Filter parse_filter(const TextureCli& t) { return filter_from_string(t.filter); }
+
+namespace {
+// Says which tiles a UDIM map has (and that --wrap does not apply to them); the tiles the mesh needs.
+std::vector<int> announce_tiles(const std::string& path, const TextureCli& t, std::vector<int> tiles) {
+  if (!t.wrap.empty()) print_info("note: --wrap does not apply to UDIM tiles: each is clamped at its edges");
+  std::string list;
+  for (const auto& f : udim_tile_files(path)) list += (list.empty() ? "" : " ") + std::to_string(f.first);
+  print_info("UDIM map " + path + ": tiles " + (list.empty() ? "(none found)" : list));
+  return tiles;
+}
+std::vector<int> tiles_of(const Mesh* mesh) { return mesh ? udim_tiles(*mesh) : std::vector<int>{}; }
+std::optional<float> missing_of(const TextureCli& t) {
+  return std::isnan(t.missing_tile) ? std::nullopt : std::optional<float>(static_cast<float>(t.missing_tile));
+}
+}  // namespace
+
+Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh) {
+  Stage s("read image");
+  if (!is_udim_pattern(path)) return read_texture(path, wrap);
+  return read_texture(path, wrap, announce_tiles(path, t, tiles_of(mesh)), missing_of(t));
+}
+
+Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const std::vector<int>& tiles) {
+  Stage s("read image");
+  if (!is_udim_pattern(path)) return read_texture(path, wrap);
+  return read_texture(path, wrap, announce_tiles(path, t, tiles), missing_of(t));
+}
+
+std::unique_ptr<Texture> read_map_staged_ptr(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh) {
+  Stage s("read image");
+  if (!is_udim_pattern(path)) return read_texture_ptr(path, wrap);
+  return read_texture_ptr(path, wrap, announce_tiles(path, t, tiles_of(mesh)), missing_of(t));
+}
 
 WrapMode parse_wrap(const TextureCli& t, WrapMode fallback) {
   if (t.wrap.empty()) return fallback;

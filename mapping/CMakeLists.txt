@@ -28,6 +28,7 @@ add_library(texmap_mapping STATIC
   texture/image_loader.cpp
   texture/mip_pyramid.cpp
   texture/summed_area_table.cpp
+  texture/udim_texture.cpp
   texture/texture.cpp
 )
 target_include_directories(texmap_mapping PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)

@@ -1,6 +1,7 @@
 #include "texture.h"
 
 #include "mesh/diagnostics.h"
+#include "mesh/udim.h"
 
 #include <algorithm>
 #include <array>
@@ -204,7 +205,33 @@ void Texture::ewa(double u, double v, const Footprint& fp, float* out) const {
   for (int c = 0; c < base_.channels; ++c) out[c] = static_cast<float>((1 - t) * a[c] + t * b[c]);
 }
 
+Texture::Texture(std::vector<std::pair<int, Image>> tiles, float missing) : missing_(missing) {
+  if (tiles.empty()) throw UsageError("a tiled texture needs at least one tile");
+  std::sort(tiles.begin(), tiles.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const int channels = tiles.front().second.channels;
+  base_.width = tiles.front().second.width, base_.height = tiles.front().second.height, base_.channels = channels;
+  wrap_ = WrapMode{Wrap::Clamp, Wrap::Clamp};
+  for (auto& [id, img] : tiles) {
+    if (!tile_ids_.empty() && tile_ids_.back() == id) throw UsageError("UDIM tile " + std::to_string(id) + " given twice");
+    if (img.channels != channels)
+      throw UsageError("UDIM tile " + std::to_string(id) + " has " + std::to_string(img.channels) + " channels, tile " +
+                       std::to_string(tile_ids_.empty() ? id : tile_ids_.front()) + " has " + std::to_string(channels));
+    tile_ids_.push_back(id);
+    tiles_.push_back(std::make_unique<Texture>(std::move(img), WrapMode{Wrap::Clamp, Wrap::Clamp}));
+  }
+}
+
 void Texture::lookup(Filter f, double u, double v, const Footprint& fp, float* out) const {
+  if (!tiles_.empty()) {
+    const double fu = std::floor(u), fv = std::floor(v);
+    const int id = udim_tile(u, v);
+    const auto it = std::lower_bound(tile_ids_.begin(), tile_ids_.end(), id);
+    if (id < 0 || it == tile_ids_.end() || *it != id) {
+      for (int c = 0; c < base_.channels; ++c) out[c] = missing_;
+      return;
+    }
+    return tiles_[static_cast<size_t>(it - tile_ids_.begin())]->lookup(f, u - fu, v - fv, fp, out);
+  }
   switch (f) {
     case Filter::Nearest: return nearest(u, v, out);
     case Filter::Bilinear: return bilinear(0, u, v, out);

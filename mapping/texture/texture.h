@@ -31,6 +31,12 @@ struct Footprint {
 class Texture {
  public:
   explicit Texture(Image img, WrapMode wrap = {});
+  // UDIM tiles (mesh/udim.h): a lookup at (u, v) goes to tile 1001 + floor(u) + 10 floor(v), at (u, v) inside it,
+  // each tile clamped at its edges so no filter blends across tiles; a tile not given reads `missing` in every
+  // channel. Every tile must have the same channel count. width()/height() are the first tile's.
+  Texture(std::vector<std::pair<int, Image>> tiles, float missing);
+  bool tiled() const { return !tiles_.empty(); }
+  const std::vector<int>& tile_ids() const { return tile_ids_; }
 
   int width() const { return base_.width; }
   int height() const { return base_.height; }
@@ -41,6 +47,7 @@ class Texture {
 
   // The filtered value at (u, v) over the footprint, one float per channel into out.
   void lookup(Filter f, double u, double v, const Footprint& fp, float* out) const;
+  // The filters one by one (an untiled texture only; lookup() dispatches a tiled one to its tiles).
 
   void nearest(double u, double v, float* out) const;
   void bilinear(int level, double u, double v, float* out) const;
@@ -61,6 +68,9 @@ class Texture {
 
   Image base_;
   WrapMode wrap_;
+  std::vector<int> tile_ids_;                     // ascending
+  std::vector<std::unique_ptr<Texture>> tiles_;  // one per id
+  float missing_ = 0;
   mutable std::once_flag pyramid_once_, sat_once_;
   mutable std::vector<Image> pyramid_;
   mutable SummedAreaTable sat_;

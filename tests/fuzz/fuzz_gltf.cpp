@@ -1,5 +1,8 @@
-// libFuzzer target: the glTF reader (GLB container or JSON text, buffers, accessors, node graph, KHR_draco), every
-// primitive built as a mesh, and the scene written back (the assembler's compaction and remapping).
+// libFuzzer target: the glTF reader (GLB container or JSON text, buffers, accessors, node graph), every plain
+// primitive built as a mesh, and the scene written back (the assembler's checks, compaction and remapping).
+// Draco primitives are not decoded here: Draco's decoder is the drc target's, and its known slow paths (seconds for
+// a few hundred bytes) are bounded in the product by the child process's time limit, which the sanitized in-process
+// decode does not have. Written with Draco when the file has any, they are kept, not decoded.
 #include "fuzz_target.h"
 #include "mesh/gltf_scene.h"
 
@@ -9,14 +12,20 @@ TEXMAP_FUZZ_TARGET(gltf) {
   try {
     texmap::Warnings w;
     texmap::GltfScene s = texmap::GltfScene::read(path, w);
+    bool any_draco = false;
     for (size_t i = 0; i < s.primitives().size() && i < 8; ++i) {
+      if (s.primitives()[i].draco) {
+        any_draco = true;
+        continue;
+      }
       try {
         s.set_mesh(i, s.mesh(i, w));
       } catch (const texmap::MeshError&) {
       }
     }
-    (void)s.world_soup(w);
-    s.write(texmap::fuzz::scratch_path("out", ".glb"), texmap::WriteOptions{});
+    texmap::WriteOptions o;
+    o.gltf_draco = any_draco;
+    s.write(texmap::fuzz::scratch_path("out", ".glb"), o);
   } catch (const texmap::MeshError&) {
   } catch (const texmap::UsageError&) {
   }
