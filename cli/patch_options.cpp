@@ -22,7 +22,8 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
                     {"TessellateOptions::max_rate", "--max-rate"}, {"TessellateOptions::face_varying_uv", "--uv face-varying"},
                     {"TessellateOptions::max_faces", max_faces_name.empty() ? "--max-faces" : max_faces_name},
                     {"SubdivOptions::scheme", "--scheme"}, {"SubdivOptions::boundary", "--boundary"}, {"SubdivOptions::fvar", "--fvar-linear"},
-                    {"PatchAtlas::size", "--atlas-size"}, {"PatchAtlas::gutter", gutter_name}});
+                    {"PatchAtlas::size", "--atlas-size"}, {"PatchAtlas::gutter", gutter_name},
+                    {"PatchAtlas::udim", "--udim"}});
   const size_t first = sub.get_options().size();
   sub.add_option("--scheme", p.scheme,
                  "Subdivision scheme of a mesh cage: catmark (Catmull-Clark), loop (triangles only), bilinear, or auto "
@@ -61,6 +62,9 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
         ->capture_default_str();
   sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
+  sub.add_option("--udim", p.udim,
+                 "--uv patch: lay the atlas over N UDIM tiles across (1001 .. 1000+N, each --atlas-size square; 0 = one "
+                 "unit square)")->capture_default_str()->check(CLI::Range(0, 10));
   sub.add_option("--atlas-size", p.atlas_size, "--uv patch: the atlas texture's size N (N x N texels) the tiles are laid out for")
       ->capture_default_str()
       ->check(CLI::Range(1, 1 << 20));
@@ -154,7 +158,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   o.derivatives = keep.derivatives;
   o.frames = keep.frames;
   if (!o.face_varying_uv) {
-    atlas = layout_atlas(lp.set->num_faces(), p.atlas_size, p.gutter);
+    atlas = layout_atlas(lp.set->num_faces(), p.atlas_size, p.gutter, p.udim);
     o.atlas = &atlas;
   }
   o.displacement = std::move(displacement);
@@ -205,7 +209,7 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
       const AtlasTile& t = atlas.tiles[f];
       tiles.push_back({{"face", f}, {"u0", t.u0}, {"v0", t.v0}, {"u1", t.u1}, {"v1", t.v1}});
     }
-    j["atlas"] = {{"size", atlas.size}, {"gutter", atlas.gutter}, {"columns", atlas.columns}, {"rows", atlas.rows},
+    j["atlas"] = {{"size", atlas.size}, {"gutter", atlas.gutter}, {"udim", atlas.udim}, {"columns", atlas.columns}, {"rows", atlas.rows},
                   {"tile_texels", atlas.tile_texels}, {"tiles", tiles}};
   }
   return j;

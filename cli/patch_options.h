@@ -25,6 +25,7 @@ struct PatchCli {
   double tolerance = 0;    // 0: not given
   int min_rate = 1, max_rate = 256;
   int atlas_size = 4096, gutter = 4;
+  int udim = 0;  // --udim N: the atlas over N UDIM tiles across
   int approx_level = 2, approx_level_sharp = 6;
   bool quads = false;
   size_t max_faces = 20000000;

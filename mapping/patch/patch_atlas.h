@@ -17,12 +17,15 @@ struct AtlasTile {
 
 struct PatchAtlas {
   int size = 0, gutter = 0;
-  int columns = 0, rows = 0;
+  int udim = 0;                          // UDIM tiles across (0: the unit square only); each tile is size x size
+  int columns = 0, rows = 0;             // the grid in each UDIM tile (or the unit square)
   int cell_texels = 0, tile_texels = 0;  // grid pitch and tile side, in texels
   std::vector<AtlasTile> tiles;          // one per face
 };
 
 // Throws UsageError naming the smallest --atlas-size that fits when `faces` tiles of at least one texel do not.
-PatchAtlas layout_atlas(size_t faces, int size, int gutter);
+// `udim` > 0 (1..10): the faces are spread over that many UDIM tiles in a row (1001, 1002, ...), each an N x N
+// texture with its own grid, so no face's tile crosses a UDIM edge.
+PatchAtlas layout_atlas(size_t faces, int size, int gutter, int udim = 0);
 
 }  // namespace texmap

@@ -627,3 +627,37 @@ TEST(Bezier, SharedEdgesWeldAndTheBptFormatRoundTrips) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+TEST(PatchAtlasUdim, FacesSpreadOverTilesWithoutCrossingAnEdge) {
+  for (int udim : {1, 3, 10}) {
+    const size_t faces = 100;
+    const PatchAtlas a = layout_atlas(faces, 1024, 4, udim);
+    ASSERT_EQ(a.tiles.size(), faces);
+    std::vector<int> per(11, 0);
+    for (size_t f = 0; f < faces; ++f) {
+      const AtlasTile& t = a.tiles[f];
+      const int k = static_cast<int>(std::floor(t.u0));
+      // Inside one UDIM tile, with the gutter's half (2 texels of 1024) from its edges.
+      EXPECT_GE(t.u0 - k, 2.0 / 1024 - 1e-12) << udim << " " << f;
+      EXPECT_LE(t.u1 - k, 1 - 2.0 / 1024 + 1e-12) << udim << " " << f;
+      EXPECT_GE(t.v0, 2.0 / 1024 - 1e-12);
+      EXPECT_LE(t.v1, 1 - 2.0 / 1024 + 1e-12);
+      ASSERT_LT(k, udim);
+      ++per[k];
+      for (size_t g = 0; g < f; ++g) {  // no two faces' tiles overlap
+        const AtlasTile& o = a.tiles[g];
+        const bool apart = t.u1 <= o.u0 || o.u1 <= t.u0 || t.v1 <= o.v0 || o.v1 <= t.v0;
+        EXPECT_TRUE(apart) << udim << ": faces " << f << " and " << g;
+      }
+    }
+    const int per_tile = static_cast<int>((faces + udim - 1) / udim);
+    for (int k = 0; k < udim; ++k) EXPECT_EQ(per[k], std::min<int>(per_tile, static_cast<int>(faces) - k * per_tile)) << udim << " tile " << k;
+  }
+  EXPECT_THROW(layout_atlas(10, 1024, 4, 11), UsageError);
+}
+
+}  // namespace
+}  // namespace texmap
