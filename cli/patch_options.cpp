@@ -136,6 +136,8 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
   o.corner_sharpness = cage.sharpness.corner_sharpness;
   lp.creases = cage.sharpness.crease_edges.size();
   lp.corners = cage.sharpness.corner_vertices.size();
+  lp.groups = cage.groups;
+  lp.cage_faces = cage.om.n_faces();
   auto s = std::make_unique<SubdivPatches>(cage, o, p.uv == "face-varying");
   lp.irregular_faces = s->irregular_faces();
   lp.kind = to_string(s->scheme());
@@ -166,6 +168,11 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   o.progress = progress.callback();
   PatchTessellation t = tessellate_patches(*lp.set, o, input);
   progress.finish();
+  // Each output face keeps its cage face's object, group, material and smoothing group.
+  if (!lp.groups.empty() && lp.set->num_faces() == lp.cage_faces) {
+    std::vector<uint32_t> origin(t.base_face.begin(), t.base_face.end());
+    t.mesh.groups = FaceGroups::carried(lp.groups, origin);
+  }
   return t;
 }
 

@@ -49,6 +49,8 @@ struct LoadedPatches {
   std::string boundary, fvar, creasing, triangles;  // subdivision: the options used
   std::string boundary_from, fvar_from;             // "command line", "the cage's tag" or "default"
   size_t holes = 0;  // t hole faces (not tessellated)
+  FaceGroups groups;  // the cage's OBJ groups and materials, carried to each face's tessellation
+  size_t cage_faces = 0;
 };
 LoadedPatches load_patches(const std::string& input, const PatchCli& p);
 

@@ -23,6 +23,9 @@ void add_write_options(CLI::App& sub, WriteOptions& w, bool& in_place) {
       ->capture_default_str()->check(CLI::Range(0, 30));
   sub.add_option("--draco-normal-bits", w.draco_normal_bits, "Draco normal quantization, bits (0 = float32)")
       ->capture_default_str()->check(CLI::Range(0, 30));
+  sub.add_flag("--copy-materials", w.copy_materials,
+               "OBJ output: copy the input's material libraries (mtllib) beside the output and name them there (default: "
+               "refer to them where they are, relative to the output)");
   sub.add_flag("--draco", w.gltf_draco,
                "glTF/GLB output: compress every primitive with Draco (KHR_draco_mesh_compression, the --draco-* bits); "
                "otherwise plain accessors");

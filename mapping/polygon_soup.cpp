@@ -104,6 +104,7 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
     Vec3d n, an;
     Vec2d uv;
   };
+  size_t src = 0;  // the face being split (emit's faces come from it)
   auto emit = [&](std::initializer_list<C> cs) {
     for (const C& c : cs) {
       o.cv.push_back(c.v);
@@ -111,12 +112,13 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
       if (acn) o.attr_cn.push_back(c.an);
       if (cuv) o.old_uv.push_back(c.uv);
     }
-    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+    o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(src));
   };
   auto mid = [](const C& a, const C& b, int v) {
     return C{v, unit_or_zero(a.n + b.n), unit_or_zero(a.an + b.an), 0.5 * (a.uv + b.uv)};
   };
   for (size_t f = 0; f < g.faces(); ++f) {
+    src = f;
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
     auto corner = [&](uint32_t k) {
       return C{g.cv[k], cn ? g.CN[k] : Vec3d(0, 0, 0), acn ? g.attr_cn[k] : Vec3d(0, 0, 0), cuv ? g.old_uv[k] : Vec2d(0, 0)};
@@ -134,7 +136,7 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
         if (acn) o.attr_cn.push_back(g.attr_cn[k]);
         if (cuv) o.old_uv.push_back(g.old_uv[k]);
       }
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
       continue;
     }
     const uint32_t n = e - b;
@@ -202,6 +204,7 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
     Vec3d n, an;
     Vec2d uv;
   };
+  size_t src = 0;  // the face being cut (put's faces come from it)
   auto put = [&](const std::vector<C>& cs) {
     for (const C& c : cs) {
       o.cv.push_back(c.v);
@@ -209,11 +212,12 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
       if (acn) o.attr_cn.push_back(c.an);
       if (cuv) o.old_uv.push_back(c.uv);
     }
-    o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+    o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(src));
   };
   std::vector<C> ring;
   std::vector<size_t> at;  // positions in ring of the new vertices
   for (size_t f = 0; f < g.faces(); ++f) {
+    src = f;
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
     ring.clear(), at.clear();
     for (uint32_t k = b; k < e; ++k) {
@@ -265,7 +269,7 @@ Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t,
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
     if (next >= at.size() || at[next].first != f) {
       for (uint32_t k = b; k < e; ++k) put(k);
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
       continue;
     }
     // The new vertex: the point, with the means of the face's corners.
@@ -300,7 +304,7 @@ Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t,
       if (cn) o.CN.push_back(unit_or_zero(cnm));
       if (acn) o.attr_cn.push_back(unit_or_zero(acnm));
       if (cuv) o.old_uv.push_back(uvm);
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
     }
   }
   o.P = o.P_own.data();
@@ -336,7 +340,7 @@ SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint6
 Polygons fan_triangulate(const Polygons& g) {
   Polygons o = g;
   o.offs.assign(1, 0);
-  o.cv.clear(), o.CN.clear(), o.attr_cn.clear(), o.old_uv.clear();
+  o.cv.clear(), o.CN.clear(), o.attr_cn.clear(), o.old_uv.clear(), o.origin.clear();
   auto put = [&](uint32_t k) {
     o.cv.push_back(g.cv[k]);
     if (!g.CN.empty()) o.CN.push_back(g.CN[k]);
@@ -347,7 +351,7 @@ Polygons fan_triangulate(const Polygons& g) {
     const uint32_t b = g.offs[f], e = g.offs[f + 1];
     for (uint32_t k = b + 1; k + 1 < e; ++k) {
       put(b), put(k), put(k + 1);
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size()));
+      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
     }
   }
   if (!g.P_own.empty()) o.P = o.P_own.data();
@@ -363,6 +367,11 @@ Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
   s.vertex_normals = g.attr_vn;
   s.face_offsets = g.offs;
   s.corner_vertex.assign(g.cv.begin(), g.cv.end());
+  if (!in.groups.empty()) {  // each face keeps its input face's object, group, material and smoothing group
+    std::vector<uint32_t> origin(g.faces());
+    for (size_t f = 0; f < origin.size(); ++f) origin[f] = g.origin_of(f);
+    s.groups = FaceGroups::carried(in.groups, origin);
+  }
   s.uv_pool = uv;
   s.corner_uv.resize(uv.size());
   for (size_t k = 0; k < uv.size(); ++k) s.corner_uv[k] = static_cast<int64_t>(k);

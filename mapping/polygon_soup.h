@@ -25,7 +25,9 @@ struct Polygons {
   std::vector<Vec3d> attr_cn;     // per-corner normals of the input, or empty
   std::vector<Vec2d> old_uv;      // per-corner UVs of the input, or empty
   std::vector<char> on_axis;      // per vertex: 1 for a vertex placed on the surface's axis (a pole), or empty
+  std::vector<uint32_t> origin;   // per face: the input mesh's face it was cut from; empty = face f is input face f
   size_t faces() const { return offs.size() - 1; }
+  uint32_t origin_of(size_t f) const { return origin.empty() ? static_cast<uint32_t>(f) : origin[f]; }
 };
 
 Polygons from_mesh(const Mesh& mesh);

@@ -10,4 +10,15 @@ void request_attributes(Mesh& mesh) {
   if (mesh.attrs.vertex_colors && !om.has_vertex_colors()) om.request_vertex_colors();
 }
 
+FaceGroups FaceGroups::carried(const FaceGroups& from, const std::vector<uint32_t>& origin) {
+  FaceGroups to;
+  for (int k = 0; k < 4; ++k) to.names[k] = from.names[k];
+  to.mtllibs = from.mtllibs;
+  to.mtllib_dir = from.mtllib_dir;
+  if (from.face.empty()) return to;
+  to.face.reserve(origin.size());
+  for (uint32_t f : origin) to.face.push_back(f < from.face.size() ? from.face[f] : std::array<int, 4>{-1, -1, -1, -1});
+  return to;
+}
+
 }  // namespace texmap

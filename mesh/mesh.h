@@ -6,6 +6,9 @@
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <array>
+#include <cstdint>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +57,20 @@ struct SharpnessTags {
   }
 };
 
+// OBJ's grouping statements: which object (`o`), group (`g`), material (`usemtl`) and smoothing group (`s`) each
+// face is in, and the material libraries (`mtllib`) the file names. Read and written by OBJ; every operation that
+// splits faces gives each piece its face's entry.
+struct FaceGroups {
+  enum Kind { Object = 0, Group = 1, Material = 2, Smoothing = 3 };
+  std::vector<std::string> names[4];       // the distinct arguments of each statement, as written ("wood", "1", "off")
+  std::vector<std::string> mtllibs;        // mtllib arguments, as written (relative to the file)
+  std::string mtllib_dir;                  // the folder they are relative to (the file's), for writing elsewhere
+  std::vector<std::array<int, 4>> face;    // per face: an index into names[kind] per kind, -1 for none; empty: none
+  bool empty() const { return face.empty() && mtllibs.empty(); }
+  // The entries of `from` for faces taken from it: to.face[i] = from.face[origin[i]].
+  static FaceGroups carried(const FaceGroups& from, const std::vector<uint32_t>& origin);
+};
+
 struct Mesh {
   PolyMesh om;           // the geometry and attributes (properties requested as `attrs` says)
   AttributeSet attrs;    // what is present
@@ -62,6 +79,7 @@ struct Mesh {
   // with respect to its parameters (s, t). Any change of topology must clear them.
   std::vector<Vec3d> corner_du, corner_dv;
   SharpnessTags sharpness;
+  FaceGroups groups;     // OBJ objects, groups, materials, smoothing groups per face
   // When reading gave faces their own copies of vertices (non-manifold edges or vertices; a face repeating a vertex,
   // when asked for): per vertex, the file's vertex it copies (the file's vertices keep their indices, copies follow).
   // Empty when every vertex is the file's own. Only the reader sets it; anything that changes topology drops it.

@@ -63,6 +63,9 @@ WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOpt
   if (!mesh.sharpness.empty() && f != MeshFormat::OBJ)
     r.notes.push_back(std::string("the subdivision crease/corner tags are not written: ") + format_name(f) +
                       " has no place for them (OBJ does: t crease, t corner)");
+  if (!mesh.groups.empty() && f != MeshFormat::OBJ)
+    r.notes.push_back(std::string("the OBJ objects, groups, materials and smoothing groups are not written: ") + format_name(f) +
+                      " has no place for them (OBJ does)");
   if (mesh.attrs.corner_derivatives && f != MeshFormat::PLY)
     r.notes.push_back(std::string("the patch derivatives Du, Dv are not written: ") + format_name(f) +
                       " has no place for them (PLY does: du_x..dv_z per vertex)");

@@ -337,6 +337,13 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     s.sharpness.hole_faces = std::move(holes);
   }
   mesh.sharpness = std::move(s.sharpness);
+  if (!s.groups.empty()) {
+    std::vector<uint32_t> origin(offsets.size() - 1);
+    for (size_t f = 0; f < origin.size(); ++f) origin[f] = static_cast<uint32_t>(source_face(f));
+    if (!s.groups.face.empty() && s.groups.face.size() != nf)
+      throw MeshError(s.file, "the face groups list " + std::to_string(s.groups.face.size()) + " faces, the file has " + std::to_string(nf));
+    mesh.groups = FaceGroups::carried(s.groups, origin);
+  }
   return mesh;
 }
 

@@ -32,6 +32,7 @@ struct MeshSoup {
   std::vector<long> face_line;            // source line per face (text formats), else empty
   int index_base = 0;                     // how the file numbers vertices in messages (OBJ: 1)
   SharpnessTags sharpness;                // OBJ crease / corner tags (indices into positions)
+  FaceGroups groups;                      // OBJ o / g / usemtl / s per face, mtllib (face: one entry per face, or empty)
 
   // For text readers that keep no per-element lines (OBJ): finds the line of element `index` of kind 'v' or 'f'
   // by rescanning the file, only when a message needs it.

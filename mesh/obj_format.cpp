@@ -11,7 +11,10 @@
 #include "text_number.h"
 
 #include <algorithm>
+#include <array>
+#include <filesystem>
 #include <map>
+#include <unordered_map>
 #include <charconv>
 #include <climits>
 #include <cstdint>
@@ -64,6 +67,10 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   std::map<std::string, size_t> unsupported_tags;
   std::vector<int64_t> uv_of_corner, n_of_corner;
   bool any_uv = false, any_n = false;
+  // o / g / usemtl / s: the statement in force for each kind, as an index into s.groups.names (-1: none yet).
+  std::array<int, 4> group_state{-1, -1, -1, -1};
+  bool track_groups = false;
+  std::unordered_map<std::string, int> group_index[4];
   if (memchr(data.data(), '\0', data.size()) != nullptr)
     throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
   // Reserve from a quick count of statements (no reallocation while parsing a large file).
@@ -195,8 +202,33 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
         ++count;
       }
       s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
-    } else if ((kwlen == 1 && (kw[0] == 'o' || kw[0] == 'g' || kw[0] == 's' || kw[0] == 'l' || kw[0] == 'p')) ||
-               (kwlen == 6 && (!memcmp(kw, "usemtl", 6) || !memcmp(kw, "mtllib", 6)))) {
+      if (track_groups) s.groups.face.push_back(group_state);
+    } else if ((kwlen == 1 && (kw[0] == 'o' || kw[0] == 'g' || kw[0] == 's')) || (kwlen == 6 && !memcmp(kw, "usemtl", 6))) {
+      // The argument, as written (trimmed): a name, several group names, or a smoothing group number / "off".
+      while (q < le && is_space(*q)) ++q;
+      const char* ae = le;
+      while (ae > q && is_space(ae[-1])) --ae;
+      const std::string arg(q, ae);
+      const int kind = kw[0] == 'o' ? FaceGroups::Object : kw[0] == 'g' ? FaceGroups::Group : kw[0] == 's' ? FaceGroups::Smoothing
+                                                                                                         : FaceGroups::Material;
+      if (!track_groups) {  // the faces so far are in none
+        track_groups = true;
+        s.groups.face.assign(s.num_faces(), std::array<int, 4>{-1, -1, -1, -1});
+      }
+      if (arg.empty() || (kind == FaceGroups::Smoothing && (arg == "off" || arg == "0"))) {
+        group_state[kind] = -1;
+      } else {
+        const auto [it, fresh] = group_index[kind].emplace(arg, static_cast<int>(s.groups.names[kind].size()));
+        if (fresh) s.groups.names[kind].push_back(arg);
+        group_state[kind] = it->second;
+      }
+    } else if (kwlen == 6 && !memcmp(kw, "mtllib", 6)) {
+      while (q < le && is_space(*q)) ++q;
+      const char* ae = le;
+      while (ae > q && is_space(ae[-1])) --ae;
+      if (ae > q) s.groups.mtllibs.emplace_back(q, ae);
+      s.groups.mtllib_dir = std::filesystem::path(path).parent_path().string();
+    } else if (kwlen == 1 && (kw[0] == 'l' || kw[0] == 'p')) {
       ++ignored_statements;
     } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'p') {
       ++ignored_statements;
@@ -304,9 +336,56 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
     warnings.add(path, std::to_string(count) + " 't " + name + "' tag(s) not supported by texmap: ignored");
   if (ignored_statements > 0)
     warnings.add(path, std::to_string(ignored_statements) +
-                           " group, object, smoothing, line or material statement(s) are not kept");
+                           " line, point or parameter-space statement(s) (l, p, vp) are not kept: texmap models faces");
   return s;
 }
+
+namespace {
+
+// The mtllib lines of an OBJ written to `path`: each library as the input named it, relative to the output's folder
+// (or, with opt.copy_materials, copied beside the output and named by its file name). A copy never replaces a
+// different file of that name.
+std::vector<std::string> material_libraries(const FaceGroups& g, const std::string& path, const WriteOptions& opt,
+                                            WriteReport& report) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  const fs::path out_dir = fs::absolute(fs::path(path)).parent_path().lexically_normal();
+  const fs::path in_dir = fs::absolute(fs::path(g.mtllib_dir.empty() ? "." : g.mtllib_dir)).lexically_normal();
+  for (const std::string& lib : g.mtllibs) {
+    const fs::path src = (in_dir / lib).lexically_normal();
+    if (!opt.copy_materials) {
+      out.push_back(in_dir == out_dir ? lib : src.lexically_relative(out_dir).generic_string());
+      continue;
+    }
+    const fs::path dst = out_dir / src.filename();
+    std::error_code ec;
+    if (!fs::exists(src, ec)) {
+      report.notes.push_back("material library " + src.string() + " does not exist: referenced, not copied");
+      out.push_back(src.lexically_relative(out_dir).generic_string());
+      continue;
+    }
+    if (!fs::equivalent(src, dst, ec)) {
+      if (fs::exists(dst, ec)) {
+        const FileBytes a(src.string()), b(dst.string());
+        if (a.view() != b.view())
+          throw MeshError(dst.string(), "cannot copy the material library " + src.string() + " here: a different file of that name exists");
+      } else {
+        const FileBytes bytes(src.string());
+        AtomicFile af(dst.string());
+        OutFile f(af.temp_path(), dst.string());
+        f.write(bytes.view().data(), bytes.view().size());
+        f.close();
+        af.commit();
+        report.notes.push_back("copied the material library " + src.string() + " to " + dst.string() +
+                               " (the textures it names are not copied)");
+      }
+    }
+    out.push_back(src.filename().string());
+  }
+  return out;
+}
+
+}  // namespace
 
 void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
   const PolyMesh& om = mesh.om;
@@ -322,6 +401,8 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     }
   };
   buf += "# written by texmap\n";
+  const FaceGroups& groups = mesh.groups;
+  for (const std::string& lib : material_libraries(groups, path, opt, report)) buf += "mtllib " + lib + "\n";
   for (auto v : om.vertices()) {
     const Vec3d& p = om.point(v);
     buf += "v ";
@@ -393,7 +474,21 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     }
   }
   const bool vertex_vn = a.vertex_normals && !a.corner_normals;
+  // o / g / usemtl / s before the first face they apply to, and again wherever they change.
+  const bool has_groups = !groups.face.empty() && groups.face.size() == om.n_faces();
+  std::array<int, 4> state{-1, -1, -1, -1};
+  static const char* const kStatement[4] = {"o ", "g ", "usemtl ", "s "};
   for (auto f : om.faces()) {
+    if (has_groups) {
+      const auto& g = groups.face[static_cast<size_t>(f.idx())];
+      for (int k = 0; k < 4; ++k) {
+        if (g[k] == state[k]) continue;
+        if (g[k] >= 0) buf += kStatement[k] + groups.names[k][static_cast<size_t>(g[k])] + "\n";
+        else if (k == FaceGroups::Smoothing) buf += "s off\n";
+        else if (k == FaceGroups::Group) buf += "g default\n";
+        state[k] = g[k];
+      }
+    }
     buf += 'f';
     for (auto h : om.fh_range(f)) {
       buf += ' ';
