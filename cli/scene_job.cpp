@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <set>
 
 namespace texmap::cli {
@@ -14,9 +15,16 @@ void add_mesh_selection(CLI::App& sub, std::vector<std::string>& names) {
                  "the others are written as they were)");
 }
 
+namespace {
+// --print-config writes an empty --mesh as mesh="", which reads back as one empty name: no name at all.
+bool any_name(const std::vector<std::string>& names) {
+  return std::any_of(names.begin(), names.end(), [](const std::string& n) { return !n.empty(); });
+}
+}  // namespace
+
 bool scene_job(const std::string& input, const std::string& output, const std::vector<std::string>& names) {
   const bool scene = is_gltf_path(input) && is_gltf_path(output);
-  if (!scene && !names.empty())
+  if (!scene && any_name(names))
     throw UsageError("--mesh selects meshes of a glTF scene: it applies when the input and the output are .gltf or .glb");
   return scene;
 }
@@ -30,12 +38,14 @@ SceneResult run_scene(const std::string& input, const std::string& output, const
   }();
   print_warnings(w);
   const auto& prims = scene.primitives();
-  std::set<std::string> unmatched(names.begin(), names.end());
+  std::set<std::string> unmatched;
+  for (const auto& n : names)
+    if (!n.empty()) unmatched.insert(n);
   std::vector<size_t> selected;
   for (size_t i = 0; i < prims.size(); ++i) {
-    bool take = names.empty();
+    bool take = !any_name(names);
     for (const auto& n : names)
-      if (prims[i].named(n)) take = true, unmatched.erase(n);
+      if (!n.empty() && prims[i].named(n)) take = true, unmatched.erase(n);
     if (take) selected.push_back(i);
   }
   if (!unmatched.empty()) {
