@@ -47,7 +47,7 @@ struct VertexArrays {
   size_t vertices = 0, extra_triangles = 0;
 };
 
-VertexArrays vertex_arrays(const Mesh& mesh) {
+VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces) {
   const PolyMesh& om = mesh.om;
   const AttributeSet& a = mesh.attrs;
   VertexArrays va;
@@ -70,7 +70,9 @@ VertexArrays vertex_arrays(const Mesh& mesh) {
   std::unordered_map<Key, uint32_t, Hash> index;
   index.reserve(om.n_vertices() * 2);
   std::vector<OpenMesh::HalfedgeHandle> hs;
-  for (auto f : om.faces()) {
+  const size_t n_faces = faces.empty() ? om.n_faces() : faces.size();
+  for (size_t i = 0; i < n_faces; ++i) {
+    const OpenMesh::FaceHandle f(faces.empty() ? static_cast<int>(i) : faces[i]);
     hs.clear();
     for (auto h : om.fh_range(f)) hs.push_back(h);
     va.extra_triangles += hs.size() - 3;
@@ -297,7 +299,7 @@ void check_references(const Document& d, json& j) {
 
 }  // namespace
 
-Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<std::optional<Mesh>>& rewrite,
+Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<Rewrite>& rewrite,
                  const std::string& path, const WriteOptions& opt, WriteReport& report) {
   json j = d.j;
   check_references(d, j);
@@ -312,8 +314,8 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
       any_draco |= g.draco;
       continue;
     }
-    const Mesh& m = *rewrite[i];
-    const VertexArrays va = vertex_arrays(m);
+    const Mesh& m = *rewrite[i].mesh;
+    const VertexArrays va = vertex_arrays(m, rewrite[i].faces);
     if (va.idx.empty()) throw MeshError(path, g.label() + ": the mesh has no faces to write");
     for (const std::string& a : g.attributes)
       if (a != "POSITION" && !(a == "NORMAL" && !va.nrm.empty()) && !(a == "TEXCOORD_0" && !va.uv.empty()) &&

@@ -7,6 +7,7 @@
 #include "gltf_scene.h"
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,10 +27,18 @@ void append_transformed(MeshSoup& all, const MeshSoup& part, const std::array<do
 struct Written {
   std::string json_text, bin;
 };
+
+// What a primitive is written from: a mesh (shared, not copied, between the primitives cut from it) and the faces
+// of it the primitive holds (empty: all). No mesh: the primitive as the file has it.
+struct Rewrite {
+  std::shared_ptr<const Mesh> mesh;
+  std::vector<int> faces;
+  explicit operator bool() const { return mesh != nullptr; }
+};
 // The output: the input's JSON, the primitives with `rewrite[i]` written from that mesh (plain, or Draco with
 // opt.gltf_draco), every accessor and buffer view still referenced copied into one buffer, image URIs made relative
 // to `path`'s folder. Counts and notes go to `report`.
-Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<std::optional<Mesh>>& rewrite,
+Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, const std::vector<Rewrite>& rewrite,
                  const std::string& path, const WriteOptions& opt, WriteReport& report);
 
 }  // namespace texmap::gltf

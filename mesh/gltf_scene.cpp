@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <map>
 #include <set>
 
 namespace texmap {
@@ -110,7 +111,7 @@ std::vector<std::string> gltf_resources(const std::string& path) { return gltf::
 struct GltfScene::Impl {
   gltf::Document doc;
   std::vector<GltfPrimitive> prims;
-  std::vector<std::optional<Mesh>> replaced;
+  std::vector<gltf::Rewrite> replaced;
   std::vector<int> node_mesh;
   std::vector<int> roots;
   size_t skipped = 0;
@@ -289,7 +290,7 @@ Mesh GltfScene::mesh(size_t i, Warnings& warnings) const {
   return m;
 }
 
-void GltfScene::set_mesh(size_t i, const Mesh& mesh) { impl_->replaced.at(i) = mesh; }
+void GltfScene::set_mesh(size_t i, const Mesh& mesh) { impl_->replaced.at(i) = {std::make_shared<const Mesh>(mesh), {}}; }
 
 MeshSoup GltfScene::world_soup(Warnings& warnings) const {
   MeshSoup all;
@@ -313,8 +314,24 @@ MeshSoup GltfScene::world_soup(Warnings& warnings) const {
       throw MeshError(impl_->doc.path, "the scene's instances hold more than " + std::to_string(kMaxWorldVertices) +
                                            " vertices in world space (read it per mesh: project and convert do)");
   }
-  for (size_t k = 0; k < parts.size(); ++k)
-    for (const Matrix& w : impl_->prims[k].world) gltf::append_transformed(all, parts[k], w, any_uv, any_normal, any_color);
+  // Each instance's faces carry its node's name as their object and the primitive's material, so a scene written as
+  // OBJ keeps them (o, usemtl) and comes back as the same nodes and materials.
+  std::map<std::string, int> object_index, material_index;
+  auto index_of = [&](std::map<std::string, int>& m, int kind, const std::string& n) {
+    const auto [it, fresh] = m.emplace(n, static_cast<int>(all.groups.names[kind].size()));
+    if (fresh) all.groups.names[kind].push_back(n);
+    return it->second;
+  };
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const GltfPrimitive& g = impl_->prims[k];
+    for (size_t i = 0; i < g.world.size(); ++i) {
+      gltf::append_transformed(all, parts[k], g.world[i], any_uv, any_normal, any_color);
+      const std::string object = i < g.nodes.size() ? g.nodes[i] : (g.mesh_name.empty() ? "mesh " + std::to_string(g.mesh) : g.mesh_name);
+      const int o = index_of(object_index, FaceGroups::Object, object);
+      const int m = g.material_name.empty() ? -1 : index_of(material_index, FaceGroups::Material, g.material_name);
+      all.groups.face.resize(all.num_faces(), std::array<int, 4>{o, -1, m, -1});
+    }
+  }
   return all;
 }
 
@@ -322,22 +339,61 @@ GltfScene GltfScene::single(const Mesh& mesh, const std::string& name) {
   GltfScene s;
   Impl& im = *s.impl_;
   im.doc.path = mesh.source.empty() ? name : mesh.source;
+  // OBJ objects become nodes (each with its mesh), OBJ materials the primitives' materials (named, PBR defaults):
+  // one primitive per (object, material), its faces taken from the one shared mesh. Without groups: one of each.
+  const FaceGroups& fg = mesh.groups;
+  const bool grouped = !fg.face.empty() && fg.face.size() == mesh.om.n_faces();
+  std::vector<std::pair<int, int>> keys;                // (object, material) in order of first appearance
+  std::vector<std::vector<int>> faces_of;
+  std::map<std::pair<int, int>, size_t> slot;
+  for (size_t f = 0; f < mesh.om.n_faces(); ++f) {
+    const std::pair<int, int> key = grouped ? std::make_pair(fg.face[f][FaceGroups::Object], fg.face[f][FaceGroups::Material])
+                                            : std::make_pair(-1, -1);
+    const auto [it, fresh] = slot.emplace(key, keys.size());
+    if (fresh) keys.push_back(key), faces_of.emplace_back();
+    faces_of[it->second].push_back(static_cast<int>(f));
+  }
+  std::vector<int> objects;  // distinct objects, in order
+  for (const auto& k : keys)
+    if (std::find(objects.begin(), objects.end(), k.first) == objects.end()) objects.push_back(k.first);
+  json nodes = json::array(), meshes = json::array(), roots = json::array(), materials = json::array();
+  std::map<int, int> material_index;
+  auto object_name = [&](int o) { return o >= 0 ? fg.names[FaceGroups::Object][static_cast<size_t>(o)] : name; };
+  const auto shared = std::make_shared<const Mesh>(mesh);
+  for (size_t oi = 0; oi < objects.size(); ++oi) {
+    const std::string oname = object_name(objects[oi]);
+    json prims = json::array();
+    for (size_t k = 0; k < keys.size(); ++k) {
+      if (keys[k].first != objects[oi]) continue;
+      json prim = {{"attributes", json::object()}, {"mode", 4}};
+      const int mat = keys[k].second;
+      if (mat >= 0) {
+        const auto [it, fresh] = material_index.emplace(mat, static_cast<int>(materials.size()));
+        if (fresh) materials.push_back({{"name", fg.names[FaceGroups::Material][static_cast<size_t>(mat)]}});
+        prim["material"] = it->second;
+      }
+      GltfPrimitive g;
+      g.mesh = static_cast<int>(oi), g.primitive = static_cast<int>(prims.size()), g.mesh_name = oname;
+      g.nodes = {oname};
+      g.world = {identity()};
+      g.attributes = {"POSITION"};
+      g.triangles = faces_of[k].size();
+      im.prims.push_back(g);
+      im.replaced.push_back({shared, faces_of.size() == 1 ? std::vector<int>{} : faces_of[k]});
+      prims.push_back(prim);
+    }
+    nodes.push_back({{"name", oname}, {"mesh", oi}});
+    meshes.push_back({{"name", oname}, {"primitives", prims}});
+    roots.push_back(oi);
+    im.node_mesh.push_back(static_cast<int>(oi));
+    im.roots.push_back(static_cast<int>(oi));
+  }
   im.doc.j = {{"asset", {{"version", "2.0"}, {"generator", "texmap"}}},
               {"scene", 0},
-              {"scenes", json::array({{{"nodes", json::array({0})}}})},
-              {"nodes", json::array({{{"name", name}, {"mesh", 0}}})},
-              {"meshes", json::array({{{"name", name}, {"primitives", json::array({{{"attributes", json::object()}, {"mode", 4}}})}}})}};
-  GltfPrimitive g;
-  g.mesh = 0, g.primitive = 0, g.mesh_name = name;
-  g.nodes = {name};
-  g.world = {identity()};
-  g.attributes = {"POSITION"};
-  g.vertices = mesh.om.n_vertices(), g.triangles = mesh.om.n_faces();
-  im.prims.push_back(g);
-  im.node_mesh = {0};
-  im.roots = {0};
-  im.replaced.resize(1);
-  im.replaced[0] = mesh;
+              {"scenes", json::array({{{"nodes", roots}}})},
+              {"nodes", nodes},
+              {"meshes", meshes}};
+  if (!materials.empty()) im.doc.j["materials"] = materials;
   return s;
 }
 
@@ -345,12 +401,12 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
   WriteReport report;
   const bool glb = lower_extension(path) == ".glb";
   report.format = glb ? "glb" : "gltf";
-  std::vector<std::optional<Mesh>> rewrite = impl_->replaced;
+  std::vector<gltf::Rewrite> rewrite = impl_->replaced;
   Warnings w;
   for (size_t i = 0; i < impl_->prims.size(); ++i) {
     // A Draco primitive written plain, or a plain one written with Draco, is re-encoded from its mesh; every other
     // primitive not replaced keeps its accessors (or its compressed bytes) as the file had them.
-    if (!rewrite[i] && impl_->prims[i].draco != opt.gltf_draco) rewrite[i] = mesh(i, w);
+    if (!rewrite[i] && impl_->prims[i].draco != opt.gltf_draco) rewrite[i] = {std::make_shared<const Mesh>(mesh(i, w)), {}};
   }
   for (const auto& d : w.items) report.notes.push_back(d.message);
   gltf::Written out;

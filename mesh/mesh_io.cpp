@@ -63,7 +63,10 @@ WriteReport write_mesh(const Mesh& mesh, const std::string& path, const WriteOpt
   if (!mesh.sharpness.empty() && f != MeshFormat::OBJ)
     r.notes.push_back(std::string("the subdivision crease/corner tags are not written: ") + format_name(f) +
                       " has no place for them (OBJ does: t crease, t corner)");
-  if (!mesh.groups.empty() && f != MeshFormat::OBJ)
+  if (!mesh.groups.empty() && f == MeshFormat::GLTF)
+    r.notes.push_back("OBJ objects became nodes and materials the primitives' (named) materials; groups, smoothing "
+                      "groups and the material libraries' contents are not written: glTF has no place for them");
+  else if (!mesh.groups.empty() && f != MeshFormat::OBJ)
     r.notes.push_back(std::string("the OBJ objects, groups, materials and smoothing groups are not written: ") + format_name(f) +
                       " has no place for them (OBJ does)");
   if (mesh.attrs.corner_derivatives && f != MeshFormat::PLY)

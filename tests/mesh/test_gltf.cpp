@@ -312,3 +312,40 @@ TEST(Udim, TilesAndFileNames) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// OBJ -> glTF -> OBJ: objects become nodes (one mesh each), materials the primitives' named materials, and back.
+TEST(Gltf, ObjObjectsAndMaterialsRoundTripThroughAScene) {
+  test::TempDir dir;
+  test::write_text(dir.file("a.obj"),
+                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nv 3 0 0\n"
+                   "o Left\nusemtl Wood\nf 1 2 3 4\no Right\nusemtl Stone\nf 2 5 6 3\nusemtl Wood\nf 5 7 6\n");
+  Warnings w;
+  const Mesh m = read_mesh(dir.file("a.obj"), w);
+  write_mesh(m, dir.file("s.glb"));
+  const auto j = test::gltf_json(dir.file("s.glb"));
+  ASSERT_EQ(j["nodes"].size(), 2u);
+  EXPECT_EQ(j["nodes"][0]["name"], "Left");
+  EXPECT_EQ(j["nodes"][1]["name"], "Right");
+  EXPECT_EQ(j["materials"], (nlohmann::json{{{"name", "Wood"}}, {{"name", "Stone"}}}));
+  ASSERT_EQ(j["meshes"][1]["primitives"].size(), 2u);  // Right: Stone and Wood
+  EXPECT_EQ(j["meshes"][1]["primitives"][0]["material"], 1);
+  EXPECT_EQ(j["meshes"][1]["primitives"][1]["material"], 0);
+  const Mesh back = read_mesh(dir.file("s.glb"), w);
+  ASSERT_EQ(back.om.n_faces(), 5u);  // 2 + 2 + 1 triangles
+  ASSERT_EQ(back.groups.face.size(), 5u);
+  for (auto f : back.om.faces()) {
+    Vec3d c(0, 0, 0);
+    for (auto v : back.om.fv_range(f)) c += back.om.point(v) / 3.0;
+    const auto& g = back.groups.face[static_cast<size_t>(f.idx())];
+    const std::string object = back.groups.names[FaceGroups::Object][static_cast<size_t>(g[FaceGroups::Object])];
+    const std::string material = back.groups.names[FaceGroups::Material][static_cast<size_t>(g[FaceGroups::Material])];
+    EXPECT_EQ(object, c[0] < 1 ? "Left" : "Right") << c;
+    EXPECT_EQ(material, (c[0] < 1 || c[0] > 2) ? "Wood" : "Stone") << c;
+  }
+}
+
+}  // namespace
+}  // namespace texmap
