@@ -6,6 +6,7 @@
 #include "preview_options.h"
 #include "projection_cli.h"
 #include "report_json.h"
+#include "scene_job.h"
 #include "texture_options.h"
 #include "write_options.h"
 
@@ -33,6 +34,7 @@ struct DisplaceCli {
   TextureCli tex;
   ProjectionCli proj;
   WriteOptions write;
+  std::vector<std::string> meshes;  // --mesh
 };
 
 // --limit: tessellate the displaced limit surface directly.
@@ -95,6 +97,55 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   return kOk;
 }
 
+// Displaces one mesh (projected first where it has no UVs; the projection's report goes into j) and says how it
+// went; returns the report's "displace" entry.
+nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, const std::string& input, nlohmann::json& j) {
+  ProjectionCli proj = c.proj;
+  proj.max_faces = c.max_faces;
+  const WrapMode default_wrap = ensure_uvs(mesh, proj, input, j);
+  Texture map = read_map_staged(c.map, parse_wrap(c.tex, default_wrap), c.tex, &mesh);
+  DisplaceOptions o;
+  o.scale = c.scale;
+  o.midlevel = c.midlevel;
+  o.tolerance = c.tolerance;
+  o.max_faces = c.max_faces;
+  o.uniform = c.uniform;
+  o.filter = filter;
+  o.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
+  Progress progress("displace", o.max_rounds);
+  o.progress = progress.callback();
+  const DisplaceReport r = displace_mesh(mesh, map, o);
+  progress.finish();
+  if (c.uniform < 0) {
+    char b[160];
+    std::snprintf(b, sizeof b, "tolerance %.6g (object units): %zu -> %zu faces in %d rounds, estimated largest error %.3g",
+                  r.tolerance, r.faces_in, r.faces_out, r.rounds, r.estimated_error);
+    print_info(b);
+  }
+  if (c.uniform < 0 && !r.tolerance_reached)
+    print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces, estimated error " +
+               std::to_string(r.estimated_error) + ") by the " + r.stop_reason +
+               (r.stop_reason == "face limit" ? " (--max-faces " + std::to_string(c.max_faces) + "): raise --max-faces"
+                                              : " (" + std::to_string(r.rounds) + " rounds)"));
+  if (c.uniform >= 0 && r.stop_reason == "face limit")
+    print_info("warning: --uniform " + std::to_string(c.uniform) + " stopped after " + std::to_string(r.rounds) +
+               " level(s): the next would pass --max-faces " + std::to_string(c.max_faces));
+  if (r.seam_gap > r.tolerance) {
+    char b[320];
+    std::snprintf(b, sizeof b, "note: at %zu seam position(s) the UVs on the two sides sample the map differently, by up "
+                  "to %.3g (object units; next to a pole, where each face has its own u): the output takes their mean there",
+                  r.seam_positions, r.seam_gap);
+    print_info(b);
+  }
+  if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
+  nlohmann::json d = displace_report_json(r, c.uniform >= 0);
+  const nlohmann::json settings = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)},
+                                   {"mode", c.uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c.uniform},
+                                   {"max_faces", c.max_faces}};
+  for (auto it = settings.begin(); it != settings.end(); ++it) d[it.key()] = it.value();
+  return d;
+}
+
 }  // namespace
 
 Runner add_displace_command(CLI::App& app) {
@@ -114,7 +165,9 @@ Runner add_displace_command(CLI::App& app) {
       "limit surface along its exact normal Du x Dv: the patches are tessellated with rates per edge chosen so the\n"
       "output is within --tolerance of the displaced limit surface at its test points (or --rate N uniformly), the\n"
       "map sampled at each point's --uv (patch atlas or face-varying) over the local spacing. Points shared by\n"
-      "several faces take the mean of their faces' displaced points.");
+      "several faces take the mean of their faces' displaced points.\n"
+      "glTF scenes (.gltf/.glb in and out): every mesh (or each --mesh NAME) is displaced in its own space, with\n"
+      "--tolerance and --max-faces per mesh; nodes, materials and the other meshes are written as they were.");
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
@@ -131,6 +184,7 @@ Runner add_displace_command(CLI::App& app) {
   sub->add_flag("--limit", c->limit, "Displace the limit surface of the input's patches (the patch options below apply)");
   add_patch_options(*sub, c->patch, false, "--atlas-gutter", "");
   add_write_options(*sub, c->write, c->in_place);
+  add_mesh_selection(*sub, c->meshes);
   return [c]() {
     IoPlan()
         .read("input", c->input)
@@ -146,49 +200,39 @@ Runner add_displace_command(CLI::App& app) {
     if (c->uniform >= 0 && c->tolerance > 0)
       throw UsageError("--uniform LEVEL splits every face LEVEL times whatever the error: it takes no --tolerance");
     if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
+    if (scene_job(c->input, c->output, c->meshes)) {
+      // Every selected primitive of the scene displaced in its own space (its own tolerance and --max-faces).
+      const SceneResult sr = run_scene(c->input, c->output, c->meshes, c->write, [&](Mesh& mesh, const GltfPrimitive& p) {
+        nlohmann::json e;
+        e["displace"] = displace_one(*c, mesh, filter, c->input + " (" + p.label() + ")", e);
+        return e;
+      });
+      print_write_report(sr.write, c->output);
+      if (!c->preview.empty()) {
+        Warnings pw;
+        PreviewCli p;
+        p.up = "y";
+        write_preview(read_mesh(c->output, pw), c->preview, p);
+      }
+      if (!c->report.empty()) {
+        nlohmann::json j;
+        j["input"] = c->input;
+        j["output"] = c->output;
+        j["meshes"] = sr.meshes;
+        j["meshes_kept"] = sr.kept;
+        j["write"] = write_report_json(sr.write);
+        j["seconds"] = {{"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+        write_report(j, c->report);
+      }
+      return kOk;
+    }
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);
     nlohmann::json j;
-    c->proj.max_faces = c->max_faces;
-    const WrapMode default_wrap = ensure_uvs(mesh, c->proj, c->input, j);
-    Texture map = read_map_staged(c->map, parse_wrap(c->tex, default_wrap), c->tex, &mesh);
-    DisplaceOptions o;
-    o.scale = c->scale;
-    o.midlevel = c->midlevel;
-    o.tolerance = c->tolerance;
-    o.max_faces = c->max_faces;
-    o.uniform = c->uniform;
-    o.filter = filter;
-    o.channel = c->tex.channel < 0 ? 0 : c->tex.channel;
     const auto t1 = std::chrono::steady_clock::now();
-    Progress progress("displace", o.max_rounds);
-    o.progress = progress.callback();
-    const DisplaceReport r = displace_mesh(mesh, map, o);
-    progress.finish();
+    const nlohmann::json entry = displace_one(*c, mesh, filter, c->input, j);
     const auto t2 = std::chrono::steady_clock::now();
-    if (c->uniform < 0) {
-      char b[160];
-      std::snprintf(b, sizeof b, "tolerance %.6g (object units): %zu -> %zu faces in %d rounds, estimated largest error %.3g",
-                    r.tolerance, r.faces_in, r.faces_out, r.rounds, r.estimated_error);
-      print_info(b);
-    }
-    if (c->uniform < 0 && !r.tolerance_reached)
-      print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces, estimated error " +
-                 std::to_string(r.estimated_error) + ") by the " + r.stop_reason +
-                 (r.stop_reason == "face limit" ? " (--max-faces " + std::to_string(c->max_faces) + "): raise --max-faces"
-                                                : " (" + std::to_string(r.rounds) + " rounds)"));
-    if (c->uniform >= 0 && r.stop_reason == "face limit")
-      print_info("warning: --uniform " + std::to_string(c->uniform) + " stopped after " + std::to_string(r.rounds) +
-                 " level(s): the next would pass --max-faces " + std::to_string(c->max_faces));
-    if (r.seam_gap > r.tolerance) {
-      char b[320];
-      std::snprintf(b, sizeof b, "note: at %zu seam position(s) the UVs on the two sides sample the map differently, by up "
-                    "to %.3g (object units; next to a pole, where each face has its own u): the output takes their mean there",
-                    r.seam_positions, r.seam_gap);
-      print_info(b);
-    }
-    if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
     const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     print_write_report(wr, c->output);
     if (!c->preview.empty()) write_preview(mesh, c->preview, PreviewCli{});
@@ -197,11 +241,7 @@ Runner add_displace_command(CLI::App& app) {
       getrusage(RUSAGE_SELF, &ru);
       j["input"] = c->input;
       j["output"] = c->output;
-      j["displace"] = displace_report_json(r, c->uniform >= 0);
-      const nlohmann::json settings = {{"scale", c->scale}, {"midlevel", c->midlevel}, {"filter", to_string(filter)},
-                                       {"mode", c->uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c->uniform},
-                                       {"max_faces", c->max_faces}};
-      for (auto it = settings.begin(); it != settings.end(); ++it) j["displace"][it.key()] = it.value();
+      j["displace"] = entry;
       auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       j["seconds"] = {{"read_and_project", sec(t0, t1)}, {"displace", sec(t1, t2)}};
       j["peak_memory_mb"] = ru.ru_maxrss / 1024.0;

@@ -155,6 +155,28 @@ TEST(CliGltf, BumpEveryMeshOfTheScene) {
   EXPECT_FALSE(test::file_exists(d.file("c.glb")));
 }
 
+TEST(CliGltf, DisplaceEveryMeshInItsOwnSpace) {
+  test::TempDir d;
+  three_meshes().write(d.file("scene.glb"));
+  // A constant map of 1 (scale 0.1, midlevel 0): every point moves 0.1 along its normal, in the mesh's own units.
+  std::string pgm = "P5 4 4 255\n" + std::string(16, static_cast<char>(255));
+  test::write_text(d.file("one.pgm"), pgm);
+  auto r = test::run(TEXMAP_BINARY, "displace " + d.file("scene.glb") + " -o " + d.file("d.glb") + " --map " + d.file("one.pgm") +
+                                        " --scale 0.1 --uniform 0 --mesh Ball --onto sphere --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rep["meshes"].size(), 1u);
+  const auto out = test::gltf_json(d.file("d.glb"));
+  const auto pos = test::raw_floats(d.file("d.glb"), attribute(out, 0, "POSITION"));
+  ASSERT_FALSE(pos.empty());
+  // --uniform 0: no new vertices. The ball's vertices were on its unit sphere with the sphere's normals (the mesh's
+  // normals are computed from its faces, close to radial), so each lands near radius 1 + 0.1: its node's scale 2 is
+  // not applied (object space).
+  for (size_t i = 0; i < pos.size(); i += 3)
+    EXPECT_NEAR(std::sqrt(pos[i] * pos[i] + pos[i + 1] * pos[i + 1] + pos[i + 2] * pos[i + 2]), 1.1, 2e-3) << i / 3;
+  EXPECT_EQ(out["nodes"], test::gltf_json(d.file("scene.glb"))["nodes"]);
+}
+
 TEST(CliGltf, ConvertKeepsTheSceneAndDracoRoundTrips) {
   test::TempDir d;
   three_meshes().write(d.file("scene.gltf"));
