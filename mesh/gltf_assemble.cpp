@@ -146,8 +146,21 @@ struct Output {
   template <class T>
   long add_plain(const std::vector<T>& data, int comps, int component_type, const char* type, int target, bool normalized,
                  bool bounds) {
-    std::string bytes(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(T));
-    json a = {{"bufferView", add_view(std::move(bytes), target)}, {"componentType", component_type},
+    // Vertex attributes start on 4-byte boundaries (glTF 3.6.2.4): elements of 3 bytes (RGB colours) are padded
+    // to a stride of 4.
+    const size_t element = static_cast<size_t>(comps) * sizeof(T);
+    const size_t stride = target == kArrayBuffer ? (element + 3) / 4 * 4 : element;
+    std::string bytes;
+    if (stride == element) {
+      bytes.assign(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(T));
+    } else {
+      const size_t n = data.size() / static_cast<size_t>(comps);
+      bytes.assign(n * stride, '\0');
+      for (size_t i = 0; i < n; ++i) std::memcpy(&bytes[i * stride], &data[i * static_cast<size_t>(comps)], element);
+    }
+    const long view = add_view(std::move(bytes), target);
+    if (stride != element) views.back()["byteStride"] = stride;
+    json a = {{"bufferView", view}, {"componentType", component_type},
               {"count", data.size() / static_cast<size_t>(comps)}, {"type", type}};
     if (normalized) a["normalized"] = true;
     if constexpr (std::is_same_v<T, float>)

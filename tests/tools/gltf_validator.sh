@@ -17,6 +17,7 @@ scene="$root/tests/fuzz/corpus/gltf/blender_scene_draco.glb"
 "$t" -q convert "$root/data/sphere.obj" sphere.gltf
 "$t" -q convert "$root/data/sphere.obj" sphere.glb
 "$t" -q convert "$root/data/sphere.obj" sphere_draco.glb --draco
+"$t" -q convert "$root/data/cylinder.ply" cylinder_rgb.glb  # RGB vertex colours: 3-byte elements, padded
 "$t" -q project "$root/data/sphere.obj" -o projected.gltf --onto sphere
 "$t" -q project "$scene" -o scene_box.glb --onto box
 "$t" -q project "$scene" -o scene_sphere.gltf --onto sphere --mesh Ball
@@ -28,5 +29,5 @@ oiiotool --pattern checker:width=8:height=8 64x64 1 -o height.png >/dev/null 2>&
 printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\no Left\nusemtl Wood\nf 1 2 3 4\no Right\nusemtl Stone\nf 2 5 6 3\n' > groups.obj
 "$t" -q convert groups.obj groups.gltf
 cp "$here/gltf_validate.js" .
-node gltf_validate.js sphere.gltf sphere.glb sphere_draco.glb projected.gltf scene_box.glb scene_sphere.gltf \
+node gltf_validate.js sphere.gltf sphere.glb sphere_draco.glb cylinder_rgb.glb projected.gltf scene_box.glb scene_sphere.gltf \
   scene_draco.glb scene_bumped.glb scene_plain.gltf triangle.glb groups.gltf
