@@ -41,13 +41,14 @@ bool compaction_safe(const json& j) {
 // A texmap mesh as glTF vertex arrays: one glTF vertex per distinct (vertex, UV, normal) of its corners.
 struct VertexArrays {
   std::vector<float> pos, nrm, uv;  // uv in glTF's convention (v down)
+  std::vector<int64_t> src;         // per vertex: the input primitive's glTF vertex it came from (when given)
   std::vector<uint8_t> col;
   int col_comps = 0;
   std::vector<uint32_t> idx;
   size_t vertices = 0, extra_triangles = 0;
 };
 
-VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces) {
+VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces, const std::vector<int64_t>& corner_src) {
   const PolyMesh& om = mesh.om;
   const AttributeSet& a = mesh.attrs;
   VertexArrays va;
@@ -56,13 +57,16 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces) {
   struct Key {
     int v;
     float t[2], n[3];
-    bool operator==(const Key& o) const { return v == o.v && std::memcmp(t, o.t, sizeof t) == 0 && std::memcmp(n, o.n, sizeof n) == 0; }
+    int64_t src;  // the input's glTF vertex (kept apart: its other attributes, e.g. skin weights, may differ)
+    bool operator==(const Key& o) const {
+      return v == o.v && src == o.src && std::memcmp(t, o.t, sizeof t) == 0 && std::memcmp(n, o.n, sizeof n) == 0;
+    }
   };
   struct Hash {
     size_t operator()(const Key& k) const {
       uint32_t w[5];
       std::memcpy(w, k.t, 8), std::memcpy(w + 2, k.n, 12);
-      uint64_t h = static_cast<uint64_t>(k.v) * 0x9E3779B97F4A7C15ull;
+      uint64_t h = (static_cast<uint64_t>(k.v) * 0x9E3779B97F4A7C15ull) ^ static_cast<uint64_t>(k.src + 1);
       for (uint32_t x : w) h = (h ^ x) * 1099511628211ull;
       return static_cast<size_t>(h ^ (h >> 31));
     }
@@ -89,7 +93,7 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces) {
     for (size_t c = 0; c < hs.size(); ++c) {
       const auto h = hs[c];
       const auto v = om.to_vertex_handle(h);
-      Key k{v.idx(), {0, 0}, {0, 0, 0}};
+      Key k{v.idx(), {0, 0}, {0, 0, 0}, corner_src.empty() ? -1 : corner_src[static_cast<size_t>(h.idx())]};
       if (has_uv) {
         const Vec2d t = om.texcoord2D(h);
         k.t[0] = static_cast<float>(t[0]), k.t[1] = static_cast<float>(1.0 - t[1]);
@@ -103,6 +107,7 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces) {
       const auto [it, fresh] = index.emplace(k, static_cast<uint32_t>(va.vertices));
       if (fresh) {
         ++va.vertices;
+        va.src.push_back(k.src);
         const Vec3d p = om.point(v);
         for (int d = 0; d < 3; ++d) va.pos.push_back(static_cast<float>(p[d]));
         if (has_uv) va.uv.push_back(k.t[0]), va.uv.push_back(k.t[1]);
@@ -138,6 +143,17 @@ struct Output {
     views.push_back(v);
     view_bytes.push_back(std::move(bytes));
     return -static_cast<long>(views.size());
+  }
+  // An accessor of `n` elements given as bytes, `element` bytes each (padded to 4 for vertex attributes).
+  long add_elements(const std::string& elements, size_t element, size_t n, const json& like) {
+    const size_t stride = (element + 3) / 4 * 4;
+    std::string bytes(n * stride, '\0');
+    for (size_t i = 0; i < n; ++i) std::memcpy(&bytes[i * stride], elements.data() + i * element, element);
+    const long view = add_view(std::move(bytes), kArrayBuffer);
+    if (stride != element) views.back()["byteStride"] = stride;
+    json a = {{"bufferView", view}, {"componentType", like["componentType"]}, {"count", n}, {"type", like["type"]}};
+    if (like.value("normalized", false)) a["normalized"] = true;
+    return add_accessor(std::move(a));
   }
   long add_accessor(json a) {
     accessors.push_back(std::move(a));
@@ -328,11 +344,51 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
       continue;
     }
     const Mesh& m = *rewrite[i].mesh;
-    const VertexArrays va = vertex_arrays(m, rewrite[i].faces);
+    // Attributes texmap does not model (skin joints and weights, further UV sets and colours) are carried per vertex
+    // from the input's vertex of each corner, when the mesh still has the primitive's faces (projected or bumped,
+    // not refined). TANGENT is not: the new UVs or normals make the old tangents wrong.
+    std::vector<std::string> extras;
+    for (const std::string& a : g.attributes)
+      if (a != "POSITION" && a != "NORMAL" && a != "TEXCOORD_0" && a != "COLOR_0" && a != "TANGENT") extras.push_back(a);
+    const std::vector<int64_t> src = extras.empty() || opt.gltf_draco ? std::vector<int64_t>() : corner_sources(d, g, m);
+    const VertexArrays va = vertex_arrays(m, rewrite[i].faces, src);
     if (va.idx.empty()) throw MeshError(path, g.label() + ": the mesh has no faces to write");
+    std::vector<std::pair<std::string, long>> carried;
+    if (!src.empty()) {
+      const json& old_attrs = d.j["meshes"][static_cast<size_t>(g.mesh)]["primitives"][static_cast<size_t>(g.primitive)]["attributes"];
+      for (const std::string& a : extras) {
+        const long acc = old_attrs[a].get<long>();
+        const json& like = d.j["accessors"][static_cast<size_t>(acc)];
+        const int comps = d.accessor_components(acc);
+        const long ctype = get_index(d, like, "componentType", -1, "accessor " + std::to_string(acc));
+        const std::vector<double> values = d.read(acc, comps, g.label() + " " + a);
+        const size_t size = ctype == 5126 || ctype == 5125 ? 4 : (ctype == 5122 || ctype == 5123 ? 2 : 1);
+        const size_t element = size * static_cast<size_t>(comps);
+        std::string bytes(va.vertices * element, '\0');
+        const bool normalized = like.value("normalized", false);
+        for (size_t v = 0; v < va.vertices; ++v)
+          for (int c = 0; c < comps; ++c) {
+            const double x = values[static_cast<size_t>(va.src[v]) * static_cast<size_t>(comps) + static_cast<size_t>(c)];
+            char* out_at = &bytes[v * element + static_cast<size_t>(c) * size];
+            // Back to the stored type exactly (normalized integers were read as k / max).
+            auto put = [&](auto t) { std::memcpy(out_at, &t, sizeof t); };
+            const double scale = !normalized ? 1.0 : ctype == 5121 ? 255.0 : ctype == 5123 ? 65535.0 : ctype == 5120 ? 127.0 : 32767.0;
+            const double k = std::round(x * scale);
+            switch (ctype) {
+              case 5120: put(static_cast<int8_t>(k)); break;
+              case 5121: put(static_cast<uint8_t>(k)); break;
+              case 5122: put(static_cast<int16_t>(k)); break;
+              case 5123: put(static_cast<uint16_t>(k)); break;
+              case 5125: put(static_cast<uint32_t>(k)); break;
+              default: put(static_cast<float>(x)); break;
+            }
+          }
+        carried.push_back({a, out.add_elements(bytes, element, va.vertices, like)});
+      }
+    }
     for (const std::string& a : g.attributes)
       if (a != "POSITION" && !(a == "NORMAL" && !va.nrm.empty()) && !(a == "TEXCOORD_0" && !va.uv.empty()) &&
-          !(a == "COLOR_0" && va.col_comps))
+          !(a == "COLOR_0" && va.col_comps) && std::none_of(carried.begin(), carried.end(), [&](const auto& c) { return c.first == a; }))
         dropped.insert(a);
     if (prim.contains("targets")) dropped.insert("morph targets");
     prim.erase("targets");
@@ -350,6 +406,17 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
         attrs["COLOR_0"] = out.add_plain(va.col, va.col_comps, kUnsignedByte, va.col_comps == 4 ? "VEC4" : "VEC3", kArrayBuffer, true, false);
       prim["indices"] = out.add_plain(va.idx, 1, kUnsignedInt, "SCALAR", kElementArrayBuffer, false, false);
     }
+    for (const auto& [name, ref] : carried) attrs[name] = ref;
+    // A skin needs its mesh's joints: where they could not be carried (faces split), the nodes instancing the mesh
+    // are written without their skin, static in their bind pose, and said.
+    if (std::find(g.attributes.begin(), g.attributes.end(), "JOINTS_0") != g.attributes.end() && !attrs.contains("JOINTS_0") &&
+        j.contains("nodes"))
+      for (auto& node : j["nodes"])
+        if (node.is_object() && node.value("mesh", -1) == g.mesh && node.contains("skin")) {
+          node.erase("skin");
+          report.notes.push_back(g.label() + ": its faces were split, so its skin weights could not be carried: node '" +
+                                 node.value("name", std::string("?")) + "' is written without its skin");
+        }
     if (prim.contains("extensions") && prim["extensions"].is_object() && prim["extensions"].empty()) prim.erase("extensions");
     prim["attributes"] = attrs;
     report.vertices_written += va.vertices;
@@ -360,7 +427,8 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
     std::string list;
     for (const auto& s : dropped) list += (list.empty() ? "" : ", ") + s;
     report.notes.push_back("attributes texmap does not model were dropped from the primitives it rewrote: " + list +
-                           " (TANGENT: consumers compute MikkTSpace tangents when a primitive has none, as glTF asks)");
+                           (dropped.count("TANGENT") ? " (TANGENT: the new UVs or normals made it wrong; consumers compute "
+                                                       "MikkTSpace tangents where a primitive has none, as glTF asks)" : ""));
   }
 
   // Which of the input's accessors and buffer views are still referenced (all of them when an extension might

@@ -31,7 +31,62 @@ PositionKey key_of(const double* p) {
 
 unsigned char to_byte(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
+// The primitive's triangles as glTF vertex indices (strips and fans unrolled, the winding kept).
+std::vector<std::array<uint32_t, 3>> triangles_of(const Document& d, const json& prim, size_t n, const std::string& what) {
+  std::vector<uint32_t> idx;
+  const long indices = get_index(d, prim, "indices", -1, what);
+  if (indices >= 0) {
+    idx = d.read_indices(indices, n, what + " indices");
+  } else {
+    idx.resize(n);
+    for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+  }
+  const long mode = get_index(d, prim, "mode", 4, what);
+  std::vector<std::array<uint32_t, 3>> tris;
+  if (mode == 4) {
+    for (size_t k = 0; k + 2 < idx.size(); k += 3) tris.push_back({idx[k], idx[k + 1], idx[k + 2]});
+  } else if (mode == 5) {  // strip: every other triangle reversed to keep the winding
+    for (size_t k = 0; k + 2 < idx.size(); ++k)
+      tris.push_back(k % 2 == 0 ? std::array<uint32_t, 3>{idx[k], idx[k + 1], idx[k + 2]}
+                                : std::array<uint32_t, 3>{idx[k + 1], idx[k], idx[k + 2]});
+  } else {  // fan
+    for (size_t k = 1; k + 1 < idx.size(); ++k) tris.push_back({idx[0], idx[k], idx[k + 1]});
+  }
+  return tris;
+}
+
 }  // namespace
+
+std::vector<int64_t> corner_sources(const Document& d, const GltfPrimitive& g, const Mesh& mesh) {
+  if (g.draco) return {};
+  const json& prim = d.j["meshes"][static_cast<size_t>(g.mesh)]["primitives"][static_cast<size_t>(g.primitive)];
+  const std::vector<double> pos = d.read(prim["attributes"]["POSITION"].get<long>(), 3, g.label() + " POSITION");
+  const size_t n = pos.size() / 3;
+  // The soup's vertex of each glTF vertex, as primitive_soup welds them (first appearance of each position).
+  std::unordered_map<PositionKey, uint32_t, PositionHash> weld;
+  std::vector<uint32_t> vertex_of(n);
+  for (size_t i = 0; i < n; ++i) vertex_of[i] = weld.emplace(key_of(&pos[3 * i]), static_cast<uint32_t>(weld.size())).first->second;
+  const auto tris = triangles_of(d, prim, n, g.label());
+  const PolyMesh& om = mesh.om;
+  if (om.n_faces() != tris.size()) return {};  // faces were split or dropped: no corner has one source
+  std::vector<int64_t> src(om.n_halfedges(), -1);
+  for (auto f : om.faces()) {
+    const auto& t = tris[static_cast<size_t>(f.idx())];
+    int corners = 0;
+    for (auto h : om.fh_range(f)) {
+      const int v = om.to_vertex_handle(h).idx();
+      const int sv = mesh.source_vertex.empty() ? v : mesh.source_vertex[static_cast<size_t>(v)];
+      int64_t found = -1;
+      for (uint32_t gv : t)
+        if (static_cast<int>(vertex_of[gv]) == sv) found = gv;
+      if (found < 0) return {};  // not the primitive's face any more
+      src[static_cast<size_t>(h.idx())] = found;
+      ++corners;
+    }
+    if (corners != 3) return {};
+  }
+  return src;
+}
 
 MeshSoup primitive_soup(const Document& d, const GltfPrimitive& g, Warnings& warnings) {
   const json& prim = d.j["meshes"][static_cast<size_t>(g.mesh)]["primitives"][static_cast<size_t>(g.primitive)];
@@ -66,25 +121,7 @@ MeshSoup primitive_soup(const Document& d, const GltfPrimitive& g, Warnings& war
   if (!col.empty() && col.size() / static_cast<size_t>(col_comps) != n)
     d.fail(what + ": COLOR_0 has a different count from POSITION's " + std::to_string(n));
 
-  std::vector<uint32_t> idx;
-  const long indices = get_index(d, prim, "indices", -1, what);
-  if (indices >= 0) {
-    idx = d.read_indices(indices, n, what + " indices");
-  } else {
-    idx.resize(n);
-    for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
-  }
-  const long mode = get_index(d, prim, "mode", 4, what);
-  std::vector<std::array<uint32_t, 3>> tris;
-  if (mode == 4) {
-    for (size_t k = 0; k + 2 < idx.size(); k += 3) tris.push_back({idx[k], idx[k + 1], idx[k + 2]});
-  } else if (mode == 5) {  // strip: every other triangle reversed to keep the winding
-    for (size_t k = 0; k + 2 < idx.size(); ++k)
-      tris.push_back(k % 2 == 0 ? std::array<uint32_t, 3>{idx[k], idx[k + 1], idx[k + 2]}
-                                : std::array<uint32_t, 3>{idx[k + 1], idx[k], idx[k + 2]});
-  } else {  // fan
-    for (size_t k = 1; k + 1 < idx.size(); ++k) tris.push_back({idx[0], idx[k], idx[k + 1]});
-  }
+  const std::vector<std::array<uint32_t, 3>> tris = triangles_of(d, prim, n, what);
 
   MeshSoup s;
   s.file = name;

@@ -18,6 +18,11 @@ namespace texmap::gltf {
 // to texmap's convention) and normals per corner, COLOR_0 per vertex; strips and fans as triangles.
 MeshSoup primitive_soup(const Document& d, const GltfPrimitive& g, Warnings& warnings);
 
+// The glTF vertex of each corner (per halfedge; -1 for boundary halfedges) of `mesh`, built from the primitive and
+// changed since only in its attributes (UVs, normals): {} when its faces are no longer the primitive's (split,
+// dropped), or the primitive is Draco-compressed.
+std::vector<int64_t> corner_sources(const Document& d, const GltfPrimitive& g, const Mesh& mesh);
+
 // Appends `part` to `all` with positions through the column-major matrix `m`, normals through its inverse
 // transpose, and the winding reversed where m mirrors (glTF's rule for a negative determinant). any_*: whether
 // the whole has UVs, normals, colours (a part without them gets none per corner, white).

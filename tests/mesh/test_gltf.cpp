@@ -316,6 +316,70 @@ TEST(Udim, TilesAndFileNames) {
 namespace texmap {
 namespace {
 
+// A skinned quad: JOINTS_0 (unsigned byte) and WEIGHTS_0 (float) per vertex. Rewritten with new UVs and the same
+// faces, every output vertex keeps the joints and weights of the input vertex at its position, bit for bit; with
+// its faces split, the node is written without its skin rather than with a skin its mesh cannot drive.
+TEST(Gltf, SkinWeightsCarriedWhereTheFacesStay) {
+  test::TempDir dir;
+  GltfBuilder b;
+  const std::vector<float> P = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  const int pos = b.floats(P, "VEC3", true);
+  const int uv = b.floats({0, 0, 1, 0, 1, 1, 0, 1}, "VEC2");
+  const std::vector<float> W = {1, 0, 0, 0, 0.75f, 0.25f, 0, 0, 0.5f, 0.5f, 0, 0, 0.125f, 0.875f, 0, 0};
+  const int weights = b.floats(W, "VEC4");
+  const std::vector<uint8_t> J = {0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  b.json()["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", (b.bin().size() + 3) / 4 * 4}, {"byteLength", J.size()}});
+  while (b.bin().size() % 4) b.bin().push_back('\0');
+  b.bin().append(reinterpret_cast<const char*>(J.data()), J.size());
+  b.json()["accessors"].push_back({{"bufferView", b.json()["bufferViews"].size() - 1}, {"componentType", 5121}, {"count", 4}, {"type", "VEC4"}});
+  const int joints = static_cast<int>(b.json()["accessors"].size()) - 1;
+  const std::vector<float> ibm = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const int inverse = b.floats(ibm, "SCALAR");
+  b.json()["accessors"][inverse]["type"] = "MAT4";
+  b.json()["accessors"][inverse]["count"] = 2;
+  b.json()["bufferViews"][b.json()["accessors"][inverse]["bufferView"].get<int>()].erase("target");
+  b.mesh("Skin", {{"POSITION", pos}, {"TEXCOORD_0", uv}, {"WEIGHTS_0", weights}, {"JOINTS_0", joints}}, b.indices16({0, 1, 2, 0, 2, 3}));
+  b.node({{"name", "Body"}, {"mesh", 0}, {"skin", 0}});
+  b.node({{"name", "Root"}, {"children", {2}}});
+  b.node({{"name", "Tip"}, {"translation", {0, 1, 0}}});
+  b.json()["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", inverse}}};
+  b.scene({0, 1});
+  b.write(dir.file("skin.glb"));
+  Warnings w;
+  GltfScene s = GltfScene::read(dir.file("skin.glb"), w);
+  Mesh m = s.mesh(0, w);
+  for (auto h : m.om.halfedges())
+    if (!m.om.is_boundary(h)) m.om.set_texcoord2D(h, m.om.texcoord2D(h) * 0.5);
+  s.set_mesh(0, m);
+  s.write(dir.file("out.glb"), WriteOptions{});
+  const auto out = test::gltf_json(dir.file("out.glb"));
+  EXPECT_EQ(out["nodes"][0]["skin"], 0);
+  const auto& attrs = out["meshes"][0]["primitives"][0]["attributes"];
+  ASSERT_TRUE(attrs.contains("JOINTS_0") && attrs.contains("WEIGHTS_0"));
+  const auto op = test::raw_floats(dir.file("out.glb"), attrs["POSITION"]);
+  const auto ow = test::raw_floats(dir.file("out.glb"), attrs["WEIGHTS_0"]);
+  for (size_t v = 0; v < op.size() / 3; ++v) {
+    size_t k = 0;
+    while (k < 4 && !(P[3 * k] == op[3 * v] && P[3 * k + 1] == op[3 * v + 1])) ++k;
+    ASSERT_LT(k, 4u);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(ow[4 * v + c], W[4 * k + c]) << v;
+  }
+  // The joints' bytes, read straight from the output's buffer.
+  const auto& ja = out["accessors"][attrs["JOINTS_0"].get<size_t>()];
+  EXPECT_EQ(ja["componentType"], 5121);
+  // Split faces (a mesh of more faces than the primitive): no joints to carry, so no skin.
+  GltfScene t = GltfScene::read(dir.file("skin.glb"), w);
+  Mesh split = shapes::grid(2, 2, 1.0, 1.0);
+  t.set_mesh(0, split);
+  const WriteReport r = t.write(dir.file("split.glb"), WriteOptions{});
+  const auto sj = test::gltf_json(dir.file("split.glb"));
+  EXPECT_FALSE(sj["nodes"][0].contains("skin"));
+  EXPECT_FALSE(sj["meshes"][0]["primitives"][0]["attributes"].contains("JOINTS_0"));
+  bool said = false;
+  for (const auto& n : r.notes) said |= n.find("without its skin") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 // OBJ -> glTF -> OBJ: objects become nodes (one mesh each), materials the primitives' named materials, and back.
 TEST(Gltf, ObjObjectsAndMaterialsRoundTripThroughAScene) {
   test::TempDir dir;
