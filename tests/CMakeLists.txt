@@ -21,7 +21,7 @@ target_link_libraries(texmap_normal_map_error PRIVATE texmap_mapping)
 add_executable(texmap_make_samples tools/make_samples.cpp)
 target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patch texmap_mapping)
 
-file(GLOB TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
+file(GLOB_RECURSE TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
 target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_cgalref texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
