@@ -362,6 +362,10 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
         const int comps = d.accessor_components(acc);
         const long ctype = get_index(d, like, "componentType", -1, "accessor " + std::to_string(acc));
         const std::vector<double> values = d.read(acc, comps, g.label() + " " + a);
+        if (values.size() / static_cast<size_t>(comps) != g.vertices)
+          throw MeshError(d.path, g.label() + ": attribute " + a + " (accessor " + std::to_string(acc) + ") has " +
+                                      std::to_string(values.size() / static_cast<size_t>(comps)) + " elements, POSITION has " +
+                                      std::to_string(g.vertices) + " (glTF asks the same count)");
         const size_t size = ctype == 5126 || ctype == 5125 ? 4 : (ctype == 5122 || ctype == 5123 ? 2 : 1);
         const size_t element = size * static_cast<size_t>(comps);
         std::string bytes(va.vertices * element, '\0');
