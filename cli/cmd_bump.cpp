@@ -105,7 +105,7 @@ ExitCode bump_and_write(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
 }
 
 // A glTF scene: every selected primitive bumped in its own space (projected first where it has no UVs).
-ExitCode bump_scene(const BumpCli& c, Filter filter, std::chrono::steady_clock::time_point t0) {
+ExitCode bump_scene(const BumpCli& c, Filter filter) {
   if (c.limit) throw UsageError("--limit bumps a subdivision cage's limit surface: it does not apply to a glTF scene");
   NormalMapReport nr;
   Image nm;
@@ -124,22 +124,10 @@ ExitCode bump_scene(const BumpCli& c, Filter filter, std::chrono::steady_clock::
     write_image(nm, c.normal_map, c.bits == 16);
     print_info("wrote " + c.normal_map);
   }
-  if (!c.preview.empty()) {
-    Warnings w;
-    PreviewCli p;
-    p.mesh_normals = true;
-    p.up = "y";
-    write_preview(read_mesh(c.output, w), c.preview, p);
-  }
+  write_scene_pictures(c.output, c.preview, "", true);  // the bumped normals, not flat faces
   if (!c.report.empty()) {
-    nlohmann::json j;
-    j["input"] = c.input;
-    j["output"] = c.output;
-    j["meshes"] = r.meshes;
-    j["meshes_kept"] = r.kept;
+    nlohmann::json j = scene_report_json(r, c.input, c.output);
     if (!c.normal_map.empty()) j["normal_map"] = normal_map_json(c, nr);
-    j["write"] = write_report_json(r.write);
-    j["seconds"] = {{"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     write_report(j, c.report);
   }
   return kOk;
@@ -221,7 +209,7 @@ Runner add_bump_command(CLI::App& app) {
       return bump_and_write(*c, t.mesh, &frames, WrapMode{}, j, filter, t0);
     }
     if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
-    if (scene_job(c->input, c->output, c->meshes)) return bump_scene(*c, filter, t0);
+    if (scene_job(c->input, c->output, c->meshes)) return bump_scene(*c, filter);
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);
     print_warnings(w);

@@ -208,22 +208,8 @@ Runner add_displace_command(CLI::App& app) {
         return e;
       });
       print_write_report(sr.write, c->output);
-      if (!c->preview.empty()) {
-        Warnings pw;
-        PreviewCli p;
-        p.up = "y";
-        write_preview(read_mesh(c->output, pw), c->preview, p);
-      }
-      if (!c->report.empty()) {
-        nlohmann::json j;
-        j["input"] = c->input;
-        j["output"] = c->output;
-        j["meshes"] = sr.meshes;
-        j["meshes_kept"] = sr.kept;
-        j["write"] = write_report_json(sr.write);
-        j["seconds"] = {{"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-        write_report(j, c->report);
-      }
+      write_scene_pictures(c->output, c->preview, "");
+      if (!c->report.empty()) write_report(scene_report_json(sr, c->input, c->output), c->report);
       return kOk;
     }
     Warnings w;

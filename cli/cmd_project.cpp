@@ -28,17 +28,6 @@ struct ProjectCli {
   std::vector<std::string> meshes;  // --mesh
 };
 
-// A scene's pictures: the scene as written, read back as one mesh in world space.
-void write_pictures(const std::string& output, const std::string& preview, const std::string& uv_layout) {
-  if (preview.empty() && uv_layout.empty()) return;
-  Warnings w;
-  const Mesh all = read_mesh(output, w);
-  PreviewCli p;
-  p.up = "y";  // glTF's up
-  if (!preview.empty()) write_preview(all, preview, p);
-  if (!uv_layout.empty()) write_uv_layout(all, uv_layout, 512);
-}
-
 }  // namespace
 
 Runner add_project_command(CLI::App& app) {
@@ -90,7 +79,6 @@ Runner add_project_command(CLI::App& app) {
     auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
     if (scene_job(c->input, c->output, c->meshes)) {
       // Each primitive of the scene on its own, in its own space: its own fitted surface and report entry.
-      const auto t0 = std::chrono::steady_clock::now();
       const SceneResult r = run_scene(c->input, c->output, c->meshes, c->write, [&](Mesh& mesh, const GltfPrimitive& p) {
         Progress progress("project " + p.label(), opt.max_uv_error > 0 ? opt.max_rounds : 0);
         ProjectOptions o = opt;
@@ -101,19 +89,9 @@ Runner add_project_command(CLI::App& app) {
         print_projection_warnings(rep, o);
         return nlohmann::json{{"projection", project_report_json(rep, o)}, {"uv_quality", uv_quality_json(measure_uv_quality(mesh))}};
       });
-      const auto t1 = std::chrono::steady_clock::now();
       print_write_report(r.write, c->output);
-      write_pictures(c->output, c->preview, c->uv_layout);
-      if (!c->report.empty()) {
-        nlohmann::json j;
-        j["input"] = c->input;
-        j["output"] = c->output;
-        j["meshes"] = r.meshes;
-        j["meshes_kept"] = r.kept;
-        j["write"] = write_report_json(r.write);
-        j["seconds"] = {{"total", sec(t0, t1)}};
-        write_report(j, c->report);
-      }
+      write_scene_pictures(c->output, c->preview, c->uv_layout);
+      if (!c->report.empty()) write_report(scene_report_json(r, c->input, c->output), c->report);
       return kOk;
     }
     const auto t0 = std::chrono::steady_clock::now();

@@ -1,10 +1,13 @@
 #include "scene_job.h"
 
 #include "cli_common.h"
+#include "preview_options.h"
+#include "write_options.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 namespace texmap::cli {
@@ -31,6 +34,7 @@ bool scene_job(const std::string& input, const std::string& output, const std::v
 
 SceneResult run_scene(const std::string& input, const std::string& output, const std::vector<std::string>& names,
                       const WriteOptions& write, const std::function<nlohmann::json(Mesh&, const GltfPrimitive&)>& fn) {
+  const auto t0 = std::chrono::steady_clock::now();
   Warnings w;
   GltfScene scene = [&] {
     Stage s("read");
@@ -72,9 +76,29 @@ SceneResult run_scene(const std::string& input, const std::string& output, const
     r.meshes.push_back(entry);
     scene.set_mesh(i, mesh);
   }
-  Stage s("write");
-  r.write = scene.write(output, write);
+  {
+    Stage s("write");
+    r.write = scene.write(output, write);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+nlohmann::json scene_report_json(const SceneResult& r, const std::string& input, const std::string& output) {
+  return {{"input", input}, {"output", output}, {"meshes", r.meshes}, {"meshes_kept", r.kept},
+          {"write", write_report_json(r.write)}, {"seconds", {{"total", r.seconds}}}};
+}
+
+void write_scene_pictures(const std::string& output, const std::string& preview, const std::string& uv_layout,
+                          bool mesh_normals) {
+  if (preview.empty() && uv_layout.empty()) return;
+  Warnings w;
+  const Mesh all = read_mesh(output, w);
+  PreviewCli p;
+  p.up = "y";  // glTF's up
+  p.mesh_normals = mesh_normals;
+  if (!preview.empty()) write_preview(all, preview, p);
+  if (!uv_layout.empty()) write_uv_layout(all, uv_layout, 512);
 }
 
 }  // namespace texmap::cli

@@ -26,8 +26,15 @@ bool scene_job(const std::string& input, const std::string& output, const std::v
 struct SceneResult {
   nlohmann::json meshes = nlohmann::json::array();  // one entry per primitive run: {"mesh", "nodes", ...fn's entry}
   WriteReport write;
-  size_t kept = 0;  // primitives not selected, written as they were
+  size_t kept = 0;       // primitives not selected, written as they were
+  double seconds = 0;    // reading, the runs and writing
 };
+
+// The command's report for a scene: input, output, meshes, meshes_kept, write, seconds.total.
+nlohmann::json scene_report_json(const SceneResult& r, const std::string& input, const std::string& output);
+// --preview (and --uv-layout) of a scene: the file as written, read back as one mesh in world space, drawn Y-up.
+void write_scene_pictures(const std::string& output, const std::string& preview, const std::string& uv_layout,
+                          bool mesh_normals = false);
 
 // Reads the scene, runs `fn` on every selected primitive's mesh (it may change the mesh; it returns the report
 // entry), writes the scene. Throws UsageError for a --mesh name no mesh or node has (listing the names there are).

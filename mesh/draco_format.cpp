@@ -519,15 +519,15 @@ void check_float_range(const Mesh& mesh, const std::string& path, const WriteOpt
     for (auto v : om.vertices()) check(om.normal(v).data(), 3, nlo, nhi, "normal of vertex " + std::to_string(v.idx()));
 }
 
-void configure(draco::Encoder& enc, const WriteOptions& opt) {
+}  // namespace
+
+void configure_draco_encoder(draco::Encoder& enc, const WriteOptions& opt) {
   if (opt.draco_position_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::POSITION, opt.draco_position_bits);
   if (opt.draco_texcoord_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, opt.draco_texcoord_bits);
   if (opt.draco_normal_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, opt.draco_normal_bits);
   if (opt.draco_color_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::COLOR, opt.draco_color_bits);
   enc.SetSpeedOptions(opt.draco_speed, opt.draco_speed);
 }
-
-}  // namespace
 
 void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
   auto check_bits = [&](int bits, const char* what) {
@@ -546,7 +546,7 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
   std::unique_ptr<draco::Mesh> dm = to_draco(mesh, tris);
   if (!dm) throw MeshError(path, "Draco could not build the mesh");
   draco::Encoder enc;
-  configure(enc, opt);
+  configure_draco_encoder(enc, opt);
   draco::EncoderBuffer out;
   draco::Status st = enc.EncodeMeshToBuffer(*dm, &out);
   if (!st.ok()) throw MeshError(path, "Draco encoding failed: " + st.error_msg_string());
@@ -555,7 +555,7 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // Measure the error quantization introduced, corner by corner. Edgebreaker reorders faces and points, so the
   // measurement decodes a sequential encoding with the same quantization (same quantized values, order kept).
   draco::Encoder seq;
-  configure(seq, opt);
+  configure_draco_encoder(seq, opt);
   seq.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
   draco::EncoderBuffer sbuf;
   if (seq.EncodeMeshToBuffer(*dm, &sbuf).ok()) {

@@ -9,6 +9,10 @@
 #include <string_view>
 #include <vector>
 
+namespace draco {
+class Encoder;
+}
+
 namespace texmap {
 
 struct WriteOptions {
@@ -52,6 +56,8 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
 // OFF and STL: geometry only (STL through OpenMesh).
 void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
 void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);
+// Draco's encoder set up as the options say (quantization bits, speed): .drc files and glTF's compressed primitives.
+void configure_draco_encoder(draco::Encoder& enc, const WriteOptions& opt);
 // glTF 2.0 (.gltf with its .bin beside it, or .glb): the mesh as a scene of one node (gltf_scene.h for scenes).
 MeshSoup read_gltf_soup(const std::string& path, Warnings& warnings);  // every instance, in world space
 void write_gltf(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report);

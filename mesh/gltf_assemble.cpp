@@ -185,14 +185,6 @@ struct Output {
   }
 };
 
-void configure(draco::Encoder& enc, const WriteOptions& opt) {
-  if (opt.draco_position_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::POSITION, opt.draco_position_bits);
-  if (opt.draco_texcoord_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, opt.draco_texcoord_bits);
-  if (opt.draco_normal_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, opt.draco_normal_bits);
-  if (opt.draco_color_bits > 0) enc.SetAttributeQuantization(draco::GeometryAttribute::COLOR, opt.draco_color_bits);
-  enc.SetSpeedOptions(opt.draco_speed, opt.draco_speed);
-}
-
 // The primitive compressed with KHR_draco_mesh_compression: accessors without buffer views (counts and POSITION's
 // bounds from the decoded data, as a decoder will see it) and the extension naming the Draco attribute ids.
 void write_draco(const VertexArrays& va, const std::string& path, const std::string& what, const WriteOptions& opt,
@@ -216,7 +208,7 @@ void write_draco(const VertexArrays& va, const std::string& path, const std::str
   for (size_t t = 0; t < va.idx.size(); t += 3)
     dm.AddFace({draco::PointIndex(va.idx[t]), draco::PointIndex(va.idx[t + 1]), draco::PointIndex(va.idx[t + 2])});
   draco::Encoder enc;
-  configure(enc, opt);
+  configure_draco_encoder(enc, opt);
   draco::EncoderBuffer buf;
   const draco::Status st = enc.EncodeMeshToBuffer(dm, &buf);
   if (!st.ok()) throw MeshError(path, what + ": Draco encoding failed: " + st.error_msg_string());
