@@ -35,7 +35,7 @@ int base64_value(unsigned char c) {
 // A data URI's payload ("data:...;base64,...").
 bool decode_data_uri(const std::string& uri, std::string& out) {
   const size_t comma = uri.find(',');
-  if (comma == std::string::npos || uri.compare(comma - 7, 7, ";base64") != 0) return false;
+  if (comma == std::string::npos || comma < 7 || uri.compare(comma - 7, 7, ";base64") != 0) return false;
   out.clear();
   out.reserve((uri.size() - comma) * 3 / 4);
   uint32_t acc = 0;

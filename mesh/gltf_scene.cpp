@@ -129,6 +129,8 @@ GltfScene GltfScene::read(const std::string& path, Warnings& warnings) {
     return read_checked(path, warnings);
   } catch (const gltf::json::exception& e) {  // a member of an unexpected type that a check above did not catch
     throw MeshError(path, std::string("malformed glTF: ") + e.what());
+  } catch (const std::out_of_range& e) {  // likewise, an index into a string or array no check foresaw
+    throw MeshError(path, std::string("malformed glTF: ") + e.what());
   }
 }
 
