@@ -62,17 +62,13 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces, cons
       return v == o.v && src == o.src && std::memcmp(t, o.t, sizeof t) == 0 && std::memcmp(n, o.n, sizeof n) == 0;
     }
   };
-  struct Hash {
-    size_t operator()(const Key& k) const {
-      uint32_t w[5];
-      std::memcpy(w, k.t, 8), std::memcpy(w + 2, k.n, 12);
-      uint64_t h = (static_cast<uint64_t>(k.v) * 0x9E3779B97F4A7C15ull) ^ static_cast<uint64_t>(k.src + 1);
-      for (uint32_t x : w) h = (h ^ x) * 1099511628211ull;
-      return static_cast<size_t>(h ^ (h >> 31));
-    }
-  };
-  std::unordered_map<Key, uint32_t, Hash> index;
-  index.reserve(om.n_vertices() * 2);
+  // The glTF vertices made for each mesh vertex, as a chain (first_of[v], then next[i]): a vertex has a handful of
+  // distinct corners, so walking its chain is faster than hashing every corner (measured: 28% of a 2M-triangle
+  // OBJ -> GLB conversion went to an unordered_map here).
+  constexpr uint32_t kNone = ~0u;
+  std::vector<uint32_t> first_of(om.n_vertices(), kNone), next;
+  std::vector<Key> keys;
+  keys.reserve(om.n_vertices() * 2), next.reserve(om.n_vertices() * 2);
   std::vector<OpenMesh::HalfedgeHandle> hs;
   const size_t n_faces = faces.empty() ? om.n_faces() : faces.size();
   for (size_t i = 0; i < n_faces; ++i) {
@@ -104,8 +100,13 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces, cons
         n = len > 0 && std::isfinite(len) ? n / len : fn;
         for (int d = 0; d < 3; ++d) k.n[d] = static_cast<float>(n[d]);
       }
-      const auto [it, fresh] = index.emplace(k, static_cast<uint32_t>(va.vertices));
-      if (fresh) {
+      uint32_t found = first_of[static_cast<size_t>(k.v)];
+      while (found != kNone && !(keys[found] == k)) found = next[found];
+      if (found == kNone) {
+        found = static_cast<uint32_t>(va.vertices);
+        keys.push_back(k);
+        next.push_back(first_of[static_cast<size_t>(k.v)]);
+        first_of[static_cast<size_t>(k.v)] = found;
         ++va.vertices;
         va.src.push_back(k.src);
         const Vec3d p = om.point(v);
@@ -117,7 +118,7 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces, cons
           for (int d = 0; d < va.col_comps; ++d) va.col.push_back(cc[d]);
         }
       }
-      corner[c] = it->second;
+      corner[c] = found;
     }
     for (size_t c = 1; c + 1 < hs.size(); ++c) va.idx.insert(va.idx.end(), {corner[0], corner[c], corner[c + 1]});
   }

@@ -338,6 +338,11 @@ MeshSoup GltfScene::world_soup(Warnings& warnings) const {
 }
 
 GltfScene GltfScene::single(const Mesh& mesh, const std::string& name) {
+  return single(std::make_shared<const Mesh>(mesh), name);
+}
+
+GltfScene GltfScene::single(std::shared_ptr<const Mesh> shared, const std::string& name) {
+  const Mesh& mesh = *shared;
   GltfScene s;
   Impl& im = *s.impl_;
   im.doc.path = mesh.source.empty() ? name : mesh.source;
@@ -361,7 +366,6 @@ GltfScene GltfScene::single(const Mesh& mesh, const std::string& name) {
   json nodes = json::array(), meshes = json::array(), roots = json::array(), materials = json::array();
   std::map<int, int> material_index;
   auto object_name = [&](int o) { return o >= 0 ? fg.names[FaceGroups::Object][static_cast<size_t>(o)] : name; };
-  const auto shared = std::make_shared<const Mesh>(mesh);
   for (size_t oi = 0; oi < objects.size(); ++oi) {
     const std::string oname = object_name(objects[oi]);
     json prims = json::array();
@@ -453,7 +457,8 @@ MeshSoup read_gltf_soup(const std::string& path, Warnings& warnings) {
 
 void write_gltf(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
   const std::string name = std::filesystem::path(mesh.source.empty() ? path : mesh.source).stem().string();
-  const WriteReport r = GltfScene::single(mesh, name).write(path, opt);
+  // The scene lives only for this write: it refers to the mesh instead of copying it.
+  const WriteReport r = GltfScene::single(std::shared_ptr<const Mesh>(&mesh, [](const Mesh*) {}), name).write(path, opt);
   report.vertices_written = r.vertices_written, report.faces_written = r.faces_written;
   report.faces_triangulated = r.faces_triangulated;
   report.max_position_error = r.max_position_error, report.max_uv_error = r.max_uv_error;

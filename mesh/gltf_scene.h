@@ -58,6 +58,8 @@ class GltfScene {
   static GltfScene read(const std::string& path, Warnings& warnings);
   // A scene of one node holding `mesh` (named `name`), for writing a single mesh as glTF.
   static GltfScene single(const Mesh& mesh, const std::string& name);
+  // The same without a copy: the scene refers to `mesh`, which must outlive it.
+  static GltfScene single(std::shared_ptr<const Mesh> mesh, const std::string& name);
 
   const std::vector<GltfPrimitive>& primitives() const;
   GltfSceneSummary summary() const;
