@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
       std::fprintf(out, "%s,%s,%.4f,%.2f,%.2f,%.3f,%.1f\n", name.c_str(), step, r.seconds, mb, mb / r.seconds,
                    r.vertices / r.seconds / 1e6, r.peak_kb / 1024.0);
   };
-  const char* exts[3] = {"obj", "ply", "drc"};
+  const char* exts[4] = {"obj", "ply", "drc", "glb"};
   auto path_of = [&](const char* ext) { return dir + "/texmap_bench." + ext; };
   // Writes first (their peak includes the mesh being written), then the mesh is freed so that each read's
   // peak is the reader's own.
