@@ -343,7 +343,12 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
     std::vector<std::string> extras;
     for (const std::string& a : g.attributes)
       if (a != "POSITION" && a != "NORMAL" && a != "TEXCOORD_0" && a != "COLOR_0" && a != "TANGENT") extras.push_back(a);
-    const std::vector<int64_t> src = extras.empty() || opt.gltf_draco ? std::vector<int64_t>() : corner_sources(d, g, m);
+    const std::vector<int64_t> src = extras.empty() ? std::vector<int64_t>() : corner_sources(d, g, m);
+    // Draco here carries the four attributes texmap models: a primitive whose others can be carried is written
+    // plain rather than compressed without them.
+    const bool draco_here = opt.gltf_draco && src.empty();
+    if (opt.gltf_draco && !draco_here)
+      report.notes.push_back(g.label() + ": written without Draco compression, which would drop its other attributes");
     const VertexArrays va = vertex_arrays(m, rewrite[i].faces, src);
     if (va.idx.empty()) throw MeshError(path, g.label() + ": the mesh has no faces to write");
     std::vector<std::pair<std::string, long>> carried;
@@ -392,7 +397,7 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
     prim["mode"] = 4;
     if (prim.contains("extensions") && prim["extensions"].is_object()) prim["extensions"].erase("KHR_draco_mesh_compression");
     json attrs = json::object();
-    if (opt.gltf_draco) {
+    if (draco_here) {
       write_draco(va, path, g.label(), opt, out, attrs, prim, report);
       any_draco = true;
     } else {

@@ -412,7 +412,19 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
   for (size_t i = 0; i < impl_->prims.size(); ++i) {
     // A Draco primitive written plain, or a plain one written with Draco, is re-encoded from its mesh; every other
     // primitive not replaced keeps its accessors (or its compressed bytes) as the file had them.
-    if (!rewrite[i] && impl_->prims[i].draco != opt.gltf_draco) rewrite[i] = {std::make_shared<const Mesh>(mesh(i, w)), {}};
+    if (rewrite[i] || impl_->prims[i].draco == opt.gltf_draco) continue;
+    // Compressing re-encodes the four attributes texmap models: a primitive with others (skin weights, tangents,
+    // further UV sets, morph targets) stays as it is rather than losing them.
+    const GltfPrimitive& g = impl_->prims[i];
+    const bool others = std::any_of(g.attributes.begin(), g.attributes.end(), [](const std::string& a) {
+      return a != "POSITION" && a != "NORMAL" && a != "TEXCOORD_0" && a != "COLOR_0";
+    });
+    const json& prim = impl_->doc.j["meshes"][static_cast<size_t>(g.mesh)]["primitives"][static_cast<size_t>(g.primitive)];
+    if (opt.gltf_draco && (others || prim.contains("targets"))) {
+      report.notes.push_back(g.label() + ": kept uncompressed: Draco output would drop its other attributes");
+      continue;
+    }
+    rewrite[i] = {std::make_shared<const Mesh>(mesh(i, w)), {}};
   }
   for (const auto& d : w.items) report.notes.push_back(d.message);
   gltf::Written out;

@@ -367,6 +367,17 @@ TEST(Gltf, SkinWeightsCarriedWhereTheFacesStay) {
   // The joints' bytes, read straight from the output's buffer.
   const auto& ja = out["accessors"][attrs["JOINTS_0"].get<size_t>()];
   EXPECT_EQ(ja["componentType"], 5121);
+  // --draco would drop the joints: the primitive is written plain instead, rewritten or not.
+  WriteOptions draco;
+  draco.gltf_draco = true;
+  s.write(dir.file("d1.glb"), draco);
+  GltfScene::read(dir.file("skin.glb"), w).write(dir.file("d2.glb"), draco);
+  for (const char* f : {"d1.glb", "d2.glb"}) {
+    const auto dj = test::gltf_json(dir.file(f));
+    EXPECT_TRUE(dj["meshes"][0]["primitives"][0]["attributes"].contains("JOINTS_0")) << f;
+    EXPECT_FALSE(dj["meshes"][0]["primitives"][0].contains("extensions")) << f;
+    EXPECT_EQ(dj["nodes"][0]["skin"], 0) << f;
+  }
   // Split faces (a mesh of more faces than the primitive): no joints to carry, so no skin.
   GltfScene t = GltfScene::read(dir.file("skin.glb"), w);
   Mesh split = shapes::grid(2, 2, 1.0, 1.0);
