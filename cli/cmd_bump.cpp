@@ -110,13 +110,14 @@ ExitCode bump_scene(const BumpCli& c, Filter filter) {
   NormalMapReport nr;
   Image nm;
   size_t run = 0;
+  const MapData map_data = read_map_data_staged(c.map, c.tex);  // once for every mesh
   const SceneResult r = run_scene(c.input, c.output, c.meshes, c.write, [&](Mesh& mesh, const GltfPrimitive& p) {
     if (!c.normal_map.empty() && run++ > 0)
       throw UsageError("--normal-map writes one map: select one mesh of the scene with --mesh");
     nlohmann::json e;
     const WrapMode default_wrap = ensure_uvs(mesh, c.proj, c.input + " (" + p.label() + ")", e);
-    const Texture map = read_map_staged(c.map, parse_wrap(c.tex, default_wrap), c.tex, &mesh);
-    e["bump"] = bump_one(c, mesh, nullptr, map, filter, c.normal_map.empty() ? nullptr : &nm, &nr);
+    const auto map = texture_for(map_data, parse_wrap(c.tex, default_wrap), c.tex, mesh);
+    e["bump"] = bump_one(c, mesh, nullptr, *map, filter, c.normal_map.empty() ? nullptr : &nm, &nr);
     return e;
   });
   print_write_report(r.write, c.output);

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <sys/resource.h>
 
@@ -97,13 +98,17 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   return kOk;
 }
 
-// Displaces one mesh (projected first where it has no UVs; the projection's report goes into j) and says how it
-// went; returns the report's "displace" entry.
-nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, const std::string& input, nlohmann::json& j) {
+// Displaces one mesh (projected first where it has no UVs; the projection's report goes into j) with the map
+// `map_for` makes for it (given the wrap its mapping asks for) and says how it went; returns the report's
+// "displace" entry.
+using MapFor = std::function<std::unique_ptr<Texture>(WrapMode, const Mesh&)>;
+nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, const std::string& input, nlohmann::json& j,
+                            const MapFor& map_for) {
   ProjectionCli proj = c.proj;
   proj.max_faces = c.max_faces;
   const WrapMode default_wrap = ensure_uvs(mesh, proj, input, j);
-  Texture map = read_map_staged(c.map, parse_wrap(c.tex, default_wrap), c.tex, &mesh);
+  const std::unique_ptr<Texture> map_ptr = map_for(parse_wrap(c.tex, default_wrap), mesh);
+  const Texture& map = *map_ptr;
   DisplaceOptions o;
   o.scale = c.scale;
   o.midlevel = c.midlevel;
@@ -201,10 +206,13 @@ Runner add_displace_command(CLI::App& app) {
       throw UsageError("--uniform LEVEL splits every face LEVEL times whatever the error: it takes no --tolerance");
     if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
     if (scene_job(c->input, c->output, c->meshes)) {
+      const MapData map_data = read_map_data_staged(c->map, c->tex);  // once for every mesh
       // Every selected primitive of the scene displaced in its own space (its own tolerance and --max-faces).
       const SceneResult sr = run_scene(c->input, c->output, c->meshes, c->write, [&](Mesh& mesh, const GltfPrimitive& p) {
         nlohmann::json e;
-        e["displace"] = displace_one(*c, mesh, filter, c->input + " (" + p.label() + ")", e);
+        e["displace"] = displace_one(*c, mesh, filter, c->input + " (" + p.label() + ")", e, [&](WrapMode wrap, const Mesh& m) {
+          return texture_for(map_data, wrap, c->tex, m);
+        });
         return e;
       });
       print_write_report(sr.write, c->output);
@@ -217,7 +225,9 @@ Runner add_displace_command(CLI::App& app) {
     print_warnings(w);
     nlohmann::json j;
     const auto t1 = std::chrono::steady_clock::now();
-    const nlohmann::json entry = displace_one(*c, mesh, filter, c->input, j);
+    const nlohmann::json entry = displace_one(*c, mesh, filter, c->input, j, [&](WrapMode wrap, const Mesh& m) {
+      return read_map_staged_ptr(c->map, wrap, c->tex, &m);
+    });
     const auto t2 = std::chrono::steady_clock::now();
     const WriteReport wr = write_mesh_staged(mesh, c->output, c->write);
     print_write_report(wr, c->output);

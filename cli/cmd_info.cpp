@@ -165,16 +165,15 @@ Runner add_info_command(CLI::App& app) {
   return [opt]() {
     IoPlan().read("mesh", opt->input).write_json("--json", opt->json).check();
     Warnings w;
-    MeshSoup soup = read_soup(opt->input, w);
+    // A glTF scene is read once: described as a scene, and measured as one mesh in world space.
+    std::optional<GltfScene> scene;
+    if (is_gltf_path(opt->input)) scene = GltfScene::read(opt->input, w);
+    if (scene && scene->primitives().empty()) throw MeshError(opt->input, "the scene holds no triangle primitives");
+    MeshSoup soup = scene ? scene->world_soup(w) : read_soup(opt->input, w);
     const FileFacts facts = file_facts(soup);  // the file as read, before the repair
     Mesh mesh = build_mesh(std::move(soup), w);
     print_warnings(w);
     const MeshStats s = compute_stats(mesh);
-    std::optional<GltfScene> scene;
-    if (is_gltf_path(opt->input)) {
-      Warnings sw;
-      scene = GltfScene::read(opt->input, sw);
-    }
     if (!opt->json.empty()) {
       nlohmann::json j = stats_json(mesh, s);
       if (scene) j["scene"] = scene_json(*scene);

@@ -37,36 +37,43 @@ void add_texture_options(CLI::App& sub, TextureCli& t, bool with_channel) {
 Filter parse_filter(const TextureCli& t) { return filter_from_string(t.filter); }
 
 namespace {
-// Says which tiles a UDIM map has (and that --wrap does not apply to them); the tiles the mesh needs.
-std::vector<int> announce_tiles(const std::string& path, const TextureCli& t, std::vector<int> tiles) {
-  if (!t.wrap.empty()) print_info("note: --wrap does not apply to UDIM tiles: each is clamped at its edges");
-  std::string list;
-  for (const auto& f : udim_tile_files(path)) list += (list.empty() ? "" : " ") + std::to_string(f.first);
-  print_info("UDIM map " + path + ": tiles " + (list.empty() ? "(none found)" : list));
-  return tiles;
-}
 std::vector<int> tiles_of(const Mesh* mesh) { return mesh ? udim_tiles(*mesh) : std::vector<int>{}; }
 std::optional<float> missing_of(const TextureCli& t) {
   return std::isnan(t.missing_tile) ? std::nullopt : std::optional<float>(static_cast<float>(t.missing_tile));
 }
 }  // namespace
 
-Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh) {
+MapData read_map_data_staged(const std::string& path, const TextureCli& t) {
   Stage s("read image");
-  if (!is_udim_pattern(path)) return read_texture(path, wrap);
-  return read_texture(path, wrap, announce_tiles(path, t, tiles_of(mesh)), missing_of(t));
+  MapData m = read_map_data(path);
+  if (m.tiled) {  // which tiles it has, and that --wrap does not apply to them
+    if (!t.wrap.empty()) print_info("note: --wrap does not apply to UDIM tiles: each is clamped at its edges");
+    std::string list;
+    for (int id : m.tile_ids()) list += (list.empty() ? "" : " ") + std::to_string(id);
+    print_info("UDIM map " + path + ": tiles " + list);
+  }
+  return m;
 }
 
 Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const std::vector<int>& tiles) {
-  Stage s("read image");
-  if (!is_udim_pattern(path)) return read_texture(path, wrap);
-  return read_texture(path, wrap, announce_tiles(path, t, tiles), missing_of(t));
+  MapData m = read_map_data_staged(path, t);
+  check_tiles(m, tiles, !std::isnan(t.missing_tile));
+  return make_texture(std::move(m), wrap, missing_of(t));
+}
+
+Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh) {
+  return read_map_staged(path, wrap, t, tiles_of(mesh));
 }
 
 std::unique_ptr<Texture> read_map_staged_ptr(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh) {
-  Stage s("read image");
-  if (!is_udim_pattern(path)) return read_texture_ptr(path, wrap);
-  return read_texture_ptr(path, wrap, announce_tiles(path, t, tiles_of(mesh)), missing_of(t));
+  MapData m = read_map_data_staged(path, t);
+  check_tiles(m, tiles_of(mesh), !std::isnan(t.missing_tile));
+  return make_texture_ptr(std::move(m), wrap, missing_of(t));
+}
+
+std::unique_ptr<Texture> texture_for(const MapData& map, WrapMode wrap, const TextureCli& t, const Mesh& mesh) {
+  check_tiles(map, udim_tiles(mesh), !std::isnan(t.missing_tile));
+  return make_texture_ptr(map, wrap, missing_of(t));
 }
 
 WrapMode parse_wrap(const TextureCli& t, WrapMode fallback) {

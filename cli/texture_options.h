@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mapping/texture/texture.h"
+#include "mapping/texture/udim_texture.h"
 #include "mesh/mesh.h"
 
 #include <cmath>
@@ -32,6 +33,10 @@ WrapMode parse_wrap(const TextureCli& t, WrapMode fallback);
 // must exist unless --missing-tile), as a "read image" stage.
 Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh = nullptr);
 Texture read_map_staged(const std::string& path, WrapMode wrap, const TextureCli& t, const std::vector<int>& tiles);
+// For several meshes (a scene's): the map read once, then each mesh's texture made from it (its wrap, the tiles
+// its UVs reach checked; the images copied).
+MapData read_map_data_staged(const std::string& path, const TextureCli& t);
+std::unique_ptr<Texture> texture_for(const MapData& map, WrapMode wrap, const TextureCli& t, const Mesh& mesh);
 std::unique_ptr<Texture> read_map_staged_ptr(const std::string& path, WrapMode wrap, const TextureCli& t, const Mesh* mesh = nullptr);
 
 // Help text shared by the commands: how filters trade speed for accuracy (README table) and channel choice.

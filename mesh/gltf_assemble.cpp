@@ -3,6 +3,7 @@
 #include "gltf_primitive.h"
 
 #include "diagnostics.h"
+#include "normals.h"
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
@@ -77,12 +78,7 @@ VertexArrays vertex_arrays(const Mesh& mesh, const std::vector<int>& faces, cons
     for (auto h : om.fh_range(f)) hs.push_back(h);
     va.extra_triangles += hs.size() - 3;
     // The face's normal, for corners whose normal is zero (glTF's NORMAL must be unit length).
-    Vec3d fn(0, 0, 0);
-    for (size_t k = 1; k + 1 < hs.size(); ++k) {
-      const Vec3d p0 = om.point(om.to_vertex_handle(hs[0])), p1 = om.point(om.to_vertex_handle(hs[k])),
-                  p2 = om.point(om.to_vertex_handle(hs[k + 1]));
-      fn += OpenMesh::cross(p1 - p0, p2 - p0);
-    }
+    Vec3d fn = newell_normal(om, f);
     if (fn.norm() > 0) fn /= fn.norm();
     else fn = Vec3d(0, 0, 1);
     std::vector<uint32_t> corner(hs.size());
@@ -540,11 +536,7 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
     for (auto& im : j["images"]) {
       const std::string uri = get_string(im, "uri");
       if (uri.empty() || uri.rfind("data:", 0) == 0 || uri.find("://") != std::string::npos) continue;
-      std::string decoded;
-      for (size_t i = 0; i < uri.size(); ++i)
-        if (uri[i] == '%' && i + 2 < uri.size()) decoded.push_back(static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16))), i += 2;
-        else decoded.push_back(uri[i]);
-      im["uri"] = percent_encode_path((in_dir / decoded).lexically_normal().lexically_relative(out_dir).generic_string());
+      im["uri"] = percent_encode_path((in_dir / percent_decode(uri)).lexically_normal().lexically_relative(out_dir).generic_string());
     }
 
   // KHR_draco_mesh_compression is used (and required) exactly when a primitive still carries it.

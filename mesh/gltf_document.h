@@ -52,6 +52,7 @@ long get_index(const Document& d, const json& o, const char* key, long fallback,
 double get_number(const Document& d, const json& o, const char* key, double fallback, const std::string& what);
 std::string get_string(const json& o, const char* key);
 
+std::string percent_decode(const std::string& uri);  // %XX escapes of a URI; a malformed escape stays as written
 std::string glb_container(const std::string& json_text, const std::string& bin);  // GLB 2.0: JSON chunk + BIN chunk
 
 }  // namespace texmap::gltf

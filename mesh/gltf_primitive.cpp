@@ -31,6 +31,22 @@ PositionKey key_of(const double* p) {
 
 unsigned char to_byte(double v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
+// One soup vertex per distinct position (bitwise; -0 = +0), numbered by first appearance: the soup vertex of each
+// glTF vertex, and in `first` the glTF vertex each soup vertex first appeared as.
+std::vector<uint32_t> weld_positions(const std::vector<double>& pos, std::vector<uint32_t>& first) {
+  const size_t n = pos.size() / 3;
+  std::unordered_map<PositionKey, uint32_t, PositionHash> weld;
+  weld.reserve(n);
+  std::vector<uint32_t> vertex_of(n);
+  first.clear();
+  for (size_t i = 0; i < n; ++i) {
+    const auto [it, fresh] = weld.emplace(key_of(&pos[3 * i]), static_cast<uint32_t>(first.size()));
+    if (fresh) first.push_back(static_cast<uint32_t>(i));
+    vertex_of[i] = it->second;
+  }
+  return vertex_of;
+}
+
 // The primitive's triangles as glTF vertex indices (strips and fans unrolled, the winding kept).
 std::vector<std::array<uint32_t, 3>> triangles_of(const Document& d, const json& prim, size_t n, const std::string& what) {
   std::vector<uint32_t> idx;
@@ -62,10 +78,8 @@ std::vector<int64_t> corner_sources(const Document& d, const GltfPrimitive& g, c
   const json& prim = d.j["meshes"][static_cast<size_t>(g.mesh)]["primitives"][static_cast<size_t>(g.primitive)];
   const std::vector<double> pos = d.read(prim["attributes"]["POSITION"].get<long>(), 3, g.label() + " POSITION");
   const size_t n = pos.size() / 3;
-  // The soup's vertex of each glTF vertex, as primitive_soup welds them (first appearance of each position).
-  std::unordered_map<PositionKey, uint32_t, PositionHash> weld;
-  std::vector<uint32_t> vertex_of(n);
-  for (size_t i = 0; i < n; ++i) vertex_of[i] = weld.emplace(key_of(&pos[3 * i]), static_cast<uint32_t>(weld.size())).first->second;
+  std::vector<uint32_t> first;
+  const std::vector<uint32_t> vertex_of = weld_positions(pos, first);  // as primitive_soup welds them
   const auto tris = triangles_of(d, prim, n, g.label());
   const PolyMesh& om = mesh.om;
   if (om.n_faces() != tris.size()) return {};  // faces were split or dropped: no corner has one source
@@ -125,26 +139,19 @@ MeshSoup primitive_soup(const Document& d, const GltfPrimitive& g, Warnings& war
 
   MeshSoup s;
   s.file = name;
-  std::unordered_map<PositionKey, uint32_t, PositionHash> weld;
-  weld.reserve(n);
-  std::vector<uint32_t> vertex_of(n);
-  std::vector<uint32_t> color_source;  // the glTF vertex whose colour a soup vertex took
+  std::vector<uint32_t> color_source;  // the first glTF vertex of each soup vertex: its position and colour
+  const std::vector<uint32_t> vertex_of = weld_positions(pos, color_source);
+  for (uint32_t i : color_source) s.positions.push_back(Vec3d(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
   size_t color_conflicts = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const auto [it, fresh] = weld.emplace(key_of(&pos[3 * i]), static_cast<uint32_t>(s.positions.size()));
-    if (fresh) {
-      s.positions.push_back(Vec3d(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
-      color_source.push_back(static_cast<uint32_t>(i));
-    } else if (!col.empty()) {
-      const uint32_t j = color_source[it->second];
+  if (!col.empty())
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t j = color_source[vertex_of[i]];
       for (int c = 0; c < col_comps; ++c)
         if (to_byte(col[i * col_comps + c]) != to_byte(col[j * col_comps + c])) {
           ++color_conflicts;
           break;
         }
     }
-    vertex_of[i] = it->second;
-  }
   if (!col.empty()) {
     s.color_alpha = col_comps == 4;
     s.colors.resize(s.positions.size());

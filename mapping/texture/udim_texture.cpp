@@ -57,27 +57,55 @@ std::vector<std::pair<int, std::string>> udim_tile_files(const std::string& patt
   return out;
 }
 
-std::vector<std::pair<int, Image>> read_udim_tiles(const std::string& path, const std::vector<int>& needed, bool missing_allowed) {
+std::vector<int> MapData::tile_ids() const {
+  std::vector<int> ids;
+  if (tiled)
+    for (const auto& [id, img] : images) ids.push_back(id);
+  return ids;
+}
+
+MapData read_map_data(const std::string& path) {
+  MapData m;
+  m.path = path;
+  m.tiled = is_udim_pattern(path);
+  if (!m.tiled) {
+    m.images.push_back({0, read_image(path)});
+    return m;
+  }
   const auto files = udim_tile_files(path);
-  for (int t : needed)
-    if (!missing_allowed && std::none_of(files.begin(), files.end(), [&](const auto& f) { return f.first == t; }))
-      throw MeshError(udim_file(path, t), "UDIM tile " + std::to_string(t) + " is missing: the UVs reach it (give " +
-                                              field("UdimOptions::missing") + " VALUE to read it as a constant)");
   if (files.empty()) throw MeshError(path, "no file matches this UDIM pattern (looked for " + udim_file(path, 1001) + ", ...)");
-  std::vector<std::pair<int, Image>> tiles;
-  for (const auto& [t, f] : files) tiles.push_back({t, read_image(f)});
-  return tiles;
+  for (const auto& [t, f] : files) m.images.push_back({t, read_image(f)});
+  return m;
+}
+
+void check_tiles(const MapData& map, const std::vector<int>& needed, bool missing_allowed) {
+  if (!map.tiled || missing_allowed) return;
+  const std::vector<int> have = map.tile_ids();
+  for (int t : needed)
+    if (std::find(have.begin(), have.end(), t) == have.end())
+      throw MeshError(udim_file(map.path, t), "UDIM tile " + std::to_string(t) + " is missing: the UVs reach it (give " +
+                                                  field("UdimOptions::missing") + " VALUE to read it as a constant)");
+}
+
+Texture make_texture(MapData&& map, WrapMode wrap, std::optional<float> missing) {
+  if (!map.tiled) return Texture(std::move(map.images.front().second), wrap);
+  return Texture(std::move(map.images), missing.value_or(0.0f));
+}
+
+std::unique_ptr<Texture> make_texture_ptr(MapData&& map, WrapMode wrap, std::optional<float> missing) {
+  if (!map.tiled) return std::make_unique<Texture>(std::move(map.images.front().second), wrap);
+  return std::make_unique<Texture>(std::move(map.images), missing.value_or(0.0f));
+}
+
+std::unique_ptr<Texture> make_texture_ptr(const MapData& map, WrapMode wrap, std::optional<float> missing) {
+  if (!map.tiled) return std::make_unique<Texture>(map.images.front().second, wrap);
+  return std::make_unique<Texture>(map.images, missing.value_or(0.0f));
 }
 
 Texture read_texture(const std::string& path, WrapMode wrap, const std::vector<int>& needed, std::optional<float> missing) {
-  if (!is_udim_pattern(path)) return Texture(read_image(path), wrap);
-  return Texture(read_udim_tiles(path, needed, missing.has_value()), missing.value_or(0.0f));
-}
-
-std::unique_ptr<Texture> read_texture_ptr(const std::string& path, WrapMode wrap, const std::vector<int>& needed,
-                                          std::optional<float> missing) {
-  if (!is_udim_pattern(path)) return std::make_unique<Texture>(read_image(path), wrap);
-  return std::make_unique<Texture>(read_udim_tiles(path, needed, missing.has_value()), missing.value_or(0.0f));
+  MapData m = read_map_data(path);
+  check_tiles(m, needed, missing.has_value());
+  return make_texture(std::move(m), wrap, missing);
 }
 
 }  // namespace texmap
