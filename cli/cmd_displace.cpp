@@ -120,6 +120,7 @@ nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, con
   Progress progress("displace", o.max_rounds);
   o.progress = progress.callback();
   const DisplaceReport r = displace_mesh(mesh, map, o);
+  print_warnings(r.warnings);
   progress.finish();
   if (c.uniform < 0) {
     char b[160];

@@ -113,6 +113,7 @@ Runner add_solid_command(CLI::App& app) {
       o.progress = progress.callback();
       const HeightSource src = [&tex](const Vec3d& p, const Vec2d&, double, double h) { return tex.value(p, h); };
       const DisplaceReport r = displace_mesh(mesh, src, false, o);
+      print_warnings(r.warnings);
       progress.finish();
       if (!r.tolerance_reached) print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces)");
       j["displace"] = displace_report_json(r, false);

@@ -62,6 +62,10 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
         ->capture_default_str();
   sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
   sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
+  if (!sub.get_option_no_throw("--max-rounds"))  // (a command with its own refinement rounds keeps its option)
+    sub.add_option("--max-rounds", p.max_rounds, "With a tolerance: rounds of raising rates at most")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
   sub.add_option("--udim", p.udim,
                  "--uv patch: lay the atlas over N UDIM tiles across (1001 .. 1000+N, each --atlas-size square; 0 = one "
                  "unit square)")->capture_default_str()->check(CLI::Range(0, 10));
@@ -157,6 +161,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
   o.face_varying_uv = p.uv == "face-varying";
   o.quads = p.quads;
   o.max_faces = p.max_faces;
+  o.max_rounds = p.max_rounds;
   o.derivatives = keep.derivatives;
   o.frames = keep.frames;
   if (!o.face_varying_uv) {
@@ -164,7 +169,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
     o.atlas = &atlas;
   }
   o.displacement = std::move(displacement);
-  Progress progress("tessellate", 40);
+  Progress progress("tessellate", tolerance > 0 ? p.max_rounds : 0);
   o.progress = progress.callback();
   PatchTessellation t = tessellate_patches(*lp.set, o, input);
   progress.finish();
@@ -187,6 +192,7 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
                       {"tolerance", r.tolerance > 0 ? nlohmann::json(r.tolerance) : nlohmann::json()},
                       {"tolerance_reached", r.tolerance_reached},
                       {"stopped_at_max_faces", r.stopped_at_max_faces},
+                      {"stop_reason", r.stop_reason},
                       {"largest_error_at_test_points", r.max_error},
                       {"rounds", r.rounds},
                       {"edge_rate", {{"min", r.min_edge_rate}, {"max", r.max_edge_rate}, {"mean", r.mean_edge_rate}}},
@@ -228,6 +234,7 @@ void print_patch_summary(const LoadedPatches& lp, const TessellateReport& r) {
                 lp.kind.c_str(), r.faces_in, r.faces_out, r.vertices_out, r.min_edge_rate, r.max_edge_rate, r.mean_edge_rate,
                 r.max_error, r.tolerance > 0 ? (r.tolerance_reached ? " (tolerance reached)"
                                  : r.stopped_at_max_faces ? " (tolerance NOT reached: stopped at the face limit)"
+                                 : r.stop_reason == "round limit" ? " (tolerance NOT reached: stopped at --max-rounds)"
                                                           : " (tolerance NOT reached: raise --max-rate)")
                                 : "");
   print_info(b);

@@ -24,6 +24,7 @@ struct PatchCli {
   int rate = 0;            // 0: not given
   double tolerance = 0;    // 0: not given
   int min_rate = 1, max_rate = 256;
+  int max_rounds = kDefaultMaxRounds;  // --max-rounds: rounds of rate growth with a tolerance
   int atlas_size = 4096, gutter = 4;
   int udim = 0;  // --udim N: the atlas over N UDIM tiles across
   int approx_level = 2, approx_level_sharp = 6;

@@ -121,6 +121,7 @@ ProjectOptions to_options(const ProjectionCli& c) {
 }
 
 void print_projection_warnings(const ProjectReport& rep, const ProjectOptions& opt) {
+  print_warnings(rep.warnings);
   if (rep.misses) {
     std::string what = rep.misses_mapped_by_surface ? "mapped along the surface's normal instead (--on-miss surface)"
                                                     : "their UVs were kept (--on-miss keep)";

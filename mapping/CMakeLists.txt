@@ -16,7 +16,8 @@ add_library(texmap_mapping STATIC
   envmap/latlong.cpp
   project/fit_surface.cpp
   project/frame.cpp
-  polygon_soup.cpp
+  refine/polygon_soup.cpp
+  refine/refine_loop.cpp
   project/project_mesh.cpp
   project/surfaces/mesh_target.cpp
   project/surfaces/quartic.cpp

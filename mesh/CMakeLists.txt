@@ -3,6 +3,8 @@ add_library(texmap_mesh STATIC
   atomic_file.cpp
   centroid.cpp
   normals.cpp
+  bulk_connectivity.cpp
+  block_writer.cpp
   diagnostics.cpp
   draco_format.cpp
   file_facts.cpp
@@ -25,4 +27,4 @@ set_target_properties(texmap_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(texmap_mesh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
 set_target_properties(texmap_mesh PROPERTIES EXPORT_NAME mesh)
 target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
-target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco nlohmann_json::nlohmann_json)
+target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco nlohmann_json::nlohmann_json TBB::tbb)

@@ -1,5 +1,7 @@
 #include "mesh_soup.h"
 
+#include "bulk_connectivity.h"
+#include "normals.h"
 #include "silence_openmesh.h"
 
 #include <algorithm>
@@ -218,89 +220,108 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   // ---- Build the OpenMesh mesh ----
   PolyMesh& om = mesh.om;
   request_attributes(mesh);
-  om.reserve(nv, cv.size(), offsets.size() - 1);
   std::vector<int64_t> source_vertex;  // for duplicated vertices: the soup vertex they copy
-  source_vertex.reserve(nv);
-  auto add_vertex = [&](int64_t i) {
-    auto vh = om.add_vertex(s.positions[i]);
+  auto vertex_attributes = [&](OpenMesh::VertexHandle vh, int64_t i) {
     if (a.vertex_colors) om.set_color(vh, s.colors[i]);
     if (!s.vertex_normals.empty()) om.set_normal(vh, s.vertex_normals[i]);
     else if (!vnormal_from_corners.empty()) om.set_normal(vh, vnormal_from_corners[i]);
+  };
+  auto add_vertex = [&](int64_t i) {
+    auto vh = om.add_vertex(s.positions[i]);
+    vertex_attributes(vh, i);
     source_vertex.push_back(i);
     return vh;
   };
-  for (size_t i = 0; i < nv; ++i) add_vertex(static_cast<int64_t>(i));
-
-  size_t nonmanifold = 0, first_nonmanifold = 0;
-  size_t zero_area = 0, first_zero_area = 0;
-  std::vector<OpenMesh::VertexHandle> vh;
-  size_t next_repeating = 0;
-  for (size_t f = 0; f + 1 < offsets.size(); ++f) {
-    const uint32_t b = offsets[f], e = offsets[f + 1];
-    vh.clear();
-    for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(cv[k]));
-    if (next_repeating < repeating.size() && repeating[next_repeating] == f) {  // the later corners get copies
-      ++next_repeating;
-      std::unordered_set<int> seen;
-      for (auto& h : vh)
-        if (!seen.insert(h.idx()).second) h = add_vertex(source_vertex[h.idx()]);
+  // Corner k's texture coordinate and normal, on the halfedge that points to its vertex.
+  auto corner_attributes = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
+    if (a.corner_uvs) {
+      Vec2d uv(0, 0);
+      if (has_corner_uv) {
+        if (cuv[k] >= 0) uv = s.uv_pool[cuv[k]];
+      } else {
+        uv = s.vertex_uvs[cv[k]];
+      }
+      om.set_texcoord2D(h, uv);
     }
-    // Newell's normal: zero for a face with no area.
-    Vec3d nrm(0, 0, 0);
+    if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
+  };
+  size_t zero_area = 0, first_zero_area = 0;
+  auto check_area = [&](size_t f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    FanNormal fan;
     double scale = 0;
     for (uint32_t k = b; k < e; ++k) {
-      const Vec3d& p = s.positions[cv[k]];
-      const Vec3d& q = s.positions[cv[k + 1 < e ? k + 1 : b]];
-      nrm += Vec3d((p[1] - q[1]) * (p[2] + q[2]), (p[2] - q[2]) * (p[0] + q[0]), (p[0] - q[0]) * (p[1] + q[1]));
-      scale = std::max(scale, (p - q).sqrnorm());
+      fan.add(s.positions[cv[k]]);
+      scale = std::max(scale, (s.positions[cv[k]] - s.positions[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
     }
-    if (!(nrm.norm() > 1e-300) || nrm.norm() <= 1e-15 * scale) {
+    const double len = fan.normal().norm();
+    if (!(len > 1e-300) || len <= 1e-15 * scale) {
       if (zero_area++ == 0) first_zero_area = source_face(f);
     }
-    auto fh = om.add_face(vh);
-    if (!fh.is_valid()) {
-      // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own
-      // copies of its vertices (same positions and attributes), as OpenMesh's own OBJ reader does.
-      if (nonmanifold++ == 0) first_nonmanifold = source_face(f);
-      // Copies only of the vertices other faces already use: a vertex no face has yet stays itself, so the repair
-      // never leaves an original vertex isolated that the file's faces used. All copies if that still fails.
-      std::vector<OpenMesh::VertexHandle> orig = vh;
-      for (auto& h : vh)
-        if (!om.is_isolated(h)) h = add_vertex(source_vertex[h.idx()]);
-      fh = om.add_face(vh);
-      if (!fh.is_valid()) {
-        for (size_t i = 0; i < vh.size(); ++i)
-          if (vh[i] == orig[i]) vh[i] = add_vertex(source_vertex[orig[i].idx()]);
-        fh = om.add_face(vh);
-      }
-      if (!fh.is_valid())
-        throw MeshError(s.file, s.line_of_face(source_face(f)), face_prefix(s, source_face(f)) + "face could not be added");
+  };
+
+  size_t nonmanifold = 0, first_nonmanifold = 0;
+  std::vector<int> corner_he;
+  if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
+    // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
+    for (size_t i = 0; i < nv; ++i) {
+      const OpenMesh::VertexHandle vh(static_cast<int>(i));
+      om.set_point(vh, s.positions[i]);
+      vertex_attributes(vh, static_cast<int64_t>(i));
     }
-    if (!a.corner_uvs && !a.corner_normals) continue;
-    // Walk the face's halfedges in order; each points to the corner's vertex.
-    auto h0 = om.halfedge_handle(fh);
-    uint32_t k0 = b;
-    while (om.to_vertex_handle(h0) != vh[k0 - b]) ++k0;
-    auto h = h0;
-    for (uint32_t i = 0; i < e - b; ++i, h = om.next_halfedge_handle(h)) {
-      const uint32_t k = b + (k0 - b + i) % (e - b);
-      if (a.corner_uvs) {
-        Vec2d uv(0, 0);
-        if (has_corner_uv) {
-          if (cuv[k] >= 0) uv = s.uv_pool[cuv[k]];
-        } else {
-          uv = s.vertex_uvs[cv[k]];
-        }
-        om.set_texcoord2D(h, uv);
+    for (size_t f = 0; f + 1 < offsets.size(); ++f) check_area(f);
+    if (a.corner_uvs || a.corner_normals)
+      for (uint32_t k = 0; k < cv.size(); ++k) corner_attributes(k, OpenMesh::HalfedgeHandle(corner_he[k]));
+  } else {
+    om.reserve(nv, cv.size(), offsets.size() - 1);
+    source_vertex.reserve(nv);
+    for (size_t i = 0; i < nv; ++i) add_vertex(static_cast<int64_t>(i));
+    std::vector<OpenMesh::VertexHandle> vh;
+    size_t next_repeating = 0;
+    for (size_t f = 0; f + 1 < offsets.size(); ++f) {
+      const uint32_t b = offsets[f], e = offsets[f + 1];
+      vh.clear();
+      for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(cv[k]));
+      if (next_repeating < repeating.size() && repeating[next_repeating] == f) {  // the later corners get copies
+        ++next_repeating;
+        std::unordered_set<int> seen;
+        for (auto& h : vh)
+          if (!seen.insert(h.idx()).second) h = add_vertex(source_vertex[h.idx()]);
       }
-      if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
+      check_area(f);
+      auto fh = om.add_face(vh);
+      if (!fh.is_valid()) {
+        // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own
+        // copies of its vertices (same positions and attributes), as OpenMesh's own OBJ reader does.
+        if (nonmanifold++ == 0) first_nonmanifold = source_face(f);
+        // Copies only of the vertices other faces already use: a vertex no face has yet stays itself, so the repair
+        // never leaves an original vertex isolated that the file's faces used. All copies if that still fails.
+        std::vector<OpenMesh::VertexHandle> orig = vh;
+        for (auto& h : vh)
+          if (!om.is_isolated(h)) h = add_vertex(source_vertex[h.idx()]);
+        fh = om.add_face(vh);
+        if (!fh.is_valid()) {
+          for (size_t i = 0; i < vh.size(); ++i)
+            if (vh[i] == orig[i]) vh[i] = add_vertex(source_vertex[orig[i].idx()]);
+          fh = om.add_face(vh);
+        }
+        if (!fh.is_valid())
+          throw MeshError(s.file, s.line_of_face(source_face(f)), face_prefix(s, source_face(f)) + "face could not be added");
+      }
+      if (!a.corner_uvs && !a.corner_normals) continue;
+      // Walk the face's halfedges in order; each points to the corner's vertex.
+      auto h0 = om.halfedge_handle(fh);
+      uint32_t k0 = b;
+      while (om.to_vertex_handle(h0) != vh[k0 - b]) ++k0;
+      auto h = h0;
+      for (uint32_t i = 0; i < e - b; ++i, h = om.next_halfedge_handle(h)) corner_attributes(b + (k0 - b + i) % (e - b), h);
     }
   }
   if (repeating_faces > 0)
     warnings.add(s.file, s.line_of_face(first_repeating_face),
                  std::to_string(repeating_faces) + " face(s) repeating a vertex were given their own copies of it (first: face " +
                      std::to_string(first_repeating_face) + ")");
-  if (om.n_vertices() > nv) {
+  if (om.n_vertices() > nv) {  // (only the one-by-one path makes copies)
     mesh.source_vertex.resize(om.n_vertices());
     for (size_t v = 0; v < source_vertex.size(); ++v) mesh.source_vertex[v] = static_cast<int>(source_vertex[v]);
   }

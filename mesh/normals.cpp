@@ -6,18 +6,9 @@
 namespace texmap {
 
 Vec3d newell_normal(const PolyMesh& om, OpenMesh::FaceHandle f) {
-  // About the first vertex, so far-from-origin meshes keep their precision.
-  auto h0 = om.halfedge_handle(f);
-  const Vec3d o = om.point(om.to_vertex_handle(h0));
-  Vec3d n(0, 0, 0);
-  auto h = om.next_halfedge_handle(h0);
-  Vec3d prev = om.point(om.to_vertex_handle(h)) - o;
-  for (h = om.next_halfedge_handle(h); h != h0; h = om.next_halfedge_handle(h)) {
-    const Vec3d cur = om.point(om.to_vertex_handle(h)) - o;
-    n += cross(prev, cur);
-    prev = cur;
-  }
-  return n;
+  FanNormal n;
+  for (auto v : om.fv_range(f)) n.add(om.point(v));
+  return n.normal();
 }
 
 std::vector<Vec3d> vertex_normals(const PolyMesh& om, NormalWeighting w) {

@@ -9,6 +9,28 @@ namespace texmap {
 
 enum class NormalWeighting { Angle, Area, Face };
 
+// The normal of a polygon from its corners in order: the sum of its fan's cross products about the first corner
+// (Newell's normal, taken about a corner so that far-from-origin meshes keep their precision). Its direction is the
+// polygon's orientation, its length twice the (projected) area; zero for a polygon with no area. The one face-normal
+// routine: the OpenMesh face, the reader's zero-area check, the soups of refinement and displacement all use it.
+class FanNormal {
+ public:
+  void add(const Vec3d& p) {
+    if (count_++ == 0) {
+      origin_ = p;
+      return;
+    }
+    const Vec3d d = p - origin_;
+    if (count_ > 2) sum_ += cross(prev_, d);
+    prev_ = d;
+  }
+  const Vec3d& normal() const { return sum_; }
+
+ private:
+  Vec3d origin_{0, 0, 0}, prev_{0, 0, 0}, sum_{0, 0, 0};
+  int count_ = 0;
+};
+
 // Newell's normal of face f: its direction is the face's orientation, its length twice the (projected) area.
 // Zero for a face with no area.
 Vec3d newell_normal(const PolyMesh& om, OpenMesh::FaceHandle f);

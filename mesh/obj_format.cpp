@@ -6,9 +6,13 @@
 #include "formats.h"
 
 #include "atomic_file.h"
+#include "block_writer.h"
 #include "file_bytes.h"
 #include "mesh_soup.h"
 #include "text_number.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -403,112 +407,140 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   buf += "# written by texmap\n";
   const FaceGroups& groups = mesh.groups;
   for (const std::string& lib : material_libraries(groups, path, opt, report)) buf += "mtllib " + lib + "\n";
-  for (auto v : om.vertices()) {
-    const Vec3d& p = om.point(v);
-    buf += "v ";
-    append_numbers(buf, p, 3);
-    if (a.vertex_colors) {
-      const Vec4uc c = om.color(v);
-      for (int i = 0; i < 3; ++i) {
-        buf += ' ';
-        append_number(buf, c[i] / 255.0);
+  flush(true);
+  write_blocks(out, om.n_vertices(), [&](size_t b, size_t e, std::string& t) {
+    for (size_t i = b; i < e; ++i) {
+      const OpenMesh::VertexHandle v(static_cast<int>(i));
+      t += "v ";
+      append_numbers(t, om.point(v), 3);
+      if (a.vertex_colors) {
+        const Vec4uc c = om.color(v);
+        for (int k = 0; k < 3; ++k) {
+          t += ' ';
+          append_number(t, c[k] / 255.0);
+        }
       }
+      t += '\n';
     }
-    buf += '\n';
-    flush(false);
-  }
+  });
   if (a.vertex_colors && a.color_alpha) report.notes.push_back("OBJ has no alpha channel: vertex alpha not written");
 
-  // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex.
-  const size_t nh = om.n_halfedges();
+  // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, numbered in vertex
+  // order: each vertex's distinct values counted first (in parallel), then numbered and written.
+  const size_t nh = om.n_halfedges(), nv = om.n_vertices();
   std::vector<int64_t> vt_of(a.corner_uvs ? nh : 0, -1), vn_of(a.corner_normals ? nh : 0, -1);
-  int64_t nvt = 0, nvn = 0;
-  std::vector<OpenMesh::HalfedgeHandle> seen;
   if (a.corner_uvs || a.corner_normals) {
-    for (auto v : om.vertices()) {
-      // Corners of v: incoming halfedges that have a face.
-      seen.clear();
-      for (auto h : om.vih_range(v))
-        if (!om.is_boundary(h)) seen.push_back(h);
-      for (size_t i = 0; i < seen.size(); ++i) {
-        const auto h = seen[i];
-        if (a.corner_uvs) {
-          for (size_t j = 0; j < i; ++j)
-            if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) {
-              vt_of[h.idx()] = vt_of[seen[j].idx()];
-              break;
-            }
-          if (vt_of[h.idx()] < 0) {
-            vt_of[h.idx()] = ++nvt;
-            const Vec2d t = om.texcoord2D(h);
-            buf += "vt ";
-            append_numbers(buf, t, 2);
-            buf += '\n';
+    // Per vertex: its corners (incoming halfedges that have a face) get the index of their value's first corner
+    // among them, counted from 0; `count` the distinct values.
+    std::vector<uint32_t> vt_count(nv + 1, 0), vn_count(nv + 1, 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 4096), [&](const tbb::blocked_range<size_t>& r) {
+      std::vector<OpenMesh::HalfedgeHandle> seen;
+      for (size_t i = r.begin(); i < r.end(); ++i) {
+        seen.clear();
+        for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
+          if (!om.is_boundary(h)) seen.push_back(h);
+        for (size_t c = 0; c < seen.size(); ++c) {
+          const auto h = seen[c];
+          if (a.corner_uvs) {
+            for (size_t j = 0; j < c; ++j)
+              if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) {
+                vt_of[h.idx()] = vt_of[seen[j].idx()];
+                break;
+              }
+            if (vt_of[h.idx()] < 0) vt_of[h.idx()] = vt_count[i + 1]++;
           }
-        }
-        if (a.corner_normals) {
-          for (size_t j = 0; j < i; ++j)
-            if (om.normal(seen[j]) == om.normal(h)) {
-              vn_of[h.idx()] = vn_of[seen[j].idx()];
-              break;
-            }
-          if (vn_of[h.idx()] < 0) {
-            vn_of[h.idx()] = ++nvn;
-            const Vec3d n = om.normal(h);
-            buf += "vn ";
-            append_numbers(buf, n, 3);
-            buf += '\n';
+          if (a.corner_normals) {
+            for (size_t j = 0; j < c; ++j)
+              if (om.normal(seen[j]) == om.normal(h)) {
+                vn_of[h.idx()] = vn_of[seen[j].idx()];
+                break;
+              }
+            if (vn_of[h.idx()] < 0) vn_of[h.idx()] = vn_count[i + 1]++;
           }
         }
       }
-      flush(false);
-    }
+    });
+    std::vector<int64_t> vt_base(nv + 1, 0), vn_base(nv + 1, 0);
+    for (size_t i = 0; i < nv; ++i) vt_base[i + 1] = vt_base[i] + vt_count[i + 1], vn_base[i + 1] = vn_base[i] + vn_count[i + 1];
+    write_blocks(out, nv, [&](size_t b, size_t e, std::string& t) {
+      std::vector<OpenMesh::HalfedgeHandle> seen;
+      for (size_t i = b; i < e; ++i) {
+        int64_t next_vt = 0, next_vn = 0;  // a corner whose value is new at this vertex gets the next number
+        for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i)))) {
+          if (om.is_boundary(h)) continue;
+          if (a.corner_uvs) {
+            const int64_t local = vt_of[h.idx()];
+            if (local == next_vt) {
+              ++next_vt;
+              t += "vt ";
+              append_numbers(t, om.texcoord2D(h), 2);
+              t += '\n';
+            }
+            vt_of[h.idx()] = vt_base[i] + local + 1;
+          }
+          if (a.corner_normals) {
+            const int64_t local = vn_of[h.idx()];
+            if (local == next_vn) {
+              ++next_vn;
+              t += "vn ";
+              append_numbers(t, om.normal(h), 3);
+              t += '\n';
+            }
+            vn_of[h.idx()] = vn_base[i] + local + 1;
+          }
+        }
+      }
+    });
   }
   if (a.vertex_normals && !a.corner_normals) {
-    for (auto v : om.vertices()) {
-      const Vec3d n = om.normal(v);
-      buf += "vn ";
-      append_numbers(buf, n, 3);
-      buf += '\n';
-      flush(false);
-    }
+    write_blocks(out, nv, [&](size_t b, size_t e, std::string& t) {
+      for (size_t i = b; i < e; ++i) {
+        t += "vn ";
+        append_numbers(t, om.normal(OpenMesh::VertexHandle(static_cast<int>(i))), 3);
+        t += '\n';
+      }
+    });
   }
   const bool vertex_vn = a.vertex_normals && !a.corner_normals;
   // o / g / usemtl / s before the first face they apply to, and again wherever they change.
   const bool has_groups = !groups.face.empty() && groups.face.size() == om.n_faces();
-  std::array<int, 4> state{-1, -1, -1, -1};
   static const char* const kStatement[4] = {"o ", "g ", "usemtl ", "s "};
-  for (auto f : om.faces()) {
-    if (has_groups) {
-      const auto& g = groups.face[static_cast<size_t>(f.idx())];
-      for (int k = 0; k < 4; ++k) {
-        if (g[k] == state[k]) continue;
-        if (g[k] >= 0) buf += kStatement[k] + groups.names[k][static_cast<size_t>(g[k])] + "\n";
-        else if (k == FaceGroups::Smoothing) buf += "s off\n";
-        else if (k == FaceGroups::Group) buf += "g default\n";
-        state[k] = g[k];
-      }
-    }
-    buf += 'f';
-    for (auto h : om.fh_range(f)) {
-      buf += ' ';
-      const long long vi = om.to_vertex_handle(h).idx() + 1;
-      append_number(buf, vi);
-      if (a.corner_uvs || a.corner_normals || vertex_vn) {
-        buf += '/';
-        if (a.corner_uvs) append_number(buf, static_cast<long long>(vt_of[h.idx()]));
-        if (a.corner_normals) {
-          buf += '/';
-          append_number(buf, static_cast<long long>(vn_of[h.idx()]));
-        } else if (vertex_vn) {
-          buf += '/';
-          append_number(buf, vi);
+  write_blocks(out, om.n_faces(), [&](size_t b, size_t e, std::string& t) {
+    // The statements in force before face b: those of face b - 1.
+    std::array<int, 4> state{-1, -1, -1, -1};
+    if (has_groups && b > 0) state = groups.face[b - 1];
+    for (size_t fi = b; fi < e; ++fi) {
+      const OpenMesh::FaceHandle f(static_cast<int>(fi));
+      if (has_groups) {
+        const auto& g = groups.face[fi];
+        for (int k = 0; k < 4; ++k) {
+          if (g[k] == state[k]) continue;
+          if (g[k] >= 0) t += kStatement[k] + groups.names[k][static_cast<size_t>(g[k])] + "\n";
+          else if (k == FaceGroups::Smoothing) t += "s off\n";
+          else if (k == FaceGroups::Group) t += "g default\n";
+          state[k] = g[k];
         }
       }
+      t += 'f';
+      for (auto h : om.fh_range(f)) {
+        t += ' ';
+        const long long vi = om.to_vertex_handle(h).idx() + 1;
+        append_number(t, vi);
+        if (a.corner_uvs || a.corner_normals || vertex_vn) {
+          t += '/';
+          if (a.corner_uvs) append_number(t, static_cast<long long>(vt_of[h.idx()]));
+          if (a.corner_normals) {
+            t += '/';
+            append_number(t, static_cast<long long>(vn_of[h.idx()]));
+          } else if (vertex_vn) {
+            t += '/';
+            append_number(t, vi);
+          }
+        }
+      }
+      t += '\n';
     }
-    buf += '\n';
-    flush(false);
-  }
+  });
   // Subdivision sharpness as OpenSubdiv's tags (0-based vertex indices).
   const SharpnessTags& sh = mesh.sharpness;
   for (size_t i = 0; i < sh.crease_edges.size(); ++i) {

@@ -1,6 +1,7 @@
 #include "displace.h"
 
-#include "mapping/polygon_soup.h"
+#include "mapping/refine/polygon_soup.h"
+#include "mapping/refine/refine_loop.h"
 #include "mesh/diagnostics.h"
 #include "mesh/normals.h"
 
@@ -223,48 +224,38 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
   rep.tolerance = opt.tolerance > 0 ? opt.tolerance : 1e-3 * (hi - lo).norm();
   std::vector<double> d, dc, spacing, obj_spacing;
   if (opt.uniform > 0) g = fan_triangulate(g);  // so that every round is a clean 1-to-4 split of every triangle
-  while (true) {
-    vertex_displacements(g, src, opt, d, dc, spacing, obj_spacing, nullptr, nullptr);
-    std::unordered_map<uint64_t, int> marks;
-    if (opt.uniform >= 0) {
-      if (rep.rounds >= opt.uniform) {
-        rep.stop_reason = "uniform level reached";
+  // Uniform levels: every edge marked each round, until the level (the face limit still applies, rounds do not).
+  const bool uniform = opt.uniform >= 0;
+  const RefineLimits limits{opt.max_faces, uniform ? std::numeric_limits<int>::max() : opt.max_rounds};
+  std::unordered_map<uint64_t, int> marks;
+  const RefineStop stop = refine_until<Polygons>(
+      limits, rep.rounds, uniform ? RefineStop::Level : RefineStop::Tolerance,
+      [&] {
+        vertex_displacements(g, src, opt, d, dc, spacing, obj_spacing, nullptr, nullptr);
+        marks.clear();
+        if (uniform) {
+          if (rep.rounds >= opt.uniform) return false;
+          for (size_t f = 0; f < g.faces(); ++f)
+            for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k)
+              marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < g.offs[f + 1] ? k + 1 : g.offs[f]]), -1);
+          return true;
+        }
         const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
-        std::unordered_map<uint64_t, int> none;
-        rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
-        break;
-      }
-      for (size_t f = 0; f < g.faces(); ++f)
-        for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k)
-          marks.emplace(EdgeKey::of(g.cv[k], g.cv[k + 1 < g.offs[f + 1] ? k + 1 : g.offs[f]]), -1);
-    } else {
-      const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
-      rep.estimated_error = measure(t, marks, rep.tolerance);
-      if (marks.empty()) {
-        rep.stop_reason = "tolerance reached";
-        break;
-      }
-      if (rep.rounds >= opt.max_rounds) {
-        rep.tolerance_reached = false;
-        rep.stop_reason = "round limit";
-        break;
-      }
-    }
-    // --max-faces is a limit, never overshot: a round that would pass it is not taken.
-    Polygons next = split(g, marks, true);
-    if (next.faces() > opt.max_faces) {
-      rep.tolerance_reached = opt.uniform >= 0 ? rep.tolerance_reached : false;
-      rep.stop_reason = "face limit";
-      if (opt.uniform >= 0) {
-        const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
-        std::unordered_map<uint64_t, int> none;
-        rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
-      }
-      break;
-    }
-    g = std::move(next);
-    ++rep.rounds;
-    if (opt.progress) opt.progress(rep.rounds, g.faces());
+        rep.estimated_error = measure(t, marks, rep.tolerance);
+        return !marks.empty();
+      },
+      [&] { return std::optional<Polygons>(split(g, marks, true)); },
+      [](const Polygons& next) { return static_cast<double>(next.faces()); },
+      [&](Polygons&& next) {
+        g = std::move(next);
+        if (opt.progress) opt.progress(rep.rounds + 1, g.faces());
+      });
+  rep.stop_reason = stop_reason(stop);
+  rep.tolerance_reached = uniform || target_met(stop);
+  if (uniform) {  // the error the uniform level leaves, measured at the output's test points
+    const Tester t{g, src, opt, d, dc, spacing, obj_spacing};
+    std::unordered_map<uint64_t, int> none;
+    rep.estimated_error = measure(t, none, std::numeric_limits<double>::infinity());
   }
   vertex_displacements(g, src, opt, d, dc, spacing, obj_spacing, &rep.seam_positions, &rep.seam_gap);
   if (!had_uv) rep.seam_positions = 0, rep.seam_gap = 0;
@@ -274,17 +265,13 @@ DisplaceReport displace_mesh(Mesh& mesh, const HeightSource& src, bool needs_uv,
   for (size_t v = 0; v < g.nv; ++v) g.P_own[v] += d[v] * g.N[v];
   g.P = g.P_own.data();
   const bool had_normals = mesh.attrs.vertex_normals || mesh.attrs.corner_normals;
-  Mesh out = to_mesh(mesh, g, g.old_uv);
+  Mesh out = to_mesh(mesh, g, g.old_uv, rep.warnings);
   if (!had_uv) out.attrs.corner_uvs = false;  // the zeros were only carried along
   // Flipped faces: the displaced face's normal against the same face before.
   for (size_t f = 0; f < g.faces(); ++f) {
-    Vec3d n0(0, 0, 0), n1(0, 0, 0);
-    const uint32_t b = g.offs[f], e = g.offs[f + 1];
-    for (uint32_t k = b + 1; k + 1 < e; ++k) {
-      n0 += cross(before[g.cv[k]] - before[g.cv[b]], before[g.cv[k + 1]] - before[g.cv[b]]);
-      n1 += cross(g.P[g.cv[k]] - g.P[g.cv[b]], g.P[g.cv[k + 1]] - g.P[g.cv[b]]);
-    }
-    rep.flipped_faces += dot(n0, n1) < 0;
+    FanNormal n0;
+    for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n0.add(before[g.cv[k]]);
+    rep.flipped_faces += dot(n0.normal(), poly_normal(g, f)) < 0;
   }
   if (had_normals) {
     out.attrs.vertex_normals = true;

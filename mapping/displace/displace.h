@@ -16,7 +16,9 @@
 // That gap is measured and reported on its own (DisplaceReport::seam_gap).
 #pragma once
 
+#include "mapping/refine/refine_loop.h"
 #include "mapping/texture/texture.h"
+#include "mesh/diagnostics.h"
 #include "mesh/mesh.h"
 
 #include <functional>
@@ -29,7 +31,7 @@ struct DisplaceOptions {
   double midlevel = 0;
   double tolerance = 0;    // object units; 0 = 1e-3 of the bounding-box diagonal
   size_t max_faces = 5000000;   // a limit: a round that would pass it is not taken
-  int max_rounds = 40;
+  int max_rounds = kDefaultMaxRounds;  // (not applied to uniform levels)
   int uniform = -1;        // >= 0: split every face this many times instead (each edge into 2^LEVEL), the baseline
   Filter filter = Filter::EWA;
   int channel = 0;
@@ -42,10 +44,12 @@ struct DisplaceReport {
   double tolerance = 0;          // the one used
   double estimated_error = 0;    // largest chord error at the test points of the output
   bool tolerance_reached = true;
-  std::string stop_reason;       // "tolerance reached", "face limit", "round limit", "uniform level reached"
+  std::string stop_reason;       // stop_reason(RefineStop): "tolerance reached", "face limit", "round limit",
+                                 // "uniform level reached"
   size_t seam_positions = 0;     // positions whose corners carry different UVs (displaced by their mean sample)
   double seam_gap = 0;           // the largest difference between the displacements sampled at one seam position
   size_t flipped_faces = 0;      // faces whose normal turned by more than 90 degrees
+  Warnings warnings;             // from building the displaced mesh (zero-area faces, ...)
 };
 
 // Displaces `mesh` in place by a map (requires corner UVs; MeshError otherwise). Normals are recomputed from the new

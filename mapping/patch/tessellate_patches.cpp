@@ -6,6 +6,7 @@
 #include "mesh/normals.h"
 
 #include "mapping/patch/bfr_types.h"
+#include "mapping/refine/refine_loop.h"
 #include <opensubdiv/bfr/tessellation.h>
 
 #include <tbb/parallel_for.h>
@@ -258,22 +259,9 @@ int grown(int r, double err, double tol, int max_rate) {
   return static_cast<int>(std::min<double>(max_rate, std::max<double>(r + 1, want)));
 }
 
-}  // namespace
-
-PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOptions& opt, const std::string& source) {
+// Rates: uniform (--rate), or grown round by round where the test points are over the tolerance.
+Rates choose_rates(const PatchSet& set, const Tessellator& tz, const TessellateOptions& opt, TessellateReport& rep) {
   const size_t nf = set.num_faces();
-  if (!opt.face_varying_uv && (!opt.atlas || opt.atlas->tiles.size() != nf))
-    throw UsageError("internal: patch UVs need one atlas tile per face");
-  if (opt.face_varying_uv && !set.has_face_varying_uv()) throw MeshError(source, "the input has no face-varying UVs");
-  if (opt.tolerance <= 0 && opt.rate < 1) throw UsageError(field("TessellateOptions::rate") + " must be at least 1");
-  if (opt.tolerance > 0 && (opt.min_rate < 1 || opt.max_rate < opt.min_rate))
-    throw UsageError(field("TessellateOptions::min_rate") + " must be at least 1 and at most " + field("TessellateOptions::max_rate"));
-  TessellateReport rep;
-  std::vector<int> out_base_face;
-  rep.faces_in = nf;
-  for (size_t f = 0; f < nf; ++f) rep.faces_without_surface += !set.face_has_surface(f);
-  rep.tolerance = opt.tolerance;
-  const Tessellator tz(set, opt);
   Rates r;
   const int r0 = opt.tolerance > 0 ? opt.min_rate : opt.rate;
   r.edge.assign(set.num_edges(), r0);
@@ -297,57 +285,75 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
     throw UsageError(field("TessellateOptions::rate") + " " + std::to_string(opt.rate) + " would make about " +
                      std::to_string(static_cast<long long>(estimate)) + " faces, more than the limit of " +
                      std::to_string(opt.max_faces) + " (raise " + field("TessellateOptions::max_faces") + " if you mean it)");
-  const auto t_start = std::chrono::steady_clock::now();
   measure_dirty();
   if (opt.tolerance > 0) {
     const double tol = opt.tolerance;
-    while (true) {
-      std::vector<int> edge_new = r.edge;
-      auto inner_new = r.inner;
-      size_t over = 0;
-      for (size_t f = 0; f < nf; ++f) {
-        const auto& e = err[f];
-        if (!(e.max > tol)) continue;
-        ++over;
-        for (int k = 0; k < set.face_size(f); ++k) {
-          if (!(e.edge[k] > tol)) continue;
-          const int id = set.face_edge(f, k);
-          edge_new[id] = std::max(edge_new[id], grown(r.edge[id], e.edge[k], tol, opt.max_rate));
-        }
-        for (int k = 0; k < 2; ++k)
-          if (e.inner[k] > tol) inner_new[f][k] = grown(r.inner[f][k], e.inner[k], tol, opt.max_rate);
-      }
-      if (over == 0) break;
-      std::fill(dirty.begin(), dirty.end(), 0);
-      bool changed = false;
-      for (size_t f = 0; f < nf; ++f) {
-        bool d = inner_new[f] != r.inner[f];
-        for (int k = 0; k < set.face_size(f); ++k) d = d || edge_new[set.face_edge(f, k)] != r.edge[set.face_edge(f, k)];
-        dirty[f] = d;
-        changed = changed || d;
-      }
-      if (!changed || rep.rounds >= 40) {  // every failing rate is at --max-rate
-        rep.tolerance_reached = false;
-        break;
-      }
-      if (estimated_faces(set, edge_new, inner_new) > static_cast<double>(opt.max_faces)) {
-        rep.tolerance_reached = false;
-        rep.stopped_at_max_faces = true;
-        break;
-      }
-      r.edge.swap(edge_new);
-      r.inner.swap(inner_new);
-      ++rep.rounds;
-      measure_dirty();
-      if (opt.progress) opt.progress(rep.rounds, over);
-    }
+    Rates next;       // what the failing test points ask for
+    size_t over = 0;  // faces over the tolerance
+    const RefineStop stop = refine_until<Rates>(
+        RefineLimits{opt.max_faces, opt.max_rounds}, rep.rounds, RefineStop::Tolerance,
+        [&] {
+          next = r;
+          over = 0;
+          for (size_t f = 0; f < nf; ++f) {
+            const auto& e = err[f];
+            if (!(e.max > tol)) continue;
+            ++over;
+            for (int k = 0; k < set.face_size(f); ++k) {
+              if (!(e.edge[k] > tol)) continue;
+              const int id = set.face_edge(f, k);
+              next.edge[id] = std::max(next.edge[id], grown(r.edge[id], e.edge[k], tol, opt.max_rate));
+            }
+            for (int k = 0; k < 2; ++k)
+              if (e.inner[k] > tol) next.inner[f][k] = grown(r.inner[f][k], e.inner[k], tol, opt.max_rate);
+          }
+          return over > 0;
+        },
+        [&]() -> std::optional<Rates> {
+          bool changed = false;
+          for (size_t f = 0; f < nf; ++f) {
+            bool d = next.inner[f] != r.inner[f];
+            for (int k = 0; k < set.face_size(f); ++k) d = d || next.edge[set.face_edge(f, k)] != r.edge[set.face_edge(f, k)];
+            dirty[f] = d;
+            changed = changed || d;
+          }
+          if (!changed) return std::nullopt;  // every failing rate is at the maximum rate
+          return std::move(next);
+        },
+        [&](const Rates& n) { return estimated_faces(set, n.edge, n.inner); },
+        [&](Rates&& n) {
+          r = std::move(n);
+          measure_dirty();
+          if (opt.progress) opt.progress(rep.rounds + 1, over);
+        });
+    rep.stop_reason = stop_reason(stop);
+    rep.tolerance_reached = target_met(stop);
+    rep.stopped_at_max_faces = stop == RefineStop::FaceLimit;
   }
   rep.evaluations = evals;
   for (size_t f = 0; f < nf; ++f) rep.max_error = std::max(rep.max_error, err[f].max);
   err.clear();
   err.shrink_to_fit();
 
-  const auto t_rates = std::chrono::steady_clock::now();
+  return r;
+}
+
+// The points of every face at those rates (shared ids for cage vertices and edge points, then each face's
+// interior points; each evaluated once, by its owner), as a soup with per-coordinate derivatives.
+struct TessellatedPoints {
+  MeshSoup soup;
+  std::vector<Vec3d> du, dv, ou, ov;  // per face coordinate (when derivatives / frames)
+  std::vector<int> base_face;         // per facet
+  size_t facets = 0;
+};
+
+TessellatedPoints assemble_points(const PatchSet& set, const Tessellator& tz, const Rates& r, const TessellateOptions& opt,
+                                  const std::string& source, TessellateReport& rep) {
+  const size_t nf = set.num_faces();
+  TessellatedPoints pts;
+  MeshSoup& soup = pts.soup;
+  std::vector<int>& out_base_face = pts.base_face;
+  std::vector<Vec3d>&du = pts.du, &dv = pts.dv, &ou = pts.ou, &ov = pts.ov;
   // ---- The output: shared ids for cage vertices and edge points, then each face's interior points. ----
   const size_t nv = set.num_vertices(), ne = set.num_edges();
   std::vector<size_t> edge_base(ne + 1, 0);
@@ -413,7 +419,6 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   for (size_t f = nf; f-- > 0;)
     for (size_t id : fo[f].id) owner[id] = static_cast<uint32_t>(f);
 
-  MeshSoup soup;
   soup.file = source;
   soup.positions.resize(nout);
   soup.vertex_normals.resize(nout);
@@ -421,8 +426,8 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   soup.corner_vertex.resize(ncorners);
   soup.corner_uv.resize(ncorners);
   soup.face_offsets.resize(nfacets + 1);
-  std::vector<Vec3d> du(opt.derivatives ? ncoords : 0), dv(du.size());
-  std::vector<Vec3d> ou(opt.frames ? ncoords : 0), ov(ou.size());
+  du.resize(opt.derivatives ? ncoords : 0), dv.resize(du.size());
+  ou.resize(opt.frames ? ncoords : 0), ov.resize(ou.size());
   out_base_face.resize(nfacets);
   // Displaced points shared by several faces: each face's own target, summed afterwards.
   std::vector<Vec3d> shared_sum(opt.displacement ? nout : 0, Vec3d(0, 0, 0));
@@ -500,18 +505,27 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   for (const Vec3d& n : soup.vertex_normals) rep.degenerate_normals += n == Vec3d(0, 0, 0);
   fo.clear();
   fo.shrink_to_fit();
+  pts.facets = nfacets;
+  return pts;
+}
+
+// The OpenMesh mesh of the points, with each corner's derivatives and frame on its halfedge.
+PatchTessellation build_output(TessellatedPoints&& pts, const TessellateOptions& opt, const std::string& source,
+                               TessellateReport& rep) {
+  MeshSoup& soup = pts.soup;
+  const std::vector<Vec3d>&du = pts.du, &dv = pts.dv, &ou = pts.ou, &ov = pts.ov;
+  const size_t nfacets = pts.facets;
   // Corner attributes per halfedge afterwards: keep each corner's face coordinate and position to match them.
   std::vector<int64_t> corner_coord;
   if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
   const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
   const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
   const std::vector<uint32_t> offs = (opt.derivatives || opt.frames) ? soup.face_offsets : std::vector<uint32_t>();
-  const auto t_points = std::chrono::steady_clock::now();
-  Warnings w;
+  Warnings w;  // (a tessellation is manifold: build_mesh finds nothing to warn of)
   // Constructed in place: OpenMesh meshes copy rather than move.
   PatchTessellation out{build_mesh(std::move(soup), w), {}, {}, {}, {}};
   out.mesh.source = source;
-  out.base_face = std::move(out_base_face);
+  out.base_face = std::move(pts.base_face);
   PolyMesh& om = out.mesh.om;
   if (om.n_faces() != nfacets) throw MeshError(source, "internal: the tessellation lost faces while building the mesh");
   if (opt.derivatives || opt.frames) {
@@ -540,6 +554,30 @@ PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOption
   }
   rep.faces_out = om.n_faces();
   rep.vertices_out = om.n_vertices();
+  return out;
+}
+
+}  // namespace
+
+PatchTessellation tessellate_patches(const PatchSet& set, const TessellateOptions& opt, const std::string& source) {
+  const size_t nf = set.num_faces();
+  if (!opt.face_varying_uv && (!opt.atlas || opt.atlas->tiles.size() != nf))
+    throw UsageError("internal: patch UVs need one atlas tile per face");
+  if (opt.face_varying_uv && !set.has_face_varying_uv()) throw MeshError(source, "the input has no face-varying UVs");
+  if (opt.tolerance <= 0 && opt.rate < 1) throw UsageError(field("TessellateOptions::rate") + " must be at least 1");
+  if (opt.tolerance > 0 && (opt.min_rate < 1 || opt.max_rate < opt.min_rate))
+    throw UsageError(field("TessellateOptions::min_rate") + " must be at least 1 and at most " + field("TessellateOptions::max_rate"));
+  TessellateReport rep;
+  rep.faces_in = nf;
+  for (size_t f = 0; f < nf; ++f) rep.faces_without_surface += !set.face_has_surface(f);
+  rep.tolerance = opt.tolerance;
+  const Tessellator tz(set, opt);
+  const auto t_start = std::chrono::steady_clock::now();
+  const Rates r = choose_rates(set, tz, opt, rep);
+  const auto t_rates = std::chrono::steady_clock::now();
+  TessellatedPoints pts = assemble_points(set, tz, r, opt, source, rep);
+  const auto t_points = std::chrono::steady_clock::now();
+  PatchTessellation out = build_output(std::move(pts), opt, source, rep);
   const auto t_end = std::chrono::steady_clock::now();
   auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   rep.seconds_rates = sec(t_start, t_rates);

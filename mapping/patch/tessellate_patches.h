@@ -20,6 +20,7 @@
 
 #include "mapping/patch/patch_atlas.h"
 #include "mapping/patch/patch_set.h"
+#include "mapping/refine/refine_loop.h"
 
 #include <functional>
 #include <string>
@@ -32,6 +33,7 @@ struct TessellateOptions {
   int min_rate = 1;          // tolerance mode: the rate every edge starts from
   int max_rate = 256;        // tolerance mode: no edge or interior goes beyond this
   size_t max_faces = 20000000;  // --rate: refused above this; --tolerance: rounds stop before exceeding it
+  int max_rounds = kDefaultMaxRounds;  // --tolerance: rounds of rate growth at most
   bool face_varying_uv = false;       // UVs from the set's face-varying channel
   bool quads = false;                 // keep Bfr's quads (a rate-r quad face: r x r quads) instead of triangles
   bool derivatives = true;            // fill mesh.corner_du / corner_dv (48 bytes per halfedge)
@@ -51,6 +53,7 @@ struct TessellateReport {
   double max_error = 0;          // largest distance at the test points (object units)
   bool tolerance_reached = true;
   bool stopped_at_max_faces = false;
+  std::string stop_reason;       // --tolerance: stop_reason(RefineStop) ("rate limit": what fails is at max_rate)
   int min_edge_rate = 0, max_edge_rate = 0;
   double mean_edge_rate = 0;
   size_t evaluations = 0;        // surface evaluations, tests included

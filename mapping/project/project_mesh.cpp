@@ -1,7 +1,8 @@
 #include "project_mesh.h"
 
 #include "fit_surface.h"
-#include "mapping/polygon_soup.h"
+#include "mapping/refine/polygon_soup.h"
+#include "mapping/refine/refine_loop.h"
 #include "seam_unwrap.h"
 #include "mesh/centroid.h"
 #include "mesh/diagnostics.h"
@@ -549,7 +550,6 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   std::vector<Vec2d> uv;
   std::vector<char> pole;
   AssignStats st;
-  std::unordered_map<uint64_t, int> all_splits;  // every edge split, over all rounds: edge key -> its midpoint
   try {
     std::vector<char> winds;
     assign(cx, g, uv, pole, st, &winds);
@@ -560,9 +560,10 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
     for (size_t f = 0; f < winds.size(); ++f) {
       if (!winds[f]) continue;
       const uint32_t b = g.offs[f], e = g.offs[f + 1];
-      Vec3d n(0, 0, 0);
+      FanNormal fan;  // in the surface's frame
+      for (uint32_t k = b; k < e; ++k) fan.add(fr.local(g.P[g.cv[k]]));
+      const Vec3d& n = fan.normal();
       const Vec3d l0 = fr.local(g.P[g.cv[b]]);
-      for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(fr.local(g.P[g.cv[k]]) - l0, fr.local(g.P[g.cv[k + 1]]) - l0);
       if (!(std::abs(n[2]) > 1e-9 * n.norm())) continue;  // parallel to the axis: the axis does not cross it
       const double t = dot(n, l0) / n[2];
       at.emplace_back(static_cast<uint32_t>(f), fr.world(Vec3d(0, 0, t)));
@@ -591,36 +592,24 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
       }
     }
     if (opt.max_uv_error > 0) {
-      while (true) {
-        std::unordered_map<uint64_t, int> marks;
-        rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, marks);
-        if (marks.empty()) {
-          rep.stop_reason = "tolerance reached";
-          break;
-        }
-        if (g.faces() >= opt.max_faces) {
-          rep.refine_capped = true;
-          rep.stop_reason = "face limit";
-          break;
-        }
-        if (rep.refine_rounds >= opt.max_rounds) {
-          rep.refine_capped = true;
-          rep.stop_reason = "round limit";
-          break;
-        }
-        Polygons next = split(g, marks);
-        if (next.faces() > opt.max_faces) {  // a limit, never overshot: the round that would pass it is not taken
-          rep.refine_capped = true;
-          rep.stop_reason = "face limit";
-          break;
-        }
-        g = std::move(next);
-        for (const auto& [key, mid] : marks) all_splits.emplace(key, mid);
-        ++rep.refine_rounds;
-        if (opt.progress) opt.progress(rep.refine_rounds, g.faces());
-        st = AssignStats{};
-        assign(cx, g, uv, pole, st);
-      }
+      std::unordered_map<uint64_t, int> marks;
+      const RefineStop stop = refine_until<Polygons>(
+          RefineLimits{opt.max_faces, opt.max_rounds}, rep.refine_rounds, RefineStop::Tolerance,
+          [&] {
+            marks.clear();
+            rep.max_uv_error = measure(cx, g, uv, pole, opt.max_uv_error, marks);
+            return !marks.empty();
+          },
+          [&] { return std::optional<Polygons>(split(g, marks)); },
+          [](const Polygons& next) { return static_cast<double>(next.faces()); },
+          [&](Polygons&& next) {
+            g = std::move(next);
+            if (opt.progress) opt.progress(rep.refine_rounds + 1, g.faces());
+            st = AssignStats{};
+            assign(cx, g, uv, pole, st);
+          });
+      rep.stop_reason = stop_reason(stop);
+      rep.refine_capped = !target_met(stop);
     }
   } catch (const MeshError& e) {
     throw MeshError(mesh.source, e.diagnostic().message);
@@ -641,10 +630,8 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   rep.distance_mean = st.distances ? st.dist_sum / st.distances : 0;
 
   if (rep.faces_after != rep.faces_before) {
-    // Crease and corner tags follow the splits (a subdivision cage stays a valid cage).
-    const SharpnessTags tags = carry_tags(mesh.sharpness, all_splits, rep.hole_tags_dropped);
-    mesh = to_mesh(mesh, g, uv);
-    mesh.sharpness = tags;
+    // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
+    mesh = to_mesh(mesh, g, uv, rep.warnings);
   } else {
     mesh.attrs.corner_uvs = true;
     request_attributes(mesh);

@@ -2,6 +2,7 @@
 // in surfaces/registry.h); the report is in project_report.h.
 #pragma once
 
+#include "mapping/refine/refine_loop.h"
 #include "mesh/mesh.h"
 
 #include <array>
@@ -39,7 +40,7 @@ struct ProjectOptions {
   OnMiss on_miss = OnMiss::Surface;
   double max_uv_error = 0;                     // 0: no refinement
   size_t max_faces = 20000000;                 // refinement stops at this many faces
-  int max_rounds = 40;                         // refinement rounds at most (--max-rounds)
+  int max_rounds = kDefaultMaxRounds;          // refinement rounds at most (--max-rounds)
   std::function<void(int round, size_t faces)> progress;  // called after every refinement round (may be empty)
 };
 

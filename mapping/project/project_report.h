@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mapping/project/project_options.h"
+#include "mesh/diagnostics.h"
 #include "mapping/project/surfaces/registry.h"
 
 namespace texmap {
@@ -20,7 +21,7 @@ struct ProjectReport {
   size_t pole_corners = 0;     // corners with no defined u or v (pole, axis, core circle), given their face's mean
   size_t seam_faces = 0;       // faces whose corners were unwrapped across a periodic seam (u or v)
   size_t axis_faces_split = 0; // faces around the axis (no corner on it) split at the axis point, which became a pole
-  size_t hole_tags_dropped = 0;  // subdivision hole tags dropped because splitting renumbered the faces
+  size_t hole_tags_dropped = 0;  // kept for reports' readers: always 0 now (a hole face's pieces are holes)
   size_t box_faces_outside_cell = 0;  // box: faces with a corner outside their side's cell (--via normal, centroid)
   size_t target_seam_faces = 0;  // mesh target: faces with a corner beyond a seam, evaluated by one side's extension
   size_t target_seam_faces_split = 0;  // mesh target: faces cut in two along a seam (each piece on one side)
@@ -31,7 +32,9 @@ struct ProjectReport {
   int refine_rounds = 0;
   double max_uv_error = 0;     // largest remaining error of linear interpolation (UV units), when measured
   bool refine_capped = false;  // stopped by max_faces or max_rounds before reaching the tolerance
-  std::string stop_reason;     // "tolerance reached", "face limit" (max_faces), "round limit" (max_rounds); "" if no refinement
+  std::string stop_reason;     // stop_reason(RefineStop): "tolerance reached", "face limit" (max_faces), "round limit"
+                               // (max_rounds); "" if no refinement
+  Warnings warnings;           // from building the refined mesh (zero-area pieces, ...)
 };
 
 }  // namespace texmap

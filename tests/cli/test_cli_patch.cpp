@@ -274,7 +274,21 @@ TEST(CliPatch, QuadsAndTheFaceLimit) {
   EXPECT_EQ(j["patch"]["tolerance_reached"], false);
   EXPECT_EQ(j["patch"]["stopped_at_max_faces"], true);
   EXPECT_LE(j["patch"]["faces_out"].get<size_t>(), 20000u);  // a limit, never passed
+  EXPECT_EQ(j["patch"]["stop_reason"], "face limit");
   EXPECT_NE(r.err.find("NOT reached"), std::string::npos) << r.err;
+  // The round limit: one round of raising rates, then the reason and the rate of the first round's growth.
+  r = test::run(TEXMAP_BINARY, "patch " + kData + "/torus.off -o " + d.file("r.obj") + " --tolerance 1e-5 --max-rounds 1 --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto k = nlohmann::json::parse(r.out);
+  EXPECT_EQ(k["patch"]["stop_reason"], "round limit");
+  EXPECT_EQ(k["patch"]["rounds"], 1);
+  EXPECT_EQ(k["patch"]["tolerance_reached"], false);
+  EXPECT_GT(k["patch"]["largest_error_at_test_points"].get<double>(), 1e-5);
+  EXPECT_NE(r.err.find("--max-rounds"), std::string::npos) << r.err;
+  // Reached: the reason says so.
+  r = test::run(TEXMAP_BINARY, "patch " + kData + "/torus.off -o " + d.file("ok.obj") + " --tolerance 0.01 --report -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["patch"]["stop_reason"], "tolerance reached");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "polygon_soup.h"
 
+#include "mesh/normals.h"
+
 #include "mesh/mesh_soup.h"
 
 #include <algorithm>
@@ -29,11 +31,9 @@ Polygons from_mesh(const Mesh& mesh) {
 }
 
 Vec3d poly_normal(const Polygons& g, size_t f) {
-  const uint32_t b = g.offs[f], e = g.offs[f + 1];
-  const Vec3d o = g.P[g.cv[b]];
-  Vec3d n(0, 0, 0);
-  for (uint32_t k = b + 1; k + 1 < e; ++k) n += cross(g.P[g.cv[k]] - o, g.P[g.cv[k + 1]] - o);
-  return n;
+  FanNormal n;
+  for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n.add(g.P[g.cv[k]]);
+  return n.normal();
 }
 Vec3d poly_center(const Polygons& g, size_t f) {
   Vec3d c(0, 0, 0);
@@ -94,9 +94,11 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
   o.attr_vn = g.attr_vn;
   const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
   // New vertices at marked edges' midpoints.
+  o.splits = g.splits;
   for (auto& [key, idx] : marks) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     idx = append_edge_vertex(o, g, a, b, 0.5);
+    o.splits.emplace(key, idx);
   }
   if (!g.on_axis.empty()) o.on_axis.resize(o.P_own.size(), 0), std::copy(g.on_axis.begin(), g.on_axis.end(), o.on_axis.begin());
   struct C {
@@ -194,9 +196,11 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
   o.P_own.assign(g.P, g.P + g.nv);
   o.N = g.N, o.color = g.color, o.attr_vn = g.attr_vn, o.on_axis = g.on_axis;
   const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
+  o.splits = g.splits;
   for (auto& [key, cut] : cuts) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     cut.second = append_edge_vertex(o, g, a, b, cut.first);
+    o.splits.emplace(key, cut.second);
     if (!o.on_axis.empty()) o.on_axis.push_back(0);
   }
   struct C {
@@ -253,7 +257,7 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
 Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at) {
   Polygons o;
   o.P_own.assign(g.P, g.P + g.nv);
-  o.N = g.N, o.color = g.color, o.attr_vn = g.attr_vn;
+  o.N = g.N, o.color = g.color, o.attr_vn = g.attr_vn, o.splits = g.splits;
   o.on_axis = g.on_axis;
   o.on_axis.resize(g.nv, 0);
   const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
@@ -312,20 +316,18 @@ Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t,
   return o;
 }
 
-SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint64_t, int>& splits, size_t& holes_dropped) {
+SharpnessTags carry_tags(const SharpnessTags& in, const Polygons& g) {
   SharpnessTags out = in;
   out.crease_edges.clear();
   out.crease_sharpness.clear();
-  holes_dropped = in.hole_faces.size();
-  out.hole_faces.clear();
   std::vector<std::pair<int, int>> stack;
   for (size_t i = 0; i < in.crease_edges.size(); ++i) {
     stack.assign(1, in.crease_edges[i]);
     while (!stack.empty()) {  // depth first, second half pushed first: the pieces come out in order along the edge
       const auto [a, b] = stack.back();
       stack.pop_back();
-      const auto it = splits.find(EdgeKey::of(a, b));
-      if (it == splits.end() || it->second < 0) {
+      const auto it = g.splits.find(EdgeKey::of(a, b));
+      if (it == g.splits.end() || it->second < 0) {
         out.crease_edges.emplace_back(a, b);
         out.crease_sharpness.push_back(in.crease_sharpness[i]);
         continue;
@@ -333,6 +335,17 @@ SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint6
       stack.emplace_back(it->second, b);
       stack.emplace_back(a, it->second);
     }
+  }
+  if (!in.hole_faces.empty() && !g.origin.empty()) {
+    std::vector<char> hole;
+    for (int h : in.hole_faces) {
+      if (h < 0) continue;
+      if (static_cast<size_t>(h) >= hole.size()) hole.resize(static_cast<size_t>(h) + 1, 0);
+      hole[static_cast<size_t>(h)] = 1;
+    }
+    out.hole_faces.clear();
+    for (size_t f = 0; f < g.faces(); ++f)
+      if (g.origin[f] < hole.size() && hole[g.origin[f]]) out.hole_faces.push_back(static_cast<int>(f));
   }
   return out;
 }
@@ -358,7 +371,7 @@ Polygons fan_triangulate(const Polygons& g) {
   return o;
 }
 
-Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
+Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv, Warnings& warnings) {
   MeshSoup s;
   s.file = in.source;
   s.positions.assign(g.P, g.P + g.nv);
@@ -380,9 +393,9 @@ Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv) {
     s.corner_normal.resize(g.attr_cn.size());
     for (size_t k = 0; k < g.attr_cn.size(); ++k) s.corner_normal[k] = static_cast<int64_t>(k);
   }
-  Warnings w;
-  Mesh m = build_mesh(std::move(s), w);
+  Mesh m = build_mesh(std::move(s), warnings);
   m.source = in.source;
+  m.sharpness = carry_tags(in.sharpness, g);
   return m;
 }
 

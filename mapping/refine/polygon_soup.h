@@ -3,6 +3,7 @@
 // conforming split of marked edges (red-green on fan triangles) that --max-uv-error and displacement share.
 #pragma once
 
+#include "mesh/diagnostics.h"
 #include "mesh/mesh.h"
 
 #include <cstdint>
@@ -26,6 +27,9 @@ struct Polygons {
   std::vector<Vec2d> old_uv;      // per-corner UVs of the input, or empty
   std::vector<char> on_axis;      // per vertex: 1 for a vertex placed on the surface's axis (a pole), or empty
   std::vector<uint32_t> origin;   // per face: the input mesh's face it was cut from; empty = face f is input face f
+  // Every edge that gained a vertex (split, cut) since the input: edge key -> the new vertex, over all rounds; what
+  // carries crease tags onto the pieces of their edges.
+  std::unordered_map<uint64_t, int> splits;
   size_t faces() const { return offs.size() - 1; }
   uint32_t origin_of(size_t f) const { return origin.empty() ? static_cast<uint32_t>(f) : origin[f]; }
 };
@@ -56,10 +60,10 @@ Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool
 // their edges (no T-junction).
 Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at);
 
-// The subdivision tags of a mesh whose edges were split (edge key -> midpoint vertex, over every round): a crease edge
-// becomes the chain of its pieces with the same sharpness; corners and options are kept (vertex indices of the input
-// survive a split); hole tags name faces, which splits renumber, so they are dropped (counted in `holes_dropped`).
-SharpnessTags carry_tags(const SharpnessTags& in, const std::unordered_map<uint64_t, int>& splits, size_t& holes_dropped);
+// The subdivision tags of the soup's mesh: a crease edge becomes the chain of its pieces (g.splits) with the same
+// sharpness; every face cut from a hole face is a hole; corners and options are kept (vertex indices of the input
+// survive every split).
+SharpnessTags carry_tags(const SharpnessTags& in, const Polygons& g);
 
 // Cuts faces along chords: every edge in `cuts` (key -> position t along it from its lower-index vertex, and filled
 // with the new vertex) gains a vertex there (attributes interpolated at t), in every face that has the edge (no
@@ -72,8 +76,9 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
 // Every polygon with more than 3 corners becomes its fan of triangles (corner attributes kept).
 Polygons fan_triangulate(const Polygons& g);
 
-// Builds a mesh from the soup with `uv` as corner UVs (validated through build_mesh), keeping the input's
-// colours and normals.
-Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv);
+// Builds a mesh from the soup with `uv` as corner UVs (validated through build_mesh, whose warnings are added to
+// `warnings`), keeping the input's colours, normals, face groups and subdivision tags: creases become the chains
+// of their edges' pieces (g.splits), a hole face's pieces are holes, corners and options stay.
+Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv, Warnings& warnings);
 
 }  // namespace texmap

@@ -1,0 +1,118 @@
+#include "bulk_connectivity.h"
+
+#include "silence_openmesh.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace texmap {
+
+bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
+                        std::vector<int>& corner_he) {
+  using OpenMesh::FaceHandle;
+  using OpenMesh::HalfedgeHandle;
+  using OpenMesh::VertexHandle;
+  const size_t nc = cv.size();
+  if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
+  const size_t nf = offs.size() - 1;
+  if (nc >= (size_t(1) << 30) || nv >= (size_t(1) << 31)) return false;  // halfedge ids are ints: 2 per corner
+  std::vector<uint32_t> face(nc);
+  for (size_t f = 0; f < nf; ++f)
+    for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) face[k] = static_cast<uint32_t>(f);
+  auto next = [&](uint32_t k) { return k + 1 < offs[face[k] + 1] ? k + 1 : offs[face[k]]; };
+  auto prev = [&](uint32_t k) { return k > offs[face[k]] ? k - 1 : offs[face[k] + 1] - 1; };
+  auto to = [&](uint32_t k) { return cv[next(k)]; };
+
+  // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
+  // of each (small) range. Two corners pointing the same way along one edge make it non-manifold.
+  std::vector<uint32_t> start(nv + 1, 0), by_vertex(nc);
+  for (int64_t v : cv) ++start[static_cast<size_t>(v) + 1];
+  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
+  }
+  std::vector<int64_t> key;  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside)
+  key.resize(nc);
+  for (size_t v = 0; v < nv; ++v) {
+    const uint32_t b = start[v], e = start[v + 1];
+    if (e - b > 1)
+      std::sort(by_vertex.begin() + b, by_vertex.begin() + e,
+                [&](uint32_t x, uint32_t y) { const int64_t tx = to(x), ty = to(y); return tx != ty ? tx < ty : x < y; });
+    for (uint32_t i = b; i < e; ++i) {
+      key[i] = to(by_vertex[i]);
+      if (i > b && key[i] == key[i - 1]) return false;  // an edge used twice in one direction
+    }
+  }
+  // The twin of corner k (a -> b) is b's corner pointing to a, if any.
+  std::vector<int> twin(nc, -1);
+  for (uint32_t k = 0; k < nc; ++k) {
+    const size_t b = static_cast<size_t>(to(k));
+    const auto lo = key.begin() + start[b], hi = key.begin() + start[b + 1];
+    const auto it = std::lower_bound(lo, hi, cv[k]);
+    if (it != hi && *it == cv[k]) twin[k] = static_cast<int>(by_vertex[static_cast<size_t>(it - key.begin())]);
+  }
+  key.clear();
+  key.shrink_to_fit();
+  // Halfedges as add_face numbers them: a new edge per corner in order, unless an earlier corner made its twin.
+  std::vector<int>& he = corner_he;
+  he.assign(nc, -1);
+  int ne = 0;
+  for (uint32_t k = 0; k < nc; ++k) {
+    const int t = twin[k];
+    he[k] = (t >= 0 && static_cast<uint32_t>(t) < k) ? (he[static_cast<size_t>(t)] ^ 1) : 2 * ne++;
+  }
+  // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
+  // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
+  // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
+  std::vector<int> vertex_he(nv, -1);
+  for (size_t v = 0; v < nv; ++v) {
+    const uint32_t b = start[v], e = start[v + 1];
+    if (b == e) continue;  // isolated
+    uint32_t first = by_vertex[b];
+    int open = 0;
+    for (uint32_t i = b; i < e; ++i)
+      if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
+    if (open > 1) return false;  // two gaps: faces meeting only at this vertex
+    uint32_t c = first, steps = 0, last_face = 0;
+    int c_he = -1;
+    while (true) {
+      ++steps;
+      if (face[c] >= last_face) last_face = face[c], c_he = he[c];
+      const int t = twin[prev(c)];
+      if (t < 0) {
+        if (open == 0) return false;  // cannot happen in a closed fan
+        vertex_he[v] = he[prev(c)] ^ 1;
+        break;
+      }
+      c = static_cast<uint32_t>(t);
+      if (c == first || steps > e - b) break;
+    }
+    if (steps != e - b) return false;  // more than one fan around the vertex
+    if (open == 0) vertex_he[v] = c_he;
+  }
+
+  silence_openmesh();
+  om.resize(nv, static_cast<size_t>(ne), nf);
+  for (uint32_t k = 0; k < nc; ++k) {
+    const HalfedgeHandle h(he[k]);
+    om.set_vertex_handle(h, VertexHandle(static_cast<int>(to(k))));
+    om.set_face_handle(h, FaceHandle(static_cast<int>(face[k])));
+    om.set_next_halfedge_handle(h, HalfedgeHandle(he[next(k)]));
+    if (twin[k] < 0) {  // the boundary halfedge opposite: it points to this corner's vertex, then leaves it
+      const HalfedgeHandle o(he[k] ^ 1);
+      om.set_vertex_handle(o, VertexHandle(static_cast<int>(cv[k])));
+      om.set_next_halfedge_handle(o, HalfedgeHandle(vertex_he[static_cast<size_t>(cv[k])]));
+    }
+  }
+  for (size_t f = 0; f < nf; ++f) om.set_halfedge_handle(FaceHandle(static_cast<int>(f)), HalfedgeHandle(he[offs[f + 1] - 1]));
+  for (size_t v = 0; v < nv; ++v)
+    if (vertex_he[v] >= 0) om.set_halfedge_handle(VertexHandle(static_cast<int>(v)), HalfedgeHandle(vertex_he[v]));
+  // Corner k's attributes live on the halfedge that points to its vertex: the previous corner's.
+  std::vector<int> incoming(nc);
+  for (uint32_t k = 0; k < nc; ++k) incoming[k] = he[prev(k)];
+  corner_he.swap(incoming);
+  return true;
+}
+
+}  // namespace texmap
