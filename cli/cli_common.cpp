@@ -3,6 +3,7 @@
 #include "mesh/atomic_file.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -103,6 +104,7 @@ Stage::Stage(std::string name, double total) : name_(std::move(name)), total_(to
 }
 Stage::~Stage() { finish(); }
 
+void Stage::update(double done) { emit(done, nullptr, false); }
 void Stage::update(double done, const nlohmann::json& extra) { emit(done, extra, false); }
 
 void Stage::finish() {

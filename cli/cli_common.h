@@ -6,7 +6,7 @@
 #include "mesh/mesh_soup.h"
 #include "mapping/texture/image.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <functional>
 #include <initializer_list>
@@ -70,7 +70,8 @@ class Stage {
  public:
   explicit Stage(std::string name, double total = 1);
   ~Stage();
-  void update(double done, const nlohmann::json& extra = nullptr);  // rate-limited
+  void update(double done);                                // rate-limited
+  void update(double done, const nlohmann::json& extra);  // (extra fields in the JSON line)
   void finish();                                                    // done = total (once; the destructor calls it)
 
  private:

@@ -11,6 +11,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <memory>
@@ -22,9 +23,10 @@ namespace {
 
 struct BakeCli {
   std::string low, high, cage, high_map, preview, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
-  double max_front = 0, max_rear = 0, cage_offset = -1, ao_distance = 0;
-  int samples = 1, gutter = 4, bits = 8, ao_rays = 64;
-  unsigned seed = 1;
+  int bits = 8;
+  // --max-front, --max-rear, --cage-offset, --samples, --gutter, --ao-rays, --ao-distance and --seed, bound to the
+  // library's options (and their defaults); the runner fills the maps, the size, the frames and the meshes.
+  BakeOptions opt;
 };
 
 unsigned parse_maps(const std::string& text) {
@@ -98,11 +100,11 @@ Runner add_bake_command(CLI::App& app) {
   sub->add_option("-o,--output", c->prefix, "Prefix of the maps written: PREFIX_height.exr, PREFIX_normal.png, ...")->required();
   sub->add_option("--maps", c->maps, "Comma-separated: height, normal, position, ao, color")->capture_default_str();
   sub->add_option("--size", c->size, "N (N x N texels) or WxH")->capture_default_str();
-  sub->add_option("--max-front", c->max_front, "Reach in front of the low surface, object units (default 5% of the diagonal)")
+  sub->add_option("--max-front", c->opt.max_front, "Reach in front of the low surface, object units (default 5% of the diagonal)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-rear", c->max_rear, "Reach behind the low surface, object units (default 5% of the diagonal)")
+  sub->add_option("--max-rear", c->opt.max_rear, "Reach behind the low surface, object units (default 5% of the diagonal)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--cage-offset", c->cage_offset, "Where rays start, in front of the low surface (default --max-front)")
+  sub->add_option("--cage-offset", c->opt.cage_offset, "Where rays start, in front of the low surface (default --max-front)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--cage", c->cage, "Rays from the corresponding point of this mesh (the low mesh's topology, moved) toward the low surface");
   sub->add_option("--high-map", c->high_map,
@@ -112,23 +114,23 @@ Runner add_bake_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"object", "tangent"}));
   sub->add_option("--green", c->green, "Tangent-space green channel: up (OpenGL) or down (DirectX)")
       ->capture_default_str()->check(CLI::IsMember({"up", "down"}));
-  sub->add_option("--samples", c->samples, "N x N rays per texel, averaged")->capture_default_str()->check(CLI::Range(1, 16));
-  sub->add_option("--gutter", c->gutter, "Texels of dilation around every chart")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--samples", c->opt.samples, "N x N rays per texel, averaged")->capture_default_str()->check(CLI::Range(1, 16));
+  sub->add_option("--gutter", c->opt.gutter, "Texels of dilation around every chart")->capture_default_str()->check(CLI::Range(0, 1024));
   sub->add_option("--bits", c->bits, "8 or 16-bit PNG for normal, ao and color; 32 = float EXR for every map")
       ->capture_default_str()->check(CLI::IsMember({8, 16, 32}));
-  sub->add_option("--ao-rays", c->ao_rays, "Rays per sample for ao")->capture_default_str()->check(CLI::Range(1, 65536));
-  sub->add_option("--ao-distance", c->ao_distance, "Occlusion reach for ao, object units (default a tenth of the high mesh's diagonal)")
+  sub->add_option("--ao-rays", c->opt.ao_rays, "Rays per sample for ao")->capture_default_str()->check(CLI::Range(1, 65536));
+  sub->add_option("--ao-distance", c->opt.ao_distance, "Occlusion reach for ao, object units (default a tenth of the high mesh's diagonal)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--seed", c->seed, "Seed of the ao rays' rotation")->capture_default_str();
+  sub->add_option("--seed", c->opt.seed, "Seed of the ao rays' rotation")->capture_default_str();
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render LOW wearing the colour map (else ao, else normal) to this PNG");
   name_fields(*sub, {{"BakeOptions::width", "--size"}, {"BakeOptions::samples", "--samples"}, {"BakeOptions::ao_rays", "--ao-rays"},
                      {"BakeOptions::gutter", "--gutter"}, {"BakeOptions::maps", "--maps"}, {"ProjectOptions::onto", "texmap project --onto"}});
   return [c]() {
-    BakeOptions o;
+    BakeOptions o = c->opt;
     o.maps = parse_maps(c->maps);
     parse_size(c->size, o.width, o.height);
-    if (!c->cage.empty() && c->cage_offset >= 0) throw UsageError("--cage and --cage-offset: give one");
+    if (!c->cage.empty() && c->opt.cage_offset >= 0) throw UsageError("--cage and --cage-offset: give one");
     o.tangent_space = c->space == "tangent";
     o.green_up = c->green == "up";
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
@@ -138,8 +140,6 @@ Runner add_bake_command(CLI::App& app) {
     for (const auto& [name, bit] : names)
       if (o.maps & bit) plan.write_image("-o (" + name + ")", map_path(c->prefix, name, c->bits));
     plan.check();
-    o.max_front = c->max_front, o.max_rear = c->max_rear, o.cage_offset = c->cage_offset;
-    o.samples = c->samples, o.gutter = c->gutter, o.ao_rays = c->ao_rays, o.ao_distance = c->ao_distance, o.seed = c->seed;
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
     const Mesh low = read_mesh_staged(c->low, w);

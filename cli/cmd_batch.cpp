@@ -8,6 +8,7 @@
 #include "mapping/texture/image.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <tbb/task_arena.h>
 

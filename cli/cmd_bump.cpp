@@ -16,6 +16,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 
@@ -24,8 +25,9 @@ namespace {
 
 struct BumpCli {
   std::string input, output, map, report, normal_map, green = "up", preview;
-  double scale = 1;
-  int size = 1024, gutter = 4, bits = 8;
+  int bits = 8;
+  BumpOptions bump;         // --scale (and its default); bump_one fills the filter and channel
+  NormalMapOptions normal;  // --size, --gutter (and their defaults); --green fills green_up
   bool in_place = false, limit = false;
   std::vector<std::string> meshes;  // --mesh
   PatchCli patch;
@@ -38,14 +40,11 @@ struct BumpCli {
 // returns the report's "bump" entry.
 nlohmann::json bump_one(const BumpCli& c, Mesh& mesh, const std::vector<CornerFrame>* frames, const Texture& map,
                         Filter filter, Image* nm, NormalMapReport* nr) {
-  BumpOptions bo;
-  bo.scale = c.scale;
+  BumpOptions bo = c.bump;
   bo.filter = filter;
   bo.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   if (nm) {
-    NormalMapOptions no;
-    no.size = c.size;
-    no.gutter = c.gutter;
+    NormalMapOptions no = c.normal;
     no.green_up = c.green == "up";
     Stage bake("bake normal map");
     *nm = bake_normal_map(mesh, map, bo, no, *nr);
@@ -53,7 +52,7 @@ nlohmann::json bump_one(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
   const BumpReport br = frames ? bump_normals(mesh, *frames, map, bo) : bump_normals(mesh, map, bo);
   if (br.faces_without_uv_area)
     print_info("warning: " + std::to_string(br.faces_without_uv_area) + " face(s) have no UV area: their corners keep the unperturbed normal");
-  return {{"scale", c.scale},
+  return {{"scale", bo.scale},
           {"filter", to_string(filter)},
           {"derivative", "central differences at footprint scale"},
           {"frame", frames ? "limit surface (Du, Dv)" : "facets (least squares per face)"},
@@ -66,7 +65,7 @@ nlohmann::json bump_one(const BumpCli& c, Mesh& mesh, const std::vector<CornerFr
 }
 
 nlohmann::json normal_map_json(const BumpCli& c, const NormalMapReport& nr) {
-  return {{"file", c.normal_map}, {"size", c.size}, {"green", c.green}, {"texels_covered", nr.texels_covered},
+  return {{"file", c.normal_map}, {"size", c.normal.size}, {"green", c.green}, {"texels_covered", nr.texels_covered},
           {"texels_dilated", nr.texels_dilated}};
 }
 
@@ -158,11 +157,11 @@ Runner add_bump_command(CLI::App& app) {
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write with the bumped normals")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
-  sub->add_option("--scale", c->scale, "Height of a map value of 1, object units")->capture_default_str();
+  sub->add_option("--scale", c->bump.scale, "Height of a map value of 1, object units")->capture_default_str();
   add_texture_options(*sub, c->tex, true);
   sub->add_option("--normal-map", c->normal_map, "Also bake a tangent-space normal map to this image (.png 8/16 bit, .exr)");
-  sub->add_option("--size", c->size, "Normal map size N (N x N texels)")->capture_default_str()->check(CLI::Range(1, 32768));
-  sub->add_option("--gutter", c->gutter, "Texels of dilation around each UV chart")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--size", c->normal.size, "Normal map size N (N x N texels)")->capture_default_str()->check(CLI::Range(1, 32768));
+  sub->add_option("--gutter", c->normal.gutter, "Texels of dilation around each UV chart")->capture_default_str()->check(CLI::Range(0, 1024));
   sub->add_option("--green", c->green, "Green channel: up (OpenGL) or down (DirectX)")->capture_default_str()->check(CLI::IsMember({"up", "down"}));
   sub->add_option("--bits", c->bits, "PNG bit depth of the normal map")->capture_default_str()->check(CLI::IsMember({8, 16}));
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
@@ -193,7 +192,7 @@ Runner add_bump_command(CLI::App& app) {
       KeepPerCorner keep;
       keep.derivatives = format_of(c->output) == MeshFormat::PLY;
       keep.frames = true;
-      PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
+      PatchTessellation t = tessellate(lp, c->patch, c->patch.tess.tolerance, atlas, c->input, keep);
       print_patch_summary(lp, t.report);
       j["patch"] = patch_report_json(lp, c->patch, atlas, t.report);
       // Bumped in place: an OpenMesh mesh copies rather than moves.
@@ -209,7 +208,7 @@ Runner add_bump_command(CLI::App& app) {
       }
       return bump_and_write(*c, t.mesh, &frames, WrapMode{}, j, filter, t0);
     }
-    if (c->patch.rate || c->patch.tolerance) throw UsageError("--rate and --tolerance apply with --limit only");
+    if (c->patch.rate_given || c->patch.tess.tolerance > 0) throw UsageError("--rate and --tolerance apply with --limit only");
     if (scene_job(c->input, c->output, c->meshes)) return bump_scene(*c, filter);
     Warnings w;
     Mesh mesh = read_mesh_staged(c->input, w);

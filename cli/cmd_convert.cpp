@@ -7,6 +7,7 @@
 #include "write_options.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 namespace texmap::cli {
 namespace {

@@ -16,6 +16,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <functional>
@@ -27,9 +28,9 @@ namespace {
 
 struct DisplaceCli {
   std::string input, output, map, report, preview;
-  double scale = 1, midlevel = 0, tolerance = 0;
-  size_t max_faces = 5000000;
-  int uniform = -1;
+  // --scale, --midlevel, --tolerance, --max-faces, --max-rounds and --uniform, bound to the library's options (and
+  // their defaults); displace_one fills the filter, channel and progress.
+  DisplaceOptions opt;
   bool in_place = false, limit = false;
   PatchCli patch;
   TextureCli tex;
@@ -41,17 +42,18 @@ struct DisplaceCli {
 // --limit: tessellate the displaced limit surface directly.
 ExitCode run_limit(const DisplaceCli& c, Filter filter) {
   if (!c.proj.onto.empty()) throw UsageError("--limit: the patches carry their own UVs (--uv); --onto does not apply");
-  if (c.uniform >= 0) throw UsageError("--limit: use --rate N for a uniform tessellation (--uniform splits facets)");
+  if (c.opt.uniform >= 0) throw UsageError("--limit: use --rate N for a uniform tessellation (--uniform splits facets)");
   const auto t0 = std::chrono::steady_clock::now();
   PatchCli pc = c.patch;
-  pc.max_faces = c.max_faces;  // displace's own --max-faces bounds the limit surface's tessellation too
+  pc.tess.max_faces = c.opt.max_faces;    // displace's own --max-faces bounds the limit surface's tessellation too,
+  pc.tess.max_rounds = c.proj.opt.max_rounds;  // and its --max-rounds (added with the projection options) its rounds
   const LoadedPatches lp = load_patches(c.input, pc);
   Texture map = read_map_staged(c.map, parse_wrap(c.tex, WrapMode{}), c.tex);
   const int channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   if (channel >= map.channels())
     throw UsageError("--channel " + std::to_string(channel) + ": the map has " + std::to_string(map.channels()) + " channel(s)");
   double tolerance = 0;
-  if (!c.patch.rate) {
+  if (!c.patch.rate_given) {
     // Default tolerance: 1e-3 of the bounding box of the patches' corners.
     Vec3d lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
     for (size_t f = 0; f < lp.set->num_faces(); ++f)
@@ -62,9 +64,9 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
         lp.set->evaluate(f, st, s);
         lo.minimize(s.P), hi.maximize(s.P);
       }
-    tolerance = c.tolerance > 0 ? c.tolerance : 1e-3 * (hi - lo).norm();
+    tolerance = c.opt.tolerance > 0 ? c.opt.tolerance : 1e-3 * (hi - lo).norm();
   }
-  const double scale = c.scale, mid = c.midlevel;
+  const double scale = c.opt.scale, mid = c.opt.midlevel;
   auto displacement = [&map, filter, channel, scale, mid](const Vec2d& uv, double spacing, const LimitSample&) {
     float v[4];
     map.lookup(filter, uv[0], uv[1], Footprint{spacing, 0, 0, spacing}, v);
@@ -85,8 +87,8 @@ ExitCode run_limit(const DisplaceCli& c, Filter filter) {
     j["input"] = c.input;
     j["output"] = c.output;
     j["patch"] = patch_report_json(lp, pc, atlas, t.report);
-    j["displace"] = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)}, {"surface", "limit"},
-                     {"mode", c.patch.rate ? "rate" : "tolerance"}, {"tolerance", tolerance},
+    j["displace"] = {{"scale", c.opt.scale}, {"midlevel", c.opt.midlevel}, {"filter", to_string(filter)}, {"surface", "limit"},
+                     {"mode", c.patch.rate_given ? "rate" : "tolerance"}, {"tolerance", tolerance},
                      {"tolerance_reached", t.report.tolerance_reached}, {"estimated_largest_error", t.report.max_error},
                      {"faces_in", t.report.faces_in}, {"faces_out", t.report.faces_out}, {"vertices_out", t.report.vertices_out}};
     auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
@@ -105,16 +107,12 @@ using MapFor = std::function<std::unique_ptr<Texture>(WrapMode, const Mesh&)>;
 nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, const std::string& input, nlohmann::json& j,
                             const MapFor& map_for) {
   ProjectionCli proj = c.proj;
-  proj.max_faces = c.max_faces;
+  proj.opt.max_faces = c.opt.max_faces;
   const WrapMode default_wrap = ensure_uvs(mesh, proj, input, j);
   const std::unique_ptr<Texture> map_ptr = map_for(parse_wrap(c.tex, default_wrap), mesh);
   const Texture& map = *map_ptr;
-  DisplaceOptions o;
-  o.scale = c.scale;
-  o.midlevel = c.midlevel;
-  o.tolerance = c.tolerance;
-  o.max_faces = c.max_faces;
-  o.uniform = c.uniform;
+  DisplaceOptions o = c.opt;
+  o.max_rounds = c.proj.opt.max_rounds;  // displace's --max-rounds (added with the projection options) bounds both
   o.filter = filter;
   o.channel = c.tex.channel < 0 ? 0 : c.tex.channel;
   Progress progress("displace", o.max_rounds);
@@ -122,20 +120,20 @@ nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, con
   const DisplaceReport r = displace_mesh(mesh, map, o);
   print_warnings(r.warnings);
   progress.finish();
-  if (c.uniform < 0) {
+  if (o.uniform < 0) {
     char b[160];
     std::snprintf(b, sizeof b, "tolerance %.6g (object units): %zu -> %zu faces in %d rounds, estimated largest error %.3g",
                   r.tolerance, r.faces_in, r.faces_out, r.rounds, r.estimated_error);
     print_info(b);
   }
-  if (c.uniform < 0 && !r.tolerance_reached)
+  if (o.uniform < 0 && !r.tolerance_reached)
     print_info("warning: the tolerance was not reached (stopped at " + std::to_string(r.faces_out) + " faces, estimated error " +
                std::to_string(r.estimated_error) + ") by the " + r.stop_reason +
-               (r.stop_reason == "face limit" ? " (--max-faces " + std::to_string(c.max_faces) + "): raise --max-faces"
+               (r.stop_reason == "face limit" ? " (--max-faces " + std::to_string(o.max_faces) + "): raise --max-faces"
                                               : " (" + std::to_string(r.rounds) + " rounds)"));
-  if (c.uniform >= 0 && r.stop_reason == "face limit")
-    print_info("warning: --uniform " + std::to_string(c.uniform) + " stopped after " + std::to_string(r.rounds) +
-               " level(s): the next would pass --max-faces " + std::to_string(c.max_faces));
+  if (o.uniform >= 0 && r.stop_reason == "face limit")
+    print_info("warning: --uniform " + std::to_string(o.uniform) + " stopped after " + std::to_string(r.rounds) +
+               " level(s): the next would pass --max-faces " + std::to_string(o.max_faces));
   if (r.seam_gap > r.tolerance) {
     char b[320];
     std::snprintf(b, sizeof b, "note: at %zu seam position(s) the UVs on the two sides sample the map differently, by up "
@@ -144,10 +142,10 @@ nlohmann::json displace_one(const DisplaceCli& c, Mesh& mesh, Filter filter, con
     print_info(b);
   }
   if (r.flipped_faces) print_info("warning: the displacement folds the surface: " + std::to_string(r.flipped_faces) + " face(s) flipped");
-  nlohmann::json d = displace_report_json(r, c.uniform >= 0);
-  const nlohmann::json settings = {{"scale", c.scale}, {"midlevel", c.midlevel}, {"filter", to_string(filter)},
-                                   {"mode", c.uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", c.uniform},
-                                   {"max_faces", c.max_faces}};
+  nlohmann::json d = displace_report_json(r, o.uniform >= 0);
+  const nlohmann::json settings = {{"scale", o.scale}, {"midlevel", o.midlevel}, {"filter", to_string(filter)},
+                                   {"mode", o.uniform >= 0 ? "uniform" : "adaptive"}, {"uniform_level", o.uniform},
+                                   {"max_faces", o.max_faces}, {"max_rounds", o.max_rounds}};
   for (auto it = settings.begin(); it != settings.end(); ++it) d[it.key()] = it.value();
   return d;
 }
@@ -177,12 +175,12 @@ Runner add_displace_command(CLI::App& app) {
   sub->add_option("input", c->input, "Mesh to read")->required();
   sub->add_option("-o,--output", c->output, "Mesh to write")->required();
   sub->add_option("--map", c->map, "Height map (any image OpenImageIO reads)")->required();
-  sub->add_option("--scale", c->scale, "Displacement of a map value of 1 above --midlevel, object units")->capture_default_str();
-  sub->add_option("--midlevel", c->midlevel, "Map value that does not move the surface")->capture_default_str();
-  sub->add_option("--tolerance", c->tolerance, "Largest distance between the output and the exact displaced surface, object units (default 1e-3 of the bounding-box diagonal)")
+  sub->add_option("--scale", c->opt.scale, "Displacement of a map value of 1 above --midlevel, object units")->capture_default_str();
+  sub->add_option("--midlevel", c->opt.midlevel, "Map value that does not move the surface")->capture_default_str();
+  sub->add_option("--tolerance", c->opt.tolerance, "Largest distance between the output and the exact displaced surface, object units (default 1e-3 of the bounding-box diagonal)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-faces", c->max_faces, "Stop refining at this many faces (with a warning that the tolerance was not reached)")->capture_default_str();
-  sub->add_option("--uniform", c->uniform, "Split every face LEVEL times instead (each edge into 2^LEVEL)")->check(CLI::Range(0, 12));
+  sub->add_option("--max-faces", c->opt.max_faces, "Stop refining at this many faces (with a warning that the tolerance was not reached)")->capture_default_str();
+  sub->add_option("--uniform", c->opt.uniform, "Split every face LEVEL times instead (each edge into 2^LEVEL)")->check(CLI::Range(0, 12));
   add_texture_options(*sub, c->tex, true);
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
@@ -203,9 +201,9 @@ Runner add_displace_command(CLI::App& app) {
     const Filter filter = parse_filter(c->tex);
     const auto t0 = std::chrono::steady_clock::now();
     if (c->limit) return run_limit(*c, filter);
-    if (c->uniform >= 0 && c->tolerance > 0)
+    if (c->opt.uniform >= 0 && c->opt.tolerance > 0)
       throw UsageError("--uniform LEVEL splits every face LEVEL times whatever the error: it takes no --tolerance");
-    if (c->patch.rate) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
+    if (c->patch.rate_given) throw UsageError("--rate applies with --limit only (without it: --uniform LEVEL)");
     if (scene_job(c->input, c->output, c->meshes)) {
       const MapData map_data = read_map_data_staged(c->map, c->tex);  // once for every mesh
       // Every selected primitive of the scene displaced in its own space (its own tolerance and --max-faces).

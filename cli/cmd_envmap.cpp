@@ -12,6 +12,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 

@@ -10,6 +10,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <sys/resource.h>
@@ -19,10 +20,8 @@ namespace {
 
 struct HyperCli {
   std::string output, base = "sphere", noise = "fbm", report, preview;
-  double radius = 1, amplitude = 0.3, bias = 0.5, gain = 0.5, soft = 0.2, size = 0.05, distance = 0.005;
-  double frequency = 3, lacunarity = 2, persistence = 0.5;
-  int octaves = 4;
-  unsigned seed = 0;
+  // Every number is bound to the library's option (and its default); the runner fills base, mesh and noise_kind.
+  HyperOptions opt;
   WriteOptions write;
   bool in_place = false;
 };
@@ -40,19 +39,19 @@ Runner add_hypertexture_command(CLI::App& app) {
       "so separate pieces are all found. The report says whether the result is closed and free of self-intersections.");
   sub->add_option("-o,--output", c->output, "Mesh to write")->required();
   sub->add_option("--base", c->base, "sphere, box, or a closed mesh file")->capture_default_str();
-  sub->add_option("--radius", c->radius, "Sphere radius or box half size, object units")->capture_default_str();
+  sub->add_option("--radius", c->opt.radius, "Sphere radius or box half size, object units")->capture_default_str();
   sub->add_option("--noise", c->noise, "Noise")->capture_default_str()->check(CLI::IsMember({"perlin", "fbm", "turbulence"}));
-  sub->add_option("--frequency", c->frequency, "Noise frequency, cycles per object unit")->capture_default_str();
-  sub->add_option("--octaves", c->octaves, "Noise octaves")->capture_default_str()->check(CLI::Range(1, 16));
-  sub->add_option("--lacunarity", c->lacunarity, "Frequency ratio between octaves")->capture_default_str();
-  sub->add_option("--persistence", c->persistence, "Amplitude ratio between octaves")->capture_default_str();
-  sub->add_option("--seed", c->seed, "Noise seed")->capture_default_str();
-  sub->add_option("--amplitude", c->amplitude, "Noise added to the density in the soft region")->capture_default_str();
-  sub->add_option("--bias", c->bias, "Perlin & Hoffert bias, in (0, 1); 0.5 = none")->capture_default_str();
-  sub->add_option("--gain", c->gain, "Perlin & Hoffert gain, in (0, 1); 0.5 = none")->capture_default_str();
-  sub->add_option("--soft", c->soft, "Width of the soft region around the base surface, object units")->capture_default_str();
-  sub->add_option("--size", c->size, "Facet size, object units")->capture_default_str();
-  sub->add_option("--distance", c->distance, "Facet distance to the surface, object units")->capture_default_str();
+  sub->add_option("--frequency", c->opt.noise.frequency, "Noise frequency, cycles per object unit")->capture_default_str();
+  sub->add_option("--octaves", c->opt.noise.octaves, "Noise octaves")->capture_default_str()->check(CLI::Range(1, 16));
+  sub->add_option("--lacunarity", c->opt.noise.lacunarity, "Frequency ratio between octaves")->capture_default_str();
+  sub->add_option("--persistence", c->opt.noise.gain, "Amplitude ratio between octaves")->capture_default_str();
+  sub->add_option("--seed", c->opt.seed, "Noise seed")->capture_default_str();
+  sub->add_option("--amplitude", c->opt.amplitude, "Noise added to the density in the soft region")->capture_default_str();
+  sub->add_option("--bias", c->opt.bias, "Perlin & Hoffert bias, in (0, 1); 0.5 = none")->capture_default_str();
+  sub->add_option("--gain", c->opt.gain, "Perlin & Hoffert gain, in (0, 1); 0.5 = none")->capture_default_str();
+  sub->add_option("--soft", c->opt.soft, "Width of the soft region around the base surface, object units")->capture_default_str();
+  sub->add_option("--size", c->opt.size, "Facet size, object units")->capture_default_str();
+  sub->add_option("--distance", c->opt.distance, "Facet distance to the surface, object units")->capture_default_str();
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
@@ -68,7 +67,7 @@ Runner add_hypertexture_command(CLI::App& app) {
         .write_json("--report", c->report)
         .write_image("--preview", c->preview)
         .check();
-    HyperOptions o;
+    HyperOptions o = c->opt;
     if (c->base == "sphere") o.base = HyperBase::Sphere;
     else if (c->base == "box") o.base = HyperBase::Box;
     else {
@@ -77,11 +76,7 @@ Runner add_hypertexture_command(CLI::App& app) {
       o.mesh = std::make_shared<const Mesh>(read_mesh_staged(c->base, w));
       print_warnings(w);
     }
-    o.radius = c->radius;
-    o.noise = NoiseParams{c->frequency, c->octaves, c->lacunarity, c->persistence};
     o.noise_kind = c->noise == "perlin" ? 0 : c->noise == "fbm" ? 1 : 2;
-    o.seed = c->seed;
-    o.amplitude = c->amplitude, o.bias = c->bias, o.gain = c->gain, o.soft = c->soft, o.size = c->size, o.distance = c->distance;
     const auto t0 = std::chrono::steady_clock::now();
     HyperReport r;
     Stage mesh_stage("mesh hypertexture");  // CGAL's surface mesher

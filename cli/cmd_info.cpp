@@ -9,6 +9,7 @@
 #include "mesh/mesh_stats.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <functional>

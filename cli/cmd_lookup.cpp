@@ -8,6 +8,7 @@
 #include "mesh/diagnostics.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 

@@ -10,6 +10,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <sys/resource.h>
@@ -67,7 +68,7 @@ Runner add_patch_command(CLI::App& app) {
     PatchAtlas atlas;
     KeepPerCorner keep;
     keep.derivatives = format_of(c->output) == MeshFormat::PLY;
-    PatchTessellation t = tessellate(lp, c->patch, c->patch.tolerance, atlas, c->input, keep);
+    PatchTessellation t = tessellate(lp, c->patch, c->patch.tess.tolerance, atlas, c->input, keep);
     const auto t2 = std::chrono::steady_clock::now();
     print_patch_summary(lp, t.report);
     const WriteReport wr = write_mesh_staged(t.mesh, c->output, c->write);

@@ -14,6 +14,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 
@@ -23,10 +24,21 @@ namespace {
 struct SolidCli {
   std::string volume;
   std::string input, output, noise = "fbm", as = "color", frame = "0,0,0,1,1,1", report, preview;
-  double frequency = 4, lacunarity = 2, gain = 0.5, scale = 0.05, midlevel = 0, tolerance = 0;
-  int octaves = 6;
-  unsigned seed = 0;
-  size_t max_faces = 5000000;
+  // --frequency, --octaves, --lacunarity, --gain bound to the noise's own parameters (the command starts at 4 cycles
+  // per unit rather than the library's 1: a unit-sized object gets visible detail).
+  NoiseParams params = [] {
+    NoiseParams p;
+    p.frequency = 4;
+    return p;
+  }();
+  uint32_t seed = SolidOptions{}.seed;
+  // --scale, --midlevel, --tolerance, --max-faces of --as displace, bound to the displacement's options (the command's
+  // scale is 0.05 object units per unit of noise rather than the library's 1: noise spans [-1,1]).
+  DisplaceOptions disp = [] {
+    DisplaceOptions o;
+    o.scale = 0.05;
+    return o;
+  }();
   bool no_band_limit = false, in_place = false;
   WriteOptions write;
 };
@@ -56,18 +68,18 @@ Runner add_solid_command(CLI::App& app) {
                   "0 or 1 to the first missing) or a multi-page TIFF; channel 0, trilinear, with its own 3-D mip pyramid")
       ->excludes(noise);
   sub->add_option("--as", c->as, "What to do with it")->capture_default_str()->check(CLI::IsMember({"color", "displace"}));
-  sub->add_option("--frequency", c->frequency, "Frequency of the first octave, cycles per unit of texture space")->capture_default_str();
-  sub->add_option("--octaves", c->octaves, "Octaves at most")->capture_default_str()->check(CLI::Range(1, 32));
-  sub->add_option("--lacunarity", c->lacunarity, "Frequency ratio between octaves")->capture_default_str();
-  sub->add_option("--gain", c->gain, "Amplitude ratio between octaves")->capture_default_str();
+  sub->add_option("--frequency", c->params.frequency, "Frequency of the first octave, cycles per unit of texture space")->capture_default_str();
+  sub->add_option("--octaves", c->params.octaves, "Octaves at most")->capture_default_str()->check(CLI::Range(1, 32));
+  sub->add_option("--lacunarity", c->params.lacunarity, "Frequency ratio between octaves")->capture_default_str();
+  sub->add_option("--gain", c->params.gain, "Amplitude ratio between octaves")->capture_default_str();
   sub->add_option("--seed", c->seed, "Seed of the noise")->capture_default_str();
   sub->add_option("--frame", c->frame, "TX,TY,TZ,SX,SY,SZ: texture space = (object point - T) * S")->capture_default_str();
   sub->add_flag("--no-band-limit", c->no_band_limit, "Sum every octave whatever the sampling (aliases on coarse meshes)");
-  sub->add_option("--scale", c->scale, "--as displace: displacement of a value of 1, object units")->capture_default_str();
-  sub->add_option("--midlevel", c->midlevel, "--as displace: value that does not move the surface")->capture_default_str();
-  sub->add_option("--tolerance", c->tolerance, "--as displace: largest distance to the exact displaced surface (default 1e-3 of the bounding-box diagonal)")
+  sub->add_option("--scale", c->disp.scale, "--as displace: displacement of a value of 1, object units")->capture_default_str();
+  sub->add_option("--midlevel", c->disp.midlevel, "--as displace: value that does not move the surface")->capture_default_str();
+  sub->add_option("--tolerance", c->disp.tolerance, "--as displace: largest distance to the exact displaced surface (default 1e-3 of the bounding-box diagonal)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-faces", c->max_faces, "--as displace: stop refining at this many faces")->capture_default_str();
+  sub->add_option("--max-faces", c->disp.max_faces, "--as displace: stop refining at this many faces")->capture_default_str();
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG");
   add_write_options(*sub, c->write, c->in_place);
@@ -85,7 +97,7 @@ Runner add_solid_command(CLI::App& app) {
     const auto fr = parse_list(c->frame, 6, ',', "--frame", "TX,TY,TZ,SX,SY,SZ");
     SolidOptions so;
     so.kind = noise_from_string(c->noise);
-    so.params = NoiseParams{c->frequency, c->octaves, c->lacunarity, c->gain};
+    so.params = c->params;
     so.seed = c->seed;
     so.offset = Vec3d(fr[0], fr[1], fr[2]);
     so.scale = Vec3d(fr[3], fr[4], fr[5]);
@@ -97,18 +109,14 @@ Runner add_solid_command(CLI::App& app) {
     print_warnings(w);
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json j = {{"input", c->input}, {"output", c->output}, {"noise", c->volume.empty() ? c->noise : "volume"}, {"as", c->as},
-                        {"frequency", c->frequency}, {"octaves", c->octaves}, {"lacunarity", c->lacunarity},
-                        {"gain", c->gain}, {"seed", c->seed}, {"band_limited", so.band_limit}};
+                        {"frequency", so.params.frequency}, {"octaves", so.params.octaves}, {"lacunarity", so.params.lacunarity},
+                        {"gain", so.params.gain}, {"seed", c->seed}, {"band_limited", so.band_limit}};
     if (c->as == "color") {
       const SolidColorReport r = bake_solid_color(mesh, tex);
       j["mean_octaves_kept"] = r.mean_octaves;
       print_info("coloured " + std::to_string(r.vertices) + " vertices (mean octaves kept " + std::to_string(r.mean_octaves) + ")");
     } else {
-      DisplaceOptions o;
-      o.scale = c->scale;
-      o.midlevel = c->midlevel;
-      o.tolerance = c->tolerance;
-      o.max_faces = c->max_faces;
+      DisplaceOptions o = c->disp;
       Progress progress("displace", o.max_rounds);
       o.progress = progress.callback();
       const HeightSource src = [&tex](const Vec3d& p, const Vec2d&, double, double h) { return tex.value(p, h); };

@@ -8,6 +8,7 @@
 #include "mesh/gltf_scene.h"
 #include "mesh/mesh_io.h"
 
+#include <nlohmann/json.hpp>
 #include <filesystem>
 
 namespace texmap::cli {

@@ -5,6 +5,7 @@
 #include "mapping/texture/image.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 

@@ -7,6 +7,7 @@
 #include "mesh/mesh_io.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -44,26 +45,28 @@ void add_patch_options(CLI::App& sub, PatchCli& p, bool own_tolerance, const std
                  "through OpenSubdiv's face-varying interpolation")
       ->capture_default_str()
       ->check(CLI::IsMember({"patch", "face-varying"}));
-  CLI::Option* rate = sub.add_option("--rate", p.rate, "Uniform tessellation rate: segments per edge (default 4 without --tolerance)")
-                          ->check(CLI::Range(1, 4096));
+  CLI::Option* rate = sub.add_option("--rate", p.tess.rate, "Uniform tessellation rate: segments per edge (when no tolerance is given)")
+                          ->capture_default_str()
+                          ->check(CLI::Range(1, 4096))
+                          ->each([&p](const std::string&) { p.rate_given = true; });
   if (own_tolerance) {
-    CLI::Option* tol = sub.add_option("--tolerance", p.tolerance,
+    CLI::Option* tol = sub.add_option("--tolerance", p.tess.tolerance,
                                       "Rates per edge from this largest distance between the tessellation and the surface, "
                                       "object units (flat regions stay coarse)")
                            ->check(CLI::PositiveNumber);
     rate->excludes(tol);
   }
-  sub.add_flag("--quads", p.quads,
+  sub.add_flag("--quads", p.tess.quads,
                "Write Bfr's quads (a rate-r quad face gives r x r quads; transitions between rates stay triangles) "
                "instead of triangles");
   if (!max_faces_name.empty())
-    sub.add_option(max_faces_name, p.max_faces,
+    sub.add_option(max_faces_name, p.tess.max_faces,
                    "Refuse a --rate, or stop raising rates for a tolerance (with a warning), beyond about this many output faces")
         ->capture_default_str();
-  sub.add_option("--min-rate", p.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
-  sub.add_option("--max-rate", p.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
+  sub.add_option("--min-rate", p.tess.min_rate, "With a tolerance: the rate every edge starts from")->capture_default_str()->check(CLI::Range(1, 4096));
+  sub.add_option("--max-rate", p.tess.max_rate, "With a tolerance: no edge or face interior beyond this rate")->capture_default_str()->check(CLI::Range(1, 4096));
   if (!sub.get_option_no_throw("--max-rounds"))  // (a command with its own refinement rounds keeps its option)
-    sub.add_option("--max-rounds", p.max_rounds, "With a tolerance: rounds of raising rates at most")
+    sub.add_option("--max-rounds", p.tess.max_rounds, "With a tolerance: rounds of raising rates at most")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
   sub.add_option("--udim", p.udim,
@@ -152,16 +155,10 @@ LoadedPatches load_patches(const std::string& input, const PatchCli& p) {
 PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double tolerance, PatchAtlas& atlas,
                              const std::string& input, KeepPerCorner keep,
                              std::function<double(const Vec2d&, double, const LimitSample&)> displacement) {
-  TessellateOptions o;
+  TessellateOptions o = p.tess;
   o.tolerance = tolerance;
-  o.rate = p.rate > 0 ? p.rate : 4;
-  o.min_rate = p.min_rate;
-  o.max_rate = p.max_rate;
-  if (tolerance > 0 && p.min_rate > p.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
+  if (tolerance > 0 && o.min_rate > o.max_rate) throw UsageError("--min-rate must not exceed --max-rate");
   o.face_varying_uv = p.uv == "face-varying";
-  o.quads = p.quads;
-  o.max_faces = p.max_faces;
-  o.max_rounds = p.max_rounds;
   o.derivatives = keep.derivatives;
   o.frames = keep.frames;
   if (!o.face_varying_uv) {
@@ -169,7 +166,7 @@ PatchTessellation tessellate(const LoadedPatches& lp, const PatchCli& p, double 
     o.atlas = &atlas;
   }
   o.displacement = std::move(displacement);
-  Progress progress("tessellate", tolerance > 0 ? p.max_rounds : 0);
+  Progress progress("tessellate", tolerance > 0 ? o.max_rounds : 0);
   o.progress = progress.callback();
   PatchTessellation t = tessellate_patches(*lp.set, o, input);
   progress.finish();
@@ -185,10 +182,10 @@ nlohmann::json patch_report_json(const LoadedPatches& lp, const PatchCli& p, con
   nlohmann::json j = {{"kind", lp.kind},
                       {"faces_in", r.faces_in},
                       {"faces_out", r.faces_out},
-                      {"facets", p.quads ? "quads" : "triangles"},
+                      {"facets", p.tess.quads ? "quads" : "triangles"},
                       {"vertices_out", r.vertices_out},
                       {"mode", r.tolerance > 0 ? "tolerance" : "rate"},
-                      {"rate", r.tolerance > 0 ? nlohmann::json() : nlohmann::json(p.rate > 0 ? p.rate : 4)},
+                      {"rate", r.tolerance > 0 ? nlohmann::json() : nlohmann::json(p.tess.rate)},
                       {"tolerance", r.tolerance > 0 ? nlohmann::json(r.tolerance) : nlohmann::json()},
                       {"tolerance_reached", r.tolerance_reached},
                       {"stopped_at_max_faces", r.stopped_at_max_faces},

@@ -4,9 +4,10 @@
 #pragma once
 
 #include "mapping/patch/patch_atlas.h"
+#include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <memory>
 #include <string>
@@ -21,15 +22,13 @@ struct PatchCli {
   // boundary and fvar: "" = the cage's own tag (t interpolateboundary, t facevaryinginterpolateboundary), else the
   // defaults edge-and-corner and corners-plus1; a value given on the command line wins over the tag.
   std::string scheme = "auto", boundary, fvar, uv = "patch";
-  int rate = 0;            // 0: not given
-  double tolerance = 0;    // 0: not given
-  int min_rate = 1, max_rate = 256;
-  int max_rounds = kDefaultMaxRounds;  // --max-rounds: rounds of rate growth with a tolerance
+  // --rate, --tolerance (0: not given), --min-rate, --max-rate, --max-rounds, --max-faces and --quads are bound to the
+  // library's own options, so their defaults are its defaults; tessellate() fills the rest.
+  TessellateOptions tess;
+  bool rate_given = false;  // --rate was on the command line
   int atlas_size = 4096, gutter = 4;
   int udim = 0;  // --udim N: the atlas over N UDIM tiles across
-  int approx_level = 2, approx_level_sharp = 6;
-  bool quads = false;
-  size_t max_faces = 20000000;
+  int approx_level = SubdivOptions{}.approx_level_smooth, approx_level_sharp = SubdivOptions{}.approx_level_sharp;
 };
 
 // For `texmap patch` (own_tolerance = true: --tolerance is a patch option; gutter_name "--gutter") and for

@@ -8,6 +8,7 @@
 #include "report_json.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <map>
@@ -34,7 +35,7 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
   sub.add_option("--height", c.height, "Cylinder height along the axis, object units (default: fitted)");
   sub.add_option("--tube", c.tube, "Torus tube radius, object units (default: just enclosing the mesh; --radius is the core circle's)");
   sub.add_option("--target", c.target, "--onto mesh: the mesh with UVs to transfer them from (a cage, a retopology)");
-  sub.add_option("--max-distance", c.max_distance,
+  sub.add_option("--max-distance", c.opt.max_distance,
                  "--onto mesh: the reach of every query, object units (default: the target's bounding-box diagonal); beyond it, a miss")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub.add_option("--target-seams", c.target_seams,
@@ -49,17 +50,19 @@ void add_projection_options(CLI::App& sub, ProjectionCli& c, bool onto_required,
       ->capture_default_str()->check(CLI::IsMember({"input", "angle", "area", "face"}));
   sub.add_option("--on-miss", c.on_miss, "When the line misses the surface: fall back to --via surface, fail, or keep the input's UV")
       ->capture_default_str()->check(CLI::IsMember({"surface", "error", "keep"}));
-  sub.add_option("--max-uv-error", c.max_uv_error,
+  sub.add_option("--max-uv-error", c.opt.max_uv_error,
                   "Split faces (on their own plane) until linear UV interpolation is within E of the exact mapping, UV units "
                   "(default 0: no splitting)")->check(CLI::NonNegativeNumber);
   if (with_max_faces)
-    sub.add_option("--max-faces", c.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
-  sub.add_option("--max-rounds", c.max_rounds, "Stop --max-uv-error splitting after this many rounds (with a warning)")
+    sub.add_option("--max-faces", c.opt.max_faces, "Stop splitting at this many faces (with a warning)")->capture_default_str();
+  sub.add_option("--max-rounds", c.opt.max_rounds,
+                 with_max_faces ? "Stop --max-uv-error splitting after this many rounds (with a warning)"
+                                : "Stop refining (this command's, and --max-uv-error's) after this many rounds (with a warning)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
 }
 
 ProjectOptions to_options(const ProjectionCli& c) {
-  ProjectOptions o;
+  ProjectOptions o = c.opt;
   o.onto = c.onto;
   const auto kind = surface_index(c.onto);
   if (!kind) throw UsageError("--onto '" + c.onto + "' is not a surface (" + surface_names() + ")");
@@ -96,7 +99,7 @@ ProjectOptions to_options(const ProjectionCli& c) {
       {o.radius.has_value(), {PinRadius, "--radius"}}, {o.height.has_value(), {PinHeight, "--height"}},
       {o.bounds.has_value(), {PinBounds, "--bounds"}},  {o.theta_deg.has_value(), {PinTheta, "--theta"}},
       {o.phi_deg.has_value(), {PinPhi, "--phi"}},       {o.tube.has_value(), {PinTube, "--tube"}},
-      {!c.target.empty(), {PinTarget, "--target"}},     {c.max_distance > 0, {PinTarget, "--max-distance"}}};
+      {!c.target.empty(), {PinTarget, "--target"}},     {c.opt.max_distance > 0, {PinTarget, "--max-distance"}}};
   for (const auto& [is_given, pin] : given)
     if (is_given && !(accepts & pin.first))
       throw UsageError(std::string(pin.second) + " applies to --onto " + surface_names(pin.first) + " only");
@@ -106,7 +109,6 @@ ProjectOptions to_options(const ProjectionCli& c) {
     const Mesh target = read_mesh_staged(c.target, w);
     print_warnings(w);
     o.target = MeshTarget::build(target);
-    o.max_distance = c.max_distance;
   }
   o.split_target_seams = c.target_seams == "split";
   const std::map<std::string, NormalSource> ns = {{"input", NormalSource::Input}, {"angle", NormalSource::Angle},
@@ -114,9 +116,6 @@ ProjectOptions to_options(const ProjectionCli& c) {
   o.normals = ns.at(c.normals);
   const std::map<std::string, OnMiss> om = {{"surface", OnMiss::Surface}, {"error", OnMiss::Error}, {"keep", OnMiss::Keep}};
   o.on_miss = om.at(c.on_miss);
-  o.max_uv_error = c.max_uv_error;
-  o.max_faces = c.max_faces;
-  o.max_rounds = c.max_rounds;
   return o;
 }
 

@@ -5,7 +5,7 @@
 #include "mapping/project/project_report.h"
 #include "mapping/texture/wrap.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <string>
 
@@ -20,11 +20,10 @@ struct ProjectionCli {
   std::string normals = "input", on_miss = "surface";
   std::string radius, height, tube;  // as given (empty: fitted); validated in to_options
   std::string target;                // --onto mesh: the mesh with UVs
-  double max_distance = 0;           // --onto mesh: 0 = the target's bounding-box diagonal
   std::string target_seams = "split";  // --onto mesh: split | extend
-  double max_uv_error = 0;
-  size_t max_faces = 20000000;
-  int max_rounds = 40;
+  // --max-distance, --max-uv-error, --max-faces and --max-rounds are bound to the library's options (their defaults
+  // are its defaults); to_options starts from these and fills the rest from the strings above.
+  ProjectOptions opt;
 };
 
 // Adds --onto (required when onto_required), --via, --center, --axis, --ref, --radius, --height, --bounds,

@@ -3,6 +3,7 @@
 #include "cli_common.h"
 #include "mesh/diagnostics.h"
 
+#include <nlohmann/json.hpp>
 #include <cstdio>
 
 namespace texmap::cli {

@@ -5,7 +5,7 @@
 #include "mapping/uv_quality.h"
 #include "mapping/displace/displace.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace texmap::cli {
 

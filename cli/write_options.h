@@ -3,7 +3,7 @@
 
 #include "mesh/formats.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace CLI {
 class App;

@@ -41,8 +41,7 @@ add_library(texmap_imageio MODULE texture/image_io.cpp)
 target_include_directories(texmap_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(texmap_imageio PRIVATE texmap_mesh OpenImageIO::OpenImageIO)
 set_target_properties(texmap_imageio PROPERTIES POSITION_INDEPENDENT_CODE ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
-target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_BUILD_PATH="$<TARGET_FILE:texmap_imageio>"
-  TEXMAP_IMAGEIO_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/texmap/$<TARGET_FILE_NAME:texmap_imageio>")
+target_compile_definitions(texmap_mapping PRIVATE TEXMAP_IMAGEIO_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/texmap/$<TARGET_FILE_NAME:texmap_imageio>")
 add_dependencies(texmap_mapping texmap_imageio)
 
 # CGAL in one translation unit of its own library (it adds -frounding-math to every file it touches, and its headers

@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests, tools and benchmarks run from the build tree, away from the texmap executable: every file of theirs that
+# includes mapping/texture/image.h registers the OpenImageIO module's build-tree path (the library bakes none in).
+add_compile_definitions(TEXMAP_IMAGEIO_MODULE_PATH="$<TARGET_FILE:texmap_imageio>")
+
 # far_reference: OpenSubdiv Far's own evaluation (adaptive PatchTable, uniform refinement), the tests' and
 # benchmarks' second method against Bfr; test-only, so not in the product.
 add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/gltf_builder.cpp support/patch_distance.cpp support/far_reference.cpp)

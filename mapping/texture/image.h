@@ -54,7 +54,8 @@ void set_image_threads(int threads);
 
 // The OpenImageIO module (libtexmap_imageio.so) is loaded on first use from: $TEXMAP_IMAGEIO_MODULE, next to the
 // executable, the path registered here (a program built against an installed texmap gets the installed module's
-// path from texmapConfig.cmake, below), the install path texmap was configured with, and the build tree.
+// path from texmapConfig.cmake, below; the tests the build tree's, from tests/CMakeLists.txt), and the install path
+// texmap was configured with.
 void set_image_module_path(const std::string& path);
 std::string image_module_path();  // the module loaded (loading it if needed), or "" if none loads
 #ifdef TEXMAP_IMAGEIO_MODULE_PATH

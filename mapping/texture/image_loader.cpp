@@ -38,8 +38,9 @@ const Module& module() {
   static Module m;
   static std::once_flag once;
   std::call_once(once, [] {
-    // TEXMAP_IMAGEIO_MODULE, then next to the executable, then where `cmake --install` put it beside the libraries
-    // (a program linked against the installed texmap libraries finds it there), then where the build put it.
+    // TEXMAP_IMAGEIO_MODULE, then next to the executable, then the path registered (a program built against the
+    // installed texmap, or the tests against the build tree: TEXMAP_IMAGEIO_MODULE_PATH in image.h), then where
+    // `cmake --install` put it beside the libraries. No build-tree path is baked into the library.
     std::vector<std::string> candidates;
     if (const char* env = std::getenv("TEXMAP_IMAGEIO_MODULE")) candidates.push_back(env);
     std::error_code ec;
@@ -52,7 +53,6 @@ const Module& module() {
 #ifdef TEXMAP_IMAGEIO_INSTALL_PATH  // (the fuzz build has no install)
     candidates.push_back(TEXMAP_IMAGEIO_INSTALL_PATH);
 #endif
-    candidates.push_back(TEXMAP_IMAGEIO_BUILD_PATH);
     void* h = nullptr;
     for (const auto& c : candidates) {
       if (!std::filesystem::exists(c, ec)) continue;

@@ -121,7 +121,9 @@ TEST(BulkConnectivity, SameAsAddFace) {
       const Faces s = shuffled(F, rng, trial < 10 ? 0.0 : 0.15);
       if (check(s)) ++accepted;
       else ++refused;
-      if (trial < 10) EXPECT_EQ(refused, 0) << "a whole shape, shuffled, is a manifold";
+      if (trial < 10) {
+        EXPECT_EQ(refused, 0) << "a whole shape, shuffled, is a manifold";
+      }
     }
     EXPECT_GE(accepted, 10);
   }

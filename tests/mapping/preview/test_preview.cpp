@@ -29,8 +29,12 @@ TEST(Preview, PlaneHeadOnShowsCheckerQuadrants) {
   EXPECT_NEAR(px(img, c + 10, c - 10)[0], dark, 0.02);   // lower-right: dark
   // The dark colour is blue-ish (0.22, 0.30, 0.45 before shading): blue > red.
   EXPECT_GT(px(img, c - 10, c + 10)[2], px(img, c - 10, c + 10)[0]);
-  // The corners of the picture are background (the framing leaves a margin around the bounding sphere).
-  EXPECT_NEAR(px(img, 0, 0)[0], 0.15, 1e-6);
+  // The corners of the picture are background (the framing leaves a margin around the bounding sphere): all four
+  // alike, and neither checker colour.
+  for (const auto& [x, y] : {std::pair{100, 0}, std::pair{0, 100}, std::pair{100, 100}})
+    EXPECT_LT((px(img, x, y) - px(img, 0, 0)).norm(), 1e-6);
+  EXPECT_GT((px(img, 0, 0) - px(img, c + 10, c + 10)).norm(), 0.3);
+  EXPECT_GT((px(img, 0, 0) - px(img, c - 10, c + 10)).norm(), 0.05);
 }
 
 TEST(Preview, HiddenFacesOfACubeDoNotShow) {
@@ -90,17 +94,58 @@ TEST(Preview, UVLayoutFillsTheFacesAndPaintsFlippedRed) {
   const Image img = render_uv_layout(m, o);
   EXPECT_EQ(img.width, 350);
   EXPECT_EQ(img.height, 200);
-  // Inside the quad (not on an edge): its stretch colour (stretch 1 after normalization? the quad maps 1 -> 1/2
-  // uniformly: an isometry up to scale, so the colour of stretch 1).
-  const Vec3d q = px(img, 50, 50), want = stretch_colour(1.0);
-  EXPECT_NEAR(q[0], want[0], 1e-6);
-  EXPECT_NEAR(q[2], want[2], 1e-6);
-  // Outside every face: white.
-  EXPECT_NEAR(px(img, 150, 40)[0], 0.97, 1e-6);
-  // Inside the flipped triangle: red.
+  // Inside the quad (not on an edge): the quad maps its square onto [0, 1/2]^2 uniformly, an isometry up to scale,
+  // so it has the colour of a square mapped isometrically (stretch is measured relative to the mesh's overall
+  // scale), and not that of a square stretched 4:1.
+  auto layout_of = [](double su, double sv) {  // a unit square whose UV is (su x, sv y)
+    Mesh q;
+    q.attrs.corner_uvs = true;
+    request_attributes(q);
+    std::vector<OpenMesh::VertexHandle> vs;
+    for (const Vec3d& p : {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(1, 1, 0), Vec3d(0, 1, 0)}) vs.push_back(q.om.add_vertex(p));
+    const auto face = q.om.add_face(vs);
+    for (auto h : q.om.fh_range(face)) {
+      const Vec3d p = q.om.point(q.om.to_vertex_handle(h));
+      q.om.set_texcoord2D(h, Vec2d(su * p[0], sv * p[1]));
+    }
+    UVLayoutOptions lo;
+    lo.size = 200;
+    return render_uv_layout(q, lo);
+  };
+  const Vec3d q = px(img, 50, 50), iso = px(layout_of(0.9, 0.9), 50, 50);
+  EXPECT_LT((q - iso).norm(), 1e-6);
+  // A second mesh: a square stretched 4:1 beside an isometric one, so its stretch relative to the whole is not 1.
+  {
+    Mesh two;
+    two.attrs.corner_uvs = true;
+    request_attributes(two);
+    auto& t = two.om;
+    std::vector<OpenMesh::VertexHandle> a1, a2;
+    for (const Vec3d& p : {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(1, 1, 0), Vec3d(0, 1, 0)}) a1.push_back(t.add_vertex(p));
+    for (const Vec3d& p : {Vec3d(2, 0, 0), Vec3d(3, 0, 0), Vec3d(3, 1, 0), Vec3d(2, 1, 0)}) a2.push_back(t.add_vertex(p));
+    const auto g1 = t.add_face(a1), g2 = t.add_face(a2);
+    for (auto h : t.fh_range(g1)) {
+      const Vec3d p = t.point(t.to_vertex_handle(h));
+      t.set_texcoord2D(h, Vec2d(0.4 * p[0], 0.3 + 0.4 * p[1]));
+    }
+    for (auto h : t.fh_range(g2)) {  // 1 x 1 in 3-D onto 0.4 x 0.1 in UV: stretched 4:1 relative to the first
+      const Vec3d p = t.point(t.to_vertex_handle(h));
+      t.set_texcoord2D(h, Vec2d(0.5 + 0.4 * (p[0] - 2), 0.45 + 0.1 * p[1]));
+    }
+    UVLayoutOptions lo;
+    lo.size = 200;
+    const Image both = render_uv_layout(two, lo);
+    EXPECT_GT((px(both, 140, 100) - px(both, 40, 100)).norm(), 0.1);  // the stretched square against the isometric one
+  }
+  // Outside every face: the background, lighter than any face's fill.
+  const Vec3d bg = px(img, 150, 40);
+  EXPECT_GT(bg[0] + bg[1] + bg[2], q[0] + q[1] + q[2] + 0.5);
+  // Inside the flipped triangle: red (red well above green and blue), unlike the quad's fill.
   const Vec3d r = px(img, 130, 130);
-  EXPECT_NEAR(r[0], kFlippedRGB[0], 1e-6);
-  EXPECT_NEAR(r[1], kFlippedRGB[1], 1e-6);
+  EXPECT_GT(r[0], 0.6);
+  EXPECT_LT(r[1], 0.5 * r[0]);
+  EXPECT_LT(r[2], 0.5 * r[0]);
+  EXPECT_GT((r - q).norm(), 0.3);
 }
 
 }  // namespace

@@ -98,7 +98,9 @@ TEST(RefineSoup, CreasesBecomeChainsAndHolesStayHolesThroughTwoRounds) {
   EXPECT_EQ(t.crease_edges.back().second, 1);
   for (size_t i = 0; i < 4; ++i) {
     EXPECT_DOUBLE_EQ(t.crease_sharpness[i], 2.5);
-    if (i > 0) EXPECT_EQ(t.crease_edges[i].first, t.crease_edges[i - 1].second);
+    if (i > 0) {
+      EXPECT_EQ(t.crease_edges[i].first, t.crease_edges[i - 1].second);
+    }
     const Vec3d p = out.om.point(OpenMesh::VertexHandle(t.crease_edges[i].second));
     EXPECT_NEAR((p - (a + (b - a) * ((i + 1) / 4.0))).norm(), 0, 1e-15);
   }
