@@ -7,9 +7,10 @@ add_compile_definitions(TEXMAP_IMAGEIO_MODULE_PATH="$<TARGET_FILE:texmap_imageio
 
 # far_reference: OpenSubdiv Far's own evaluation (adaptive PatchTable, uniform refinement), the tests' and
 # benchmarks' second method against Bfr; test-only, so not in the product.
-add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/gltf_builder.cpp support/patch_distance.cpp support/far_reference.cpp)
+add_library(texmap_testsupport STATIC support/shapes.cpp support/test_util.cpp support/gltf_builder.cpp support/patch_distance.cpp support/far_reference.cpp
+            support/map_point.cpp)
 target_include_directories(texmap_testsupport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mesh nlohmann_json::nlohmann_json PRIVATE OpenSubdiv::osdCPU TBB::tbb)
+target_link_libraries(texmap_testsupport PUBLIC texmap_patch texmap_mapping texmap_mesh nlohmann_json::nlohmann_json PRIVATE OpenSubdiv::osdCPU TBB::tbb)
 
 # CGAL's AABB_tree as the ray engine's independent reference (its own library: CGAL's flags and compile time stay here).
 add_library(texmap_cgalref STATIC support/cgal_reference.cpp)
@@ -28,6 +29,9 @@ target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patc
 file(GLOB_RECURSE TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
+# OpenMesh's PropertyT::push_back copies a default-constructed VectorT (uninitialized by design); inlined through
+# add_vertex into this file GCC 12 reports it in libstdc++'s allocator, where no pragma reaches: off for this file.
+set_source_files_properties(mesh/test_bulk_connectivity.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_cgalref texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(texmap_tests PRIVATE

@@ -1,6 +1,7 @@
 #include "project_mesh.h"
 
 #include "fit_surface.h"
+#include "o_mapping.h"
 #include "mapping/refine/polygon_soup.h"
 #include "mapping/refine/refine_loop.h"
 #include "seam_unwrap.h"
@@ -18,47 +19,6 @@
 
 namespace texmap {
 namespace {
-
-// ---- O-mapping: (p, n) -> point on the intermediate surface, in the surface's local coordinates ----
-
-// Of the line's intersections (ascending) take the smallest t >= 0, else the largest t < 0.
-int pick_line_root(const Roots& r) {
-  if (r.n == 0) return -1;
-  for (int i = 0; i < r.n; ++i)
-    if (r.t[i] >= 0) return i;
-  return r.n - 1;
-}
-// On the ray from the centroid (t > 0), the nearest intersection.
-int pick_ray_root(const Roots& r) {
-  for (int i = 0; i < r.n; ++i)
-    if (r.t[i] > 0) return i;
-  return -1;
-}
-
-template <class S>
-bool o_map(const S& s, Via via, const FaceContext& fc, const Vec3d& l, const Vec3d& ln, const Vec3d& lc, SurfacePoint& q) {
-  switch (via) {
-    case Via::Normal: {
-      if (!(ln.sqrnorm() > 0)) return false;
-      const Roots r = s.intersect(l, ln, fc, s.noise.direction * ln.norm(), false);
-      const int i = pick_line_root(r);
-      if (i < 0) return false;
-      q = SurfacePoint(l + r.t[i] * ln, r.element[i]);
-      return true;
-    }
-    case Via::Centroid: {
-      const Vec3d d = l - lc;
-      if (!(d.sqrnorm() > 0)) return false;
-      const Roots r = s.intersect(lc, d, fc, s.noise.position, true);
-      const int i = pick_ray_root(r);
-      if (i < 0) return false;
-      q = SurfacePoint(lc + r.t[i] * d, r.element[i]);
-      return true;
-    }
-    case Via::Surface: return s.foot(l, fc, q);
-  }
-  return false;
-}
 
 struct Sample {
   SurfaceUV uv;
@@ -108,12 +68,7 @@ struct Context {
 template <class S>
 bool map_local(const S& s, const Vec3d& centroid_local, Via via, const Vec3d& p, const Vec3d& n, const FaceContext& fc,
                Sample& out) {
-  const Vec3d l = s.frame.local(p);
-  const Vec3d ln = s.frame.local_dir(n);
-  if (!o_map(s, via, fc, l, ln, centroid_local, out.q)) return false;
-  out.uv = s.map(out.q, fc);
-  out.dist = (out.q.q - l).norm();
-  return true;
+  return map_exact(s, centroid_local, via, p, n, fc, out.q, out.uv, out.dist);
 }
 
 // Where a point lands for a face's own bookkeeping (a mesh target's face centre, a seam search): the asked-for
@@ -473,21 +428,6 @@ void prepare_normals(const Mesh& mesh, const ProjectOptions& opt, Polygons& g, s
   if (opt.normals == NormalSource::Face) w = NormalWeighting::Face, used = "face";
   g.N = vertex_normals(mesh.om, w);
 }
-
-}  // namespace
-
-bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const Vec3d& centroid, int side, SurfaceUV& out) {
-  return std::visit(
-      [&](const auto& x) {
-        Sample smp;
-        if (!map_local(x, x.frame.local(centroid), via, p, n, FaceContext{side, -1}, smp)) return false;
-        out = smp.uv;
-        return true;
-      },
-      s);
-}
-
-namespace {
 
 // The cuts along the target's seams: on every edge of a face across a seam whose ends lie on different sides, the
 // point where its O-mapping leaves the face's side (bisection to 1e-10 of the edge: the side is decided exactly by

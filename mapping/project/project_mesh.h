@@ -12,8 +12,4 @@ namespace texmap {
 // Throws MeshError for --on-miss error, UsageError for bad options.
 ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt);
 
-// The exact (u, v) of one point with its normal (for --via normal) on a fitted surface; for a box, `side` is the
-// side (0..5) its face maps to. Returns false on a miss. For tests and the refinement.
-bool map_point(const Surface& s, Via via, const Vec3d& p, const Vec3d& n, const Vec3d& centroid, int side, SurfaceUV& out);
-
 }  // namespace texmap

@@ -4,29 +4,44 @@
 
 #include "mesh/mesh_soup.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace texmap {
 
 Polygons from_mesh(const Mesh& mesh) {
+  // Face by face in parallel (a 2M-triangle mesh is a hot path of every projection): the offsets from the faces'
+  // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;
+  const size_t nf = om.n_faces(), nv = om.n_vertices();
   Polygons g;
   g.P = om.points();
-  g.nv = om.n_vertices();
-  if (mesh.attrs.vertex_colors)
-    for (auto v : om.vertices()) g.color.push_back(om.color(v));
-  if (mesh.attrs.vertex_normals)
-    for (auto v : om.vertices()) g.attr_vn.push_back(om.normal(v));
-  g.cv.reserve(om.n_halfedges() / 2);
-  for (auto f : om.faces()) {
-    for (auto h : om.fh_range(f)) {
-      g.cv.push_back(om.to_vertex_handle(h).idx());
-      if (mesh.attrs.corner_normals) g.attr_cn.push_back(om.normal(h));
-      if (mesh.attrs.corner_uvs) g.old_uv.push_back(om.texcoord2D(h));
+  g.nv = nv;
+  g.offs.assign(nf + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f)));
+  });
+  for (size_t f = 0; f < nf; ++f) g.offs[f + 1] += g.offs[f];
+  const size_t nc = g.offs[nf];
+  g.cv.resize(nc);
+  if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
+  if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f) {
+      uint32_t k = g.offs[f];
+      for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
+        g.cv[k] = om.to_vertex_handle(h).idx();
+        if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
+        if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
+        ++k;
+      }
     }
-    g.offs.push_back(static_cast<uint32_t>(g.cv.size()));
-  }
+  });
+  if (mesh.attrs.vertex_colors && nv) g.color.assign(om.vertex_colors(), om.vertex_colors() + nv);
+  if (mesh.attrs.vertex_normals && nv) g.attr_vn.assign(om.vertex_normals(), om.vertex_normals() + nv);
   return g;
 }
 

@@ -3,6 +3,7 @@
 // largest remaining error as reported, and an independent dense-sampling check).
 // Usage: texmap_bench_project [--triangles N] [--csv PREFIX]   (writes PREFIX_speed.csv and PREFIX_refine.csv)
 #include "mapping/project/project_mesh.h"
+#include "tests/support/map_point.h"
 #include "cli/huge_pages.h"
 #include "tests/support/shapes.h"
 

@@ -1,6 +1,7 @@
 // Per-corner assignment over whole meshes: seams, poles, the box's whole faces, extremes of scale and offset,
 // and --max-uv-error checked by dense sampling independent of the refinement's own test points.
 #include "mapping/project/project_mesh.h"
+#include "tests/support/map_point.h"
 #include "mapping/uv_quality.h"
 #include "mesh/normals.h"
 #include "tests/support/shapes.h"
