@@ -5,6 +5,7 @@ add_library(texmap_mesh STATIC
   normals.cpp
   bulk_connectivity.cpp
   block_writer.cpp
+  obj_parallel_read.cpp
   diagnostics.cpp
   draco_format.cpp
   file_facts.cpp

@@ -9,10 +9,13 @@
 #include "block_writer.h"
 #include "file_bytes.h"
 #include "mesh_soup.h"
+#include "obj_parallel_read.h"
+#include "obj_tokens.h"
 #include "text_number.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -28,31 +31,9 @@
 namespace texmap {
 namespace {
 
-struct LineCursor {
-  const char* p;
-  const char* end;
-};
-
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-// Reads an OBJ index token "v", "v/vt", "v//vn" or "v/vt/vn" at p.
-bool parse_corner(const char*& p, const char* end, long long idx[3], bool has[3]) {
-  has[0] = has[1] = has[2] = false;
-  if (!parse_integer(p, end, idx[0])) return false;
-  has[0] = true;
-  if (p < end && *p == '/') {
-    ++p;
-    if (p < end && *p != '/') {
-      if (!parse_integer(p, end, idx[1])) return false;
-      has[1] = true;
-    }
-    if (p < end && *p == '/') {
-      ++p;
-      if (!parse_integer(p, end, idx[2])) return false;
-      has[2] = true;
-    }
-  }
-  return p >= end || is_space(*p);
+inline bool is_space(char c) { return obj_is_space(c); }
+inline bool parse_corner(const char*& p, const char* end, long long idx[3], bool has[3]) {
+  return parse_obj_corner(p, end, idx, has);
 }
 
 }  // namespace
@@ -77,26 +58,6 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   std::unordered_map<std::string, int> group_index[4];
   if (memchr(data.data(), '\0', data.size()) != nullptr)
     throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
-  // Reserve from a quick count of statements (no reallocation while parsing a large file).
-  {
-    size_t nv = 0, nvt = 0, nvn = 0, nf = 0;
-    for (const char* q = p; q < end;) {
-      if (q + 1 < end && q[0] == 'v') {
-        if (q[1] == ' ' || q[1] == '\t') ++nv;
-        else if (q[1] == 't') ++nvt;
-        else if (q[1] == 'n') ++nvn;
-      } else if (q + 1 < end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
-        ++nf;
-      }
-      const char* nl = static_cast<const char*>(memchr(q, '\n', end - q));
-      q = nl ? nl + 1 : end;
-    }
-    s.positions.reserve(nv);
-    s.uv_pool.reserve(nvt);
-    s.normal_pool.reserve(nvn);
-    s.face_offsets.reserve(nf + 1);
-    s.corner_vertex.reserve(nf * 3 + nf / 2);
-  }
   // Lines are found again only when a message needs one.
   s.locate_line = [path](char kind, size_t index) -> long {
     try {
@@ -118,6 +79,31 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
     return -1;
   };
 
+  // A large file of geometry only: parsed in parallel (obj_parallel_read.h); anything else, serially below.
+  if (data.size() >= kObjParallelMinBytes) {
+    const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    if (parse_obj_geometry_parallel(data, std::max<size_t>(size_t(1) << 20, data.size() / (8 * threads)), s)) return s;
+  }
+  // Reserve from a quick count of statements (no reallocation while parsing a large file).
+  {
+    size_t nv = 0, nvt = 0, nvn = 0, nf = 0;
+    for (const char* q = p; q < end;) {
+      if (q + 1 < end && q[0] == 'v') {
+        if (q[1] == ' ' || q[1] == '\t') ++nv;
+        else if (q[1] == 't') ++nvt;
+        else if (q[1] == 'n') ++nvn;
+      } else if (q + 1 < end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
+        ++nf;
+      }
+      const char* nl = static_cast<const char*>(memchr(q, '\n', end - q));
+      q = nl ? nl + 1 : end;
+    }
+    s.positions.reserve(nv);
+    s.uv_pool.reserve(nvt);
+    s.normal_pool.reserve(nvn);
+    s.face_offsets.reserve(nf + 1);
+    s.corner_vertex.reserve(nf * 3 + nf / 2);
+  }
   while (p < end) {
     ++line;
     const char* eol = static_cast<const char*>(memchr(p, '\n', end - p));

@@ -1,0 +1,186 @@
+#include "obj_parallel_read.h"
+
+#include "obj_tokens.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cstring>
+
+namespace texmap {
+namespace {
+
+enum Kind { kNone, kV, kVt, kVn, kF, kOther };
+
+// One line [p, eol) trimmed; its keyword.
+struct Line {
+  const char* q;   // after the keyword
+  const char* le;  // end, trailing spaces removed
+  Kind kind;
+};
+
+inline Line classify(const char* p, const char* eol) {
+  const char* q = p;
+  while (q < eol && obj_is_space(*q)) ++q;
+  const char* le = eol;
+  while (le > q && obj_is_space(le[-1])) --le;
+  if (q >= le || *q == '#') return {q, le, kNone};
+  const char* kw = q;
+  while (q < le && !obj_is_space(*q)) ++q;
+  const size_t n = static_cast<size_t>(q - kw);
+  Kind k = kOther;
+  if (n == 1 && kw[0] == 'v') k = kV;
+  else if (n == 2 && kw[0] == 'v' && kw[1] == 't') k = kVt;
+  else if (n == 2 && kw[0] == 'v' && kw[1] == 'n') k = kVn;
+  else if (n == 1 && kw[0] == 'f') k = kF;
+  return {q, le, k};
+}
+
+struct Counts {
+  size_t v = 0, vt = 0, vn = 0, f = 0, corners = 0;
+  bool slash = false;  // some face corner has a '/': corner UV or normal indices may follow
+};
+
+}  // namespace
+
+bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, MeshSoup& out) {
+  const char* const begin = data.data();
+  const char* const end = begin + data.size();
+  // Chunks end just after a '\n' (the last at the end of the text).
+  std::vector<const char*> cut{begin};
+  chunk_bytes = std::max<size_t>(chunk_bytes, 1);
+  for (const char* p = begin; p < end;) {
+    const char* target = p + std::min<size_t>(chunk_bytes, static_cast<size_t>(end - p));
+    if (target >= end) {
+      p = end;
+    } else {
+      const char* nl = static_cast<const char*>(memchr(target - 1, '\n', static_cast<size_t>(end - target + 1)));
+      p = nl ? nl + 1 : end;
+    }
+    cut.push_back(p);
+  }
+  const size_t nc = cut.size() - 1;
+  std::vector<Counts> counts(nc);
+  std::atomic<bool> simple{true};
+  tbb::parallel_for(size_t(0), nc, [&](size_t c) {
+    Counts k;
+    for (const char* p = cut[c]; p < cut[c + 1] && simple.load(std::memory_order_relaxed);) {
+      const char* eol = static_cast<const char*>(memchr(p, '\n', static_cast<size_t>(cut[c + 1] - p)));
+      if (!eol) eol = cut[c + 1];
+      const Line l = classify(p, eol);
+      p = eol + 1;
+      switch (l.kind) {
+        case kNone: break;
+        case kV: ++k.v; break;
+        case kVt: ++k.vt; break;
+        case kVn: ++k.vn; break;
+        case kF: {
+          ++k.f;
+          // Corners: the runs of non-space characters after the keyword.
+          for (const char* q = l.q; q < l.le;) {
+            while (q < l.le && obj_is_space(*q)) ++q;
+            if (q >= l.le) break;
+            ++k.corners;
+            while (q < l.le && !obj_is_space(*q)) k.slash |= *q++ == '/';
+          }
+          break;
+        }
+        case kOther: simple = false; break;
+      }
+    }
+    counts[c] = k;
+  });
+  if (!simple) return false;
+  // Where each chunk's elements go.
+  std::vector<Counts> base(nc + 1);
+  for (size_t c = 0; c < nc; ++c) {
+    base[c + 1].v = base[c].v + counts[c].v, base[c + 1].vt = base[c].vt + counts[c].vt;
+    base[c + 1].vn = base[c].vn + counts[c].vn, base[c + 1].f = base[c].f + counts[c].f;
+    base[c + 1].corners = base[c].corners + counts[c].corners;
+    base[c + 1].slash = base[c].slash || counts[c].slash;
+  }
+  const Counts& total = base[nc];
+  if (total.corners >= (size_t(1) << 32) || total.f >= (size_t(1) << 32)) return false;  // (offsets are 32-bit)
+  MeshSoup s;
+  s.file = out.file;
+  s.index_base = 1;
+  s.positions.resize(total.v);
+  s.uv_pool.resize(total.vt);
+  s.normal_pool.resize(total.vn);
+  s.face_offsets.assign(total.f + 1, 0);
+  s.corner_vertex.resize(total.corners);
+  std::vector<int64_t> cuv, cn;
+  if (total.slash) cuv.assign(total.corners, -1), cn.assign(total.corners, -1);
+  std::atomic<bool> ok{true}, any_uv{false}, any_n{false};
+  tbb::parallel_for(size_t(0), nc, [&](size_t c) {
+    size_t v = base[c].v, vt = base[c].vt, vn = base[c].vn, f = base[c].f, k = base[c].corners;
+    bool uv_here = false, n_here = false;
+    for (const char* p = cut[c]; p < cut[c + 1] && ok.load(std::memory_order_relaxed);) {
+      const char* eol = static_cast<const char*>(memchr(p, '\n', static_cast<size_t>(cut[c + 1] - p)));
+      if (!eol) eol = cut[c + 1];
+      Line l = classify(p, eol);
+      p = eol + 1;
+      const char* q = l.q;
+      double x[3] = {0, 0, 0};
+      int n = 0;
+      switch (l.kind) {
+        case kNone: break;
+        case kV:  // exactly three numbers (w and colours: the serial reader)
+          while (n < 3 && parse_number(q, l.le, x[n])) ++n;
+          while (q < l.le && obj_is_space(*q)) ++q;
+          if (n != 3 || q != l.le) ok = false;
+          else s.positions[v++] = Vec3d(x[0], x[1], x[2]);
+          break;
+        case kVt:
+          while (n < 3 && parse_number(q, l.le, x[n])) ++n;
+          while (q < l.le && obj_is_space(*q)) ++q;
+          if (n < 1 || q != l.le) ok = false;
+          else s.uv_pool[vt++] = Vec2d(x[0], x[1]);
+          break;
+        case kVn:
+          while (n < 3 && parse_number(q, l.le, x[n])) ++n;
+          while (q < l.le && obj_is_space(*q)) ++q;
+          if (n != 3 || q != l.le) ok = false;
+          else s.normal_pool[vn++] = Vec3d(x[0], x[1], x[2]);
+          break;
+        case kF: {
+          const size_t pools[3] = {v, vt, vn};  // defined so far, as the serial reader counts them
+          while (true) {
+            while (q < l.le && obj_is_space(*q)) ++q;
+            if (q >= l.le) break;
+            long long idx[3] = {0, 0, 0};
+            bool has[3];
+            if (!parse_obj_corner(q, l.le, idx, has)) {
+              ok = false;
+              break;
+            }
+            int64_t resolved[3] = {-1, -1, -1};
+            for (int i = 0; i < 3; ++i) {
+              if (!has[i]) continue;
+              if (idx[i] == 0 || (idx[i] < 0 && idx[i] < -static_cast<long long>(pools[i]))) ok = false;
+              resolved[i] = idx[i] < 0 ? static_cast<int64_t>(pools[i]) + idx[i] : idx[i] - 1;
+            }
+            if (!ok) break;
+            s.corner_vertex[k] = resolved[0];
+            if (has[1]) cuv[k] = resolved[1], uv_here = true;
+            if (has[2]) cn[k] = resolved[2], n_here = true;
+            ++k;
+          }
+          s.face_offsets[++f] = static_cast<uint32_t>(k);
+          break;
+        }
+        case kOther: ok = false; break;
+      }
+    }
+    if (uv_here) any_uv = true;
+    if (n_here) any_n = true;
+  });
+  if (!ok) return false;
+  if (any_uv) s.corner_uv = std::move(cuv);
+  if (any_n) s.corner_normal = std::move(cn);
+  s.locate_line = std::move(out.locate_line);
+  out = std::move(s);
+  return true;
+}
+
+}  // namespace texmap
