@@ -172,6 +172,9 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
         case kOther: ok = false; break;
       }
     }
+    // The corners counted (runs of non-space characters) are the corners parsed unless the parser read one across a
+    // space ("2/ 2" is one corner to it, the number after the space its UV index): then the serial reader's turn.
+    if (k != base[c + 1].corners) ok = false;
     if (uv_here) any_uv = true;
     if (n_here) any_n = true;
   });

@@ -103,7 +103,9 @@ TEST(ObjParallelRead, LeavesToTheSerialReaderWhatItDoesNotRead) {
                                  "v 1 1 1 0.5 0.5 0.5\n", "v 1 1 1 2\n", "curv 0 1 1 2\n",
                                  // errors: the serial reader words them, with their lines
                                  "f 0 1 2\n", "f -4 1 2\n", "f 1/x 2 3\n", "f 1/-2 2 3\n", "v 1 2\n", "vt\n", "vn 1 2\n",
-                                 "f 1 2 3junk\n"}) {
+                                 "f 1 2 3junk\n",
+                                 // one corner to the reader, two runs of characters: "2/ 2" is vertex 2 with UV 2
+                                 "f 1/1  2/ 1 3\n"}) {
     for (size_t chunk : {size_t(1), size_t(8), size_t(1000)}) {
       MeshSoup out;
       out.file = "keep";
