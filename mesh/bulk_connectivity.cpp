@@ -2,7 +2,11 @@
 
 #include "silence_openmesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <limits>
 
 namespace texmap {
@@ -16,9 +20,17 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
   if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
   const size_t nf = offs.size() - 1;
   if (nc >= (size_t(1) << 30) || nv >= (size_t(1) << 31)) return false;  // halfedge ids are ints: 2 per corner
+  // The loops over vertices and corners run in parallel (each writes only its own element; the halfedges they set are
+  // distinct: every halfedge is one corner's, or the boundary twin of one, and the next of exactly one).
+  auto each = [](size_t n, auto&& body) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i < r.end(); ++i) body(i);
+    });
+  };
   std::vector<uint32_t> face(nc);
-  for (size_t f = 0; f < nf; ++f)
+  each(nf, [&](size_t f) {
     for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) face[k] = static_cast<uint32_t>(f);
+  });
   auto next = [&](uint32_t k) { return k + 1 < offs[face[k] + 1] ? k + 1 : offs[face[k]]; };
   auto prev = [&](uint32_t k) { return k > offs[face[k]] ? k - 1 : offs[face[k] + 1] - 1; };
   auto to = [&](uint32_t k) { return cv[next(k)]; };
@@ -32,26 +44,28 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
   }
-  std::vector<int64_t> key;  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside)
+  std::vector<int32_t> key;  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
   key.resize(nc);
-  for (size_t v = 0; v < nv; ++v) {
+  std::atomic<bool> manifold{true};
+  each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
     if (e - b > 1)
       std::sort(by_vertex.begin() + b, by_vertex.begin() + e,
                 [&](uint32_t x, uint32_t y) { const int64_t tx = to(x), ty = to(y); return tx != ty ? tx < ty : x < y; });
     for (uint32_t i = b; i < e; ++i) {
-      key[i] = to(by_vertex[i]);
-      if (i > b && key[i] == key[i - 1]) return false;  // an edge used twice in one direction
+      key[i] = static_cast<int32_t>(to(by_vertex[i]));
+      if (i > b && key[i] == key[i - 1]) manifold = false;  // an edge used twice in one direction
     }
-  }
+  });
+  if (!manifold) return false;
   // The twin of corner k (a -> b) is b's corner pointing to a, if any.
   std::vector<int> twin(nc, -1);
-  for (uint32_t k = 0; k < nc; ++k) {
-    const size_t b = static_cast<size_t>(to(k));
+  each(nc, [&](size_t k) {
+    const size_t b = static_cast<size_t>(to(static_cast<uint32_t>(k)));
     const auto lo = key.begin() + start[b], hi = key.begin() + start[b + 1];
-    const auto it = std::lower_bound(lo, hi, cv[k]);
+    const auto it = std::lower_bound(lo, hi, static_cast<int32_t>(cv[k]));
     if (it != hi && *it == cv[k]) twin[k] = static_cast<int>(by_vertex[static_cast<size_t>(it - key.begin())]);
-  }
+  });
   key.clear();
   key.shrink_to_fit();
   // Halfedges as add_face numbers them: a new edge per corner in order, unless an earlier corner made its twin.
@@ -66,14 +80,17 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
   // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
   // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
   std::vector<int> vertex_he(nv, -1);
-  for (size_t v = 0; v < nv; ++v) {
+  each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
-    if (b == e) continue;  // isolated
+    if (b == e) return;  // isolated
     uint32_t first = by_vertex[b];
     int open = 0;
     for (uint32_t i = b; i < e; ++i)
       if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
-    if (open > 1) return false;  // two gaps: faces meeting only at this vertex
+    if (open > 1) {  // two gaps: faces meeting only at this vertex
+      manifold = false;
+      return;
+    }
     uint32_t c = first, steps = 0, last_face = 0;
     int c_he = -1;
     while (true) {
@@ -81,20 +98,28 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
       if (face[c] >= last_face) last_face = face[c], c_he = he[c];
       const int t = twin[prev(c)];
       if (t < 0) {
-        if (open == 0) return false;  // cannot happen in a closed fan
+        if (open == 0) {  // cannot happen in a closed fan
+          manifold = false;
+          return;
+        }
         vertex_he[v] = he[prev(c)] ^ 1;
         break;
       }
       c = static_cast<uint32_t>(t);
       if (c == first || steps > e - b) break;
     }
-    if (steps != e - b) return false;  // more than one fan around the vertex
+    if (steps != e - b) {  // more than one fan around the vertex
+      manifold = false;
+      return;
+    }
     if (open == 0) vertex_he[v] = c_he;
-  }
+  });
+  if (!manifold) return false;
 
   silence_openmesh();
   om.resize(nv, static_cast<size_t>(ne), nf);
-  for (uint32_t k = 0; k < nc; ++k) {
+  each(nc, [&](size_t kk) {
+    const uint32_t k = static_cast<uint32_t>(kk);
     const HalfedgeHandle h(he[k]);
     om.set_vertex_handle(h, VertexHandle(static_cast<int>(to(k))));
     om.set_face_handle(h, FaceHandle(static_cast<int>(face[k])));
@@ -104,14 +129,14 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
       om.set_vertex_handle(o, VertexHandle(static_cast<int>(cv[k])));
       om.set_next_halfedge_handle(o, HalfedgeHandle(vertex_he[static_cast<size_t>(cv[k])]));
     }
-  }
+  });
   for (size_t f = 0; f < nf; ++f) om.set_halfedge_handle(FaceHandle(static_cast<int>(f)), HalfedgeHandle(he[offs[f + 1] - 1]));
   for (size_t v = 0; v < nv; ++v)
     if (vertex_he[v] >= 0) om.set_halfedge_handle(VertexHandle(static_cast<int>(v)), HalfedgeHandle(vertex_he[v]));
   // Corner k's attributes live on the halfedge that points to its vertex: the previous corner's.
-  std::vector<int> incoming(nc);
-  for (uint32_t k = 0; k < nc; ++k) incoming[k] = he[prev(k)];
-  corner_he.swap(incoming);
+  // (into twin's storage, no longer needed: one array fewer at the peak of a read)
+  each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });
+  corner_he.swap(twin);
   return true;
 }
 
