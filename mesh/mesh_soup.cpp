@@ -4,7 +4,13 @@
 #include "normals.h"
 #include "silence_openmesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
+#include <climits>
+#include <cstdint>
 #include <unordered_set>
 #include <cmath>
 #include <string>
@@ -105,9 +111,30 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   std::vector<uint32_t> src_face;  // original index of each kept face; empty while none was dropped (identity)
   std::vector<uint32_t> keep;
   std::vector<int64_t> sorted;
+  // First, in parallel: is every face already clean (3 or more corners, every index in range, no vertex twice)? Then
+  // the loop below would change nothing, and is skipped; otherwise it runs, in order, and words the first problem.
+  std::atomic<bool> clean{offsets.size() == nf + 1 && offsets[0] == 0 && offsets[nf] == cv.size()};
+  if (clean)
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t f = r.begin(); f < r.end() && clean.load(std::memory_order_relaxed); ++f) {
+        const uint32_t b = offsets[f], e = offsets[f + 1];
+        if (e < b + 3 || e - b > 32) {
+          clean = false;
+          break;
+        }
+        for (uint32_t k = b; k < e; ++k) {
+          if (cv[k] < 0 || static_cast<size_t>(cv[k]) >= nv) clean = false;
+          if (has_corner_uv && cuv[k] >= 0 && static_cast<size_t>(cuv[k]) >= s.uv_pool.size()) clean = false;
+          if (has_corner_uv && cuv[k] < -1) clean = false;
+          if (has_corner_n && cn[k] >= 0 && static_cast<size_t>(cn[k]) >= s.normal_pool.size()) clean = false;
+          if (has_corner_n && cn[k] < -1) clean = false;
+          for (uint32_t j = k + 1; j < e; ++j) clean = clean && cv[j] != cv[k];
+        }
+      }
+    });
   size_t w = 0, fo = 0;
   uint32_t fb = offsets[0];
-  for (size_t f = 0; f < nf; ++f) {
+  for (size_t f = 0; f < nf && !clean; ++f) {
     const uint32_t e = offsets[f + 1];
     const uint32_t n = e - fb;
     if (n < 3)
@@ -168,10 +195,12 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     if (dropped_faces) src_face.push_back(static_cast<uint32_t>(f));
     fb = e;
   }
-  offsets.resize(fo + 1);
-  cv.resize(w);
-  if (has_corner_uv) cuv.resize(w);
-  if (has_corner_n) cn.resize(w);
+  if (!clean) {
+    offsets.resize(fo + 1);
+    cv.resize(w);
+    if (has_corner_uv) cuv.resize(w);
+    if (has_corner_n) cn.resize(w);
+  }
   auto source_face = [&](size_t f) -> size_t { return src_face.empty() ? f : src_face[f]; };
   if (removed_repeats > 0)
     warnings.add(s.file, s.line_of_face(first_repeat_face),
@@ -246,7 +275,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
   };
   size_t zero_area = 0, first_zero_area = 0;
-  auto check_area = [&](size_t f) {
+  auto zero_area_face = [&](size_t f) {
     const uint32_t b = offsets[f], e = offsets[f + 1];
     FanNormal fan;
     double scale = 0;
@@ -255,23 +284,38 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
       scale = std::max(scale, (s.positions[cv[k]] - s.positions[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
     }
     const double len = fan.normal().norm();
-    if (!(len > 1e-300) || len <= 1e-15 * scale) {
-      if (zero_area++ == 0) first_zero_area = source_face(f);
-    }
+    return !(len > 1e-300) || len <= 1e-15 * scale;
+  };
+  auto check_area = [&](size_t f) {
+    if (zero_area_face(f) && zero_area++ == 0) first_zero_area = source_face(f);
   };
 
   size_t nonmanifold = 0, first_nonmanifold = 0;
   std::vector<int> corner_he;
   if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
-    for (size_t i = 0; i < nv; ++i) {
+    // (in parallel: each loop writes only its own vertex, face or halfedge)
+    auto each = [](size_t n, auto&& body) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i < r.end(); ++i) body(i);
+      });
+    };
+    each(nv, [&](size_t i) {
       const OpenMesh::VertexHandle vh(static_cast<int>(i));
       om.set_point(vh, s.positions[i]);
       vertex_attributes(vh, static_cast<int64_t>(i));
-    }
-    for (size_t f = 0; f + 1 < offsets.size(); ++f) check_area(f);
+    });
+    std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
+    each(offsets.size() - 1, [&](size_t f) {
+      if (!zero_area_face(f)) return;
+      ++zero;
+      for (size_t cur = first_zero.load(); f < cur && !first_zero.compare_exchange_weak(cur, f);) {
+      }
+    });
+    zero_area = zero;
+    if (zero_area) first_zero_area = source_face(first_zero);
     if (a.corner_uvs || a.corner_normals)
-      for (uint32_t k = 0; k < cv.size(); ++k) corner_attributes(k, OpenMesh::HalfedgeHandle(corner_he[k]));
+      each(cv.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
   } else {
     om.reserve(nv, cv.size(), offsets.size() - 1);
     source_vertex.reserve(nv);

@@ -1,5 +1,7 @@
 #include "tangent_frames.h"
 
+#include "mesh/numeric.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -57,7 +59,7 @@ std::vector<CornerTangent> corner_tangents(const Mesh& mesh, const FaceDerivativ
         const Vec3d t = project_unit(fd.Ou[static_cast<size_t>(fg)], n);
         const Vec3d e0 = project_unit(om.point(om.from_vertex_handle(g)) - p, n);
         const Vec3d e1 = project_unit(om.point(om.to_vertex_handle(om.next_halfedge_handle(g))) - p, n);
-        const double angle = std::acos(std::clamp(dot(e0, e1), -1.0, 1.0));
+        const double angle = angle_between(e0, e1);  // (0 for a degenerate corner: no weight)
         sum += angle * t;
       }
       const double l = sum.norm();

@@ -573,6 +573,11 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
     // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
     mesh = to_mesh(mesh, g, uv, rep.warnings);
   } else {
+    // The samples are done with: released before the corner UVs are written (the projection's memory peak).
+    cx.vertex_samples = {};
+    cx.face_ctx = {};
+    cx.landed = {};
+    pole = {};
     mesh.attrs.corner_uvs = true;
     request_attributes(mesh);
     PolyMesh& om = mesh.om;
