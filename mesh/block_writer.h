@@ -6,14 +6,51 @@
 
 #include "atomic_file.h"
 
+#include <charconv>
 #include <cstddef>
+#include <cstring>
 #include <functional>
-#include <string>
+#include <memory>
+#include <string_view>
 
 namespace texmap {
 
+// One block's text, written through a raw pointer: room(k) makes room for k more bytes and returns where they go,
+// commit(p) ends the text at p. (std::string's += per character and per number was a sixth of writing a large OBJ;
+// this buffer grows by doubling, is never zero-filled, and is reused from window to window.)
+class TextBlock {
+ public:
+  char* room(size_t k) {
+    if (size_ + k > cap_) {
+      const size_t cap = std::max(2 * cap_, size_ + k + 4096);
+      std::unique_ptr<char[]> d(new char[cap]);
+      if (size_) std::memcpy(d.get(), data_.get(), size_);
+      data_ = std::move(d), cap_ = cap;
+    }
+    return data_.get() + size_;
+  }
+  void commit(char* end) { size_ = static_cast<size_t>(end - data_.get()); }
+  void append(std::string_view s) {
+    char* p = room(s.size());
+    std::memcpy(p, s.data(), s.size());
+    commit(p + s.size());
+  }
+  void clear() { size_ = 0; }
+  const char* data() const { return data_.get(); }
+  size_t size() const { return size_; }
+
+ private:
+  std::unique_ptr<char[]> data_;
+  size_t size_ = 0, cap_ = 0;
+};
+
+// The shortest decimal that reads back as exactly x, at p (needs 24 bytes of room); returns the end.
+inline char* put_number(char* p, double x) { return std::to_chars(p, p + 32, x).ptr; }
+inline char* put_number(char* p, long long x) { return std::to_chars(p, p + 24, x).ptr; }
+constexpr size_t kNumberRoom = 32;  // room to ask for per number
+
 // Appends items [begin, end) to `text`; called concurrently for disjoint ranges.
-using FormatBlock = std::function<void(size_t begin, size_t end, std::string& text)>;
+using FormatBlock = std::function<void(size_t begin, size_t end, TextBlock& text)>;
 
 // Formats items [0, n) with `format`, `block` items per call, and writes the text to `out` in item order.
 void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t block = 16384);

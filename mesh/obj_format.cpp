@@ -394,19 +394,19 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   const FaceGroups& groups = mesh.groups;
   for (const std::string& lib : material_libraries(groups, path, opt, report)) buf += "mtllib " + lib + "\n";
   flush(true);
-  write_blocks(out, om.n_vertices(), [&](size_t b, size_t e, std::string& t) {
+  write_blocks(out, om.n_vertices(), [&](size_t b, size_t e, TextBlock& t) {
     for (size_t i = b; i < e; ++i) {
       const OpenMesh::VertexHandle v(static_cast<int>(i));
-      t += "v ";
-      append_numbers(t, om.point(v), 3);
+      char* p = t.room(3 + 6 * kNumberRoom);
+      *p++ = 'v';
+      const Vec3d& x = om.point(v);
+      for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, x[k]);
       if (a.vertex_colors) {
         const Vec4uc c = om.color(v);
-        for (int k = 0; k < 3; ++k) {
-          t += ' ';
-          append_number(t, c[k] / 255.0);
-        }
+        for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, c[k] / 255.0);
       }
-      t += '\n';
+      *p++ = '\n';
+      t.commit(p);
     }
   });
   if (a.vertex_colors && a.color_alpha) report.notes.push_back("OBJ has no alpha channel: vertex alpha not written");
@@ -448,7 +448,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     });
     std::vector<int64_t> vt_base(nv + 1, 0), vn_base(nv + 1, 0);
     for (size_t i = 0; i < nv; ++i) vt_base[i + 1] = vt_base[i] + vt_count[i + 1], vn_base[i + 1] = vn_base[i] + vn_count[i + 1];
-    write_blocks(out, nv, [&](size_t b, size_t e, std::string& t) {
+    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
       for (size_t i = b; i < e; ++i) {
         int64_t next_vt = 0, next_vn = 0;  // a corner whose value is new at this vertex gets the next number
@@ -458,9 +458,10 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             const int64_t local = vt_of[h.idx()];
             if (local == next_vt) {
               ++next_vt;
-              t += "vt ";
-              append_numbers(t, om.texcoord2D(h), 2);
-              t += '\n';
+              char* p = t.room(4 + 2 * kNumberRoom);
+              const Vec2d& uv = om.texcoord2D(h);
+              *p++ = 'v', *p++ = 't', *p++ = ' ', p = put_number(p, uv[0]), *p++ = ' ', p = put_number(p, uv[1]), *p++ = '\n';
+              t.commit(p);
             }
             vt_of[h.idx()] = vt_base[i] + local + 1;
           }
@@ -468,9 +469,12 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             const int64_t local = vn_of[h.idx()];
             if (local == next_vn) {
               ++next_vn;
-              t += "vn ";
-              append_numbers(t, om.normal(h), 3);
-              t += '\n';
+              char* p = t.room(5 + 3 * kNumberRoom);
+              const Vec3d& n = om.normal(h);
+              *p++ = 'v', *p++ = 'n';
+              for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, n[k]);
+              *p++ = '\n';
+              t.commit(p);
             }
             vn_of[h.idx()] = vn_base[i] + local + 1;
           }
@@ -479,11 +483,14 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     });
   }
   if (a.vertex_normals && !a.corner_normals) {
-    write_blocks(out, nv, [&](size_t b, size_t e, std::string& t) {
+    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
       for (size_t i = b; i < e; ++i) {
-        t += "vn ";
-        append_numbers(t, om.normal(OpenMesh::VertexHandle(static_cast<int>(i))), 3);
-        t += '\n';
+        char* p = t.room(5 + 3 * kNumberRoom);
+        const Vec3d& n = om.normal(OpenMesh::VertexHandle(static_cast<int>(i)));
+        *p++ = 'v', *p++ = 'n';
+        for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, n[k]);
+        *p++ = '\n';
+        t.commit(p);
       }
     });
   }
@@ -491,7 +498,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // o / g / usemtl / s before the first face they apply to, and again wherever they change.
   const bool has_groups = !groups.face.empty() && groups.face.size() == om.n_faces();
   static const char* const kStatement[4] = {"o ", "g ", "usemtl ", "s "};
-  write_blocks(out, om.n_faces(), [&](size_t b, size_t e, std::string& t) {
+  write_blocks(out, om.n_faces(), [&](size_t b, size_t e, TextBlock& t) {
     // The statements in force before face b: those of face b - 1.
     std::array<int, 4> state{-1, -1, -1, -1};
     if (has_groups && b > 0) state = groups.face[b - 1];
@@ -501,30 +508,32 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         const auto& g = groups.face[fi];
         for (int k = 0; k < 4; ++k) {
           if (g[k] == state[k]) continue;
-          if (g[k] >= 0) t += kStatement[k] + groups.names[k][static_cast<size_t>(g[k])] + "\n";
-          else if (k == FaceGroups::Smoothing) t += "s off\n";
-          else if (k == FaceGroups::Group) t += "g default\n";
+          if (g[k] >= 0) t.append(kStatement[k] + groups.names[k][static_cast<size_t>(g[k])] + "\n");
+          else if (k == FaceGroups::Smoothing) t.append("s off\n");
+          else if (k == FaceGroups::Group) t.append("g default\n");
           state[k] = g[k];
         }
       }
-      t += 'f';
+      char* p = t.room(2 + om.valence(f) * (3 + 3 * kNumberRoom));
+      *p++ = 'f';
       for (auto h : om.fh_range(f)) {
-        t += ' ';
+        *p++ = ' ';
         const long long vi = om.to_vertex_handle(h).idx() + 1;
-        append_number(t, vi);
+        p = put_number(p, vi);
         if (a.corner_uvs || a.corner_normals || vertex_vn) {
-          t += '/';
-          if (a.corner_uvs) append_number(t, static_cast<long long>(vt_of[h.idx()]));
+          *p++ = '/';
+          if (a.corner_uvs) p = put_number(p, static_cast<long long>(vt_of[h.idx()]));
           if (a.corner_normals) {
-            t += '/';
-            append_number(t, static_cast<long long>(vn_of[h.idx()]));
+            *p++ = '/';
+            p = put_number(p, static_cast<long long>(vn_of[h.idx()]));
           } else if (vertex_vn) {
-            t += '/';
-            append_number(t, vi);
+            *p++ = '/';
+            p = put_number(p, vi);
           }
         }
       }
-      t += '\n';
+      *p++ = '\n';
+      t.commit(p);
     }
   });
   // Subdivision sharpness as OpenSubdiv's tags (0-based vertex indices).
