@@ -116,21 +116,21 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   std::atomic<bool> clean{offsets.size() == nf + 1 && offsets[0] == 0 && offsets[nf] == cv.size()};
   if (clean)
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t f = r.begin(); f < r.end() && clean.load(std::memory_order_relaxed); ++f) {
+      bool ok = clean.load(std::memory_order_relaxed);  // (a local flag: the shared one is written once, at the end)
+      for (size_t f = r.begin(); f < r.end() && ok; ++f) {
         const uint32_t b = offsets[f], e = offsets[f + 1];
         if (e < b + 3 || e - b > 32) {
-          clean = false;
+          ok = false;
           break;
         }
         for (uint32_t k = b; k < e; ++k) {
-          if (cv[k] < 0 || static_cast<size_t>(cv[k]) >= nv) clean = false;
-          if (has_corner_uv && cuv[k] >= 0 && static_cast<size_t>(cuv[k]) >= s.uv_pool.size()) clean = false;
-          if (has_corner_uv && cuv[k] < -1) clean = false;
-          if (has_corner_n && cn[k] >= 0 && static_cast<size_t>(cn[k]) >= s.normal_pool.size()) clean = false;
-          if (has_corner_n && cn[k] < -1) clean = false;
-          for (uint32_t j = k + 1; j < e; ++j) clean = clean && cv[j] != cv[k];
+          ok &= cv[k] >= 0 && static_cast<size_t>(cv[k]) < nv;
+          if (has_corner_uv) ok &= cuv[k] >= -1 && (cuv[k] < 0 || static_cast<size_t>(cuv[k]) < s.uv_pool.size());
+          if (has_corner_n) ok &= cn[k] >= -1 && (cn[k] < 0 || static_cast<size_t>(cn[k]) < s.normal_pool.size());
+          for (uint32_t j = k + 1; j < e; ++j) ok &= cv[j] != cv[k];
         }
       }
+      if (!ok) clean.store(false, std::memory_order_relaxed);
     });
   size_t w = 0, fo = 0;
   uint32_t fb = offsets[0];

@@ -239,7 +239,8 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         for (uint32_t k = 0; k < n && all; ++k) {
           const uint32_t k2 = k + 1 < n ? k + 1 : 0;
           all = !skip[k] && !skip[k2] && cu[k].u_defined && cu[k2].u_defined;
-          turn += std::remainder(cu[k2].u - cu[k].u, 1.0);
+          const double d = cu[k2].u - cu[k].u;
+          turn += d - std::nearbyint(d);  // = remainder(d, 1), exactly (ties to even), without libm's slow remainder
         }
         if (all && std::abs(turn) > 0.5) (*winds)[f] = 1;
       }
