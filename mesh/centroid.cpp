@@ -1,5 +1,8 @@
 #include "centroid.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <cmath>
 #include <limits>
 
@@ -17,25 +20,39 @@ Centroid mesh_centroid(const PolyMesh& om) {
       closed = false;
       break;
     }
-  // Fan triangles of each face, relative to o.
-  double vol6 = 0, area2 = 0;
-  Vec3d vsum(0, 0, 0), asum(0, 0, 0);
-  for (auto f : om.faces()) {
-    auto h0 = om.halfedge_handle(f);
-    const Vec3d a = om.point(om.to_vertex_handle(h0)) - o;
-    auto h = om.next_halfedge_handle(h0);
-    Vec3d b = om.point(om.to_vertex_handle(h)) - o;
-    for (h = om.next_halfedge_handle(h); h != h0; h = om.next_halfedge_handle(h)) {
-      const Vec3d cpt = om.point(om.to_vertex_handle(h)) - o;
-      const double v6 = dot(a, cross(b, cpt));  // six times the signed volume of tetrahedron (o, a, b, c)
-      vol6 += v6;
-      vsum += v6 * (a + b + cpt);                 // centroid of the tetrahedron is (a + b + c) / 4 (o = 0)
-      const double ar2 = cross(b - a, cpt - a).norm();
-      area2 += ar2;
-      asum += ar2 * (a + b + cpt);                // centroid of the triangle is (a + b + c) / 3
-      b = cpt;
-    }
-  }
+  // Fan triangles of each face, relative to o; summed in parallel in a fixed tree of blocks (parallel_deterministic_
+  // reduce with a fixed grain): the same sums, bit for bit, whatever the number of threads.
+  struct Sums {
+    double vol6 = 0, area2 = 0;
+    Vec3d vsum{0, 0, 0}, asum{0, 0, 0};
+  };
+  const Sums sums = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<size_t>(0, om.n_faces(), 65536), Sums{},
+      [&](const tbb::blocked_range<size_t>& r, Sums acc) {
+        for (size_t fi = r.begin(); fi < r.end(); ++fi) {
+          auto h0 = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(fi)));
+          const Vec3d a = om.point(om.to_vertex_handle(h0)) - o;
+          auto h = om.next_halfedge_handle(h0);
+          Vec3d b = om.point(om.to_vertex_handle(h)) - o;
+          for (h = om.next_halfedge_handle(h); h != h0; h = om.next_halfedge_handle(h)) {
+            const Vec3d cpt = om.point(om.to_vertex_handle(h)) - o;
+            const double v6 = dot(a, cross(b, cpt));  // six times the signed volume of tetrahedron (o, a, b, c)
+            acc.vol6 += v6;
+            acc.vsum += v6 * (a + b + cpt);             // centroid of the tetrahedron is (a + b + c) / 4 (o = 0)
+            const double ar2 = cross(b - a, cpt - a).norm();
+            acc.area2 += ar2;
+            acc.asum += ar2 * (a + b + cpt);            // centroid of the triangle is (a + b + c) / 3
+            b = cpt;
+          }
+        }
+        return acc;
+      },
+      [](Sums x, const Sums& y) {
+        x.vol6 += y.vol6, x.area2 += y.area2, x.vsum += y.vsum, x.asum += y.asum;
+        return x;
+      });
+  const double vol6 = sums.vol6, area2 = sums.area2;
+  const Vec3d vsum = sums.vsum, asum = sums.asum;
   const double size = (hi - lo).norm();
   if (closed && std::abs(vol6) > 1e-12 * size * size * size) {
     c.point = o + vsum / (4 * vol6);
