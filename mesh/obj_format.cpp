@@ -414,7 +414,8 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, numbered in vertex
   // order: each vertex's distinct values counted first (in parallel), then numbered and written.
   const size_t nh = om.n_halfedges(), nv = om.n_vertices();
-  std::vector<int64_t> vt_of(a.corner_uvs ? nh : 0, -1), vn_of(a.corner_normals ? nh : 0, -1);
+  // (32-bit: halfedge indices are ints, so no count of corners reaches 2^31)
+  std::vector<int32_t> vt_of(a.corner_uvs ? nh : 0, -1), vn_of(a.corner_normals ? nh : 0, -1);
   if (a.corner_uvs || a.corner_normals) {
     // Per vertex: its corners (incoming halfedges that have a face) get the index of their value's first corner
     // among them, counted from 0; `count` the distinct values.
@@ -463,7 +464,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
               *p++ = 'v', *p++ = 't', *p++ = ' ', p = put_number(p, uv[0]), *p++ = ' ', p = put_number(p, uv[1]), *p++ = '\n';
               t.commit(p);
             }
-            vt_of[h.idx()] = vt_base[i] + local + 1;
+            vt_of[h.idx()] = static_cast<int32_t>(vt_base[i] + local + 1);
           }
           if (a.corner_normals) {
             const int64_t local = vn_of[h.idx()];
@@ -476,7 +477,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
               *p++ = '\n';
               t.commit(p);
             }
-            vn_of[h.idx()] = vn_base[i] + local + 1;
+            vn_of[h.idx()] = static_cast<int32_t>(vn_base[i] + local + 1);
           }
         }
       }
