@@ -118,12 +118,19 @@ Sample sample_point(const Context<S>& cx, const Vec3d& p, const Vec3d& n, const 
 
 constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
 
+// Where assign writes corner UVs: `uv` in corner order, or (direct) straight into the mesh's halfedge texcoords,
+// corner k at halfedge corner_he[k], leaving `uv` empty (no second corner-sized array when nothing reads it again).
+struct UVSink {
+  Vec2d* he = nullptr;
+  const int* corner_he = nullptr;
+};
+
 // Maps every corner and fills cx.face_ctx. per_corner: samples per corner (corner normals, face-dependent surfaces).
 // winds (optional): per face, 1 when its corners' angles wind around the axis (the face contains the axis, with no
 // corner on it); only for surfaces with poles on the axis, periodic over a whole turn.
 template <class S>
 void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
-            std::vector<char>* winds = nullptr) {
+            std::vector<char>* winds = nullptr, UVSink sink = {}) {
   const S& surf = *cx.surface;
   const bool per_corner = S::face_dependent || !g.CN.empty();
   const size_t nf = g.faces();
@@ -177,8 +184,13 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   }
 
   // ---- Per face: evaluate in one chart, unwrap the seams, fill poles, write corner UVs ----
-  uv.assign(ncorner, Vec2d(0, 0));
+  if (sink.he) uv.clear();
+  else uv.assign(ncorner, Vec2d(0, 0));
   pole.assign(ncorner, 0);
+  auto put = [&](size_t k, const Vec2d& value) {
+    if (sink.he) sink.he[sink.corner_he[k]] = value;
+    else uv[k] = value;
+  };
   const double period[2] = {surf.u_period(), surf.v_period()};
   // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
   // A mesh target's UVs are wherever its artist put them (UDIM tiles): no "outside" either.
@@ -192,6 +204,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     std::vector<double> x;
     std::vector<char> defined, skip;
     std::vector<SurfacePoint> qs;
+    std::vector<Vec2d> written;
     for (size_t f = range.begin(); f < range.end(); ++f) {
       const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
       auto at = [&](uint32_t k) -> size_t { return per_corner ? k : static_cast<size_t>(g.cv[k]); };
@@ -270,12 +283,15 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         }
       }
       local.seam_faces += moved;
+      written.resize(n);
       for (uint32_t k = 0; k < n; ++k) {
         if (skip[k]) {
-          uv[b + k] = g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k];
+          written[k] = g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k];
+          put(b + k, written[k]);
           continue;
         }
-        uv[b + k] = Vec2d(cu[k].u, cu[k].v);
+        written[k] = Vec2d(cu[k].u, cu[k].v);
+        put(b + k, written[k]);
         local.poles += pole[b + k] != 0;
         if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
       }
@@ -285,9 +301,9 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         const int sd = cx.face_ctx[f].side, col = sd % 3, row = sd < 3 ? 1 : 0;
         const double tol = 1e-12;
         bool out = false;
-        for (uint32_t k = b; k < e && !out; ++k)
-          out = uv[k][0] < col / 3.0 - tol || uv[k][0] > (col + 1) / 3.0 + tol || uv[k][1] < row / 2.0 - tol ||
-                uv[k][1] > (row + 1) / 2.0 + tol;
+        for (uint32_t k = 0; k < n && !out; ++k)
+          out = written[k][0] < col / 3.0 - tol || written[k][0] > (col + 1) / 3.0 + tol || written[k][1] < row / 2.0 - tol ||
+                written[k][1] > (row + 1) / 2.0 + tol;
         local.outside_cell += out;
       }
     }
@@ -485,7 +501,17 @@ template <class S>
 void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
   Context<S> cx;
   cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
-  Polygons g = from_mesh(mesh);
+  // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
+  // writes them straight into the mesh's halfedge texcoords; a split at the axis (below) redoes them in corner order.
+  const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
+  std::vector<int> corner_he;
+  Polygons g = from_mesh(mesh, direct ? &corner_he : nullptr);
+  UVSink sink;
+  if (direct) {
+    mesh.om.request_halfedge_texcoords2D();  // (mesh.attrs says so once the UVs are final)
+    if (mesh.om.n_halfedges())
+      sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
+  }
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();
   std::vector<Vec2d> uv;
@@ -493,7 +519,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   AssignStats st;
   try {
     std::vector<char> winds;
-    assign(cx, g, uv, pole, st, &winds);
+    assign(cx, g, uv, pole, st, &winds, sink);
     // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of
     // more than half a turn. It contains the pole: split it there, the new vertex a pole like any other.
     std::vector<std::pair<uint32_t, Vec3d>> at;
@@ -573,6 +599,9 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   if (rep.faces_after != rep.faces_before) {
     // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
     mesh = to_mesh(mesh, g, uv, rep.warnings);
+  } else if (sink.he) {
+    mesh.attrs.corner_uvs = true;  // written by the assign above
+    request_attributes(mesh);
   } else {
     // The samples are done with: released before the corner UVs are written (the projection's memory peak).
     cx.vertex_samples = {};

@@ -12,7 +12,7 @@
 
 namespace texmap {
 
-Polygons from_mesh(const Mesh& mesh) {
+Polygons from_mesh(const Mesh& mesh, std::vector<int>* corner_he) {
   // Face by face in parallel (a 2M-triangle mesh is a hot path of every projection): the offsets from the faces'
   // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;
@@ -29,11 +29,13 @@ Polygons from_mesh(const Mesh& mesh) {
   g.cv.resize(nc);
   if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
   if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
+  if (corner_he) corner_he->resize(nc);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const auto& r) {
     for (size_t f = r.begin(); f < r.end(); ++f) {
       uint32_t k = g.offs[f];
       for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
         g.cv[k] = om.to_vertex_handle(h).idx();
+        if (corner_he) (*corner_he)[k] = h.idx();
         if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
         if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
         ++k;

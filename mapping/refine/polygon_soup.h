@@ -34,7 +34,8 @@ struct Polygons {
   uint32_t origin_of(size_t f) const { return origin.empty() ? static_cast<uint32_t>(f) : origin[f]; }
 };
 
-Polygons from_mesh(const Mesh& mesh);
+// corner_he (optional): per corner, the halfedge that holds its attributes (the one pointing to its vertex).
+Polygons from_mesh(const Mesh& mesh, std::vector<int>* corner_he = nullptr);
 Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
 Vec3d poly_center(const Polygons& g, size_t f);
 Vec3d unit_or_zero(const Vec3d& v);
