@@ -142,7 +142,9 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   if (per_corner) samples.assign(ncorner, Stored{});
   else samples.resize(g.nv);
   if (S::has_charts) cx.landed.resize(samples.size());
-  cx.face_ctx.assign(nf, FaceContext{});
+  // Per-face contexts only where a surface has any (48 bytes a face: 96 MB of zeros on 2M faces otherwise).
+  if (S::face_dependent || S::has_charts) cx.face_ctx.assign(nf, FaceContext{});
+  else cx.face_ctx.clear();
   cx.beyond.assign(S::has_charts ? ncorner : 0, 0);
   if constexpr (S::face_dependent)
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const auto& r) {
@@ -322,7 +324,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
 // The exact UV of an interior point of face f, unwrapped to lie near `near` (the linear interpolation).
 template <class S>
 bool exact_near(const Context<S>& cx, size_t f, const Vec3d& p, const Vec3d& n, const Vec2d& near, Vec2d& out) {
-  const Sample s = sample_point(cx, p, n, cx.face_ctx[f], f, false);
+  const Sample s = sample_point(cx, p, n, cx.face_ctx.empty() ? FaceContext{} : cx.face_ctx[f], f, false);
   if (s.miss) return false;
   out = Vec2d(s.uv.u, s.uv.v);
   const double period[2] = {cx.surface->u_period(), cx.surface->v_period()};
