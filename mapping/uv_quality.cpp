@@ -1,7 +1,14 @@
 #include "uv_quality.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <vector>
 
 namespace texmap {
@@ -19,75 +26,113 @@ void sander_derivatives(const Vec3d& p1, const Vec3d& p2, const Vec3d& p3, const
 }  // namespace
 
 UVQuality measure_uv_quality(const Mesh& mesh) {
+  // Every report carries it, so a 2M-triangle job measures 2M triangles: in parallel, deterministically (sums in a
+  // fixed tree of blocks, per-triangle results at fixed places, a sort of values), so the report is the same bits for
+  // any number of threads.
   const PolyMesh& om = mesh.om;
   UVQuality q;
   if (!mesh.attrs.corner_uvs) return q;
   constexpr int kRes = 512;
-  std::vector<char> covered(kRes * kRes, 0);
-  double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
-  size_t angle_n = 0;
+  std::unique_ptr<std::atomic<unsigned char>[]> covered(new std::atomic<unsigned char>[kRes * kRes]);
+  for (int i = 0; i < kRes * kRes; ++i) covered[i].store(0, std::memory_order_relaxed);
   struct Tri {
-    double a3, auv, l2;  // 3-D area, UV area, own L2 stretch (unnormalized)
+    double a3, auv, l2;  // 3-D area, UV area, own L2 stretch (unnormalized); a3 < 0: no stretch (no UV or 3-D area)
   };
-  std::vector<Tri> tris;
-  tris.reserve(om.n_faces());
+  // Fan triangle slots: face f's are [first[f], first[f + 1]).
+  const size_t nf = om.n_faces();
+  std::vector<size_t> first(nf + 1, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    const size_t n = om.valence(OpenMesh::FaceHandle(static_cast<int>(f)));
+    first[f + 1] = first[f] + (n >= 2 ? n - 2 : 0);
+  }
+  std::vector<Tri> tris(first[nf]);
+  struct Sums {
+    double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
+    size_t angle_n = 0, zero_area = 0, flipped = 0;
+  };
   auto angle = [](const auto& a, const auto& b) { return std::atan2(std::abs(a[0] * b[1] - a[1] * b[0]), a[0] * b[0] + a[1] * b[1]); };
   auto angle3 = [](const Vec3d& a, const Vec3d& b) { return std::atan2(cross(a, b).norm(), dot(a, b)); };
-  std::vector<OpenMesh::HalfedgeHandle> hs;
-  for (auto f : om.faces()) {
-    hs.clear();
-    for (auto h : om.fh_range(f)) hs.push_back(h);
-    double face_uv_area = 0;
-    for (size_t k = 1; k + 1 < hs.size(); ++k) {
-      const Vec3d p1 = om.point(om.to_vertex_handle(hs[0])), p2 = om.point(om.to_vertex_handle(hs[k])),
-                  p3 = om.point(om.to_vertex_handle(hs[k + 1]));
-      const Vec2d t1 = om.texcoord2D(hs[0]), t2 = om.texcoord2D(hs[k]), t3 = om.texcoord2D(hs[k + 1]);
-      const double a3 = 0.5 * cross(p2 - p1, p3 - p1).norm();
-      const double auv2 = (t2[0] - t1[0]) * (t3[1] - t1[1]) - (t3[0] - t1[0]) * (t2[1] - t1[1]);
-      face_uv_area += 0.5 * auv2;
-      // Coverage: cell centres inside the UV triangle.
-      {
-        const double x0 = std::min({t1[0], t2[0], t3[0]}), x1 = std::max({t1[0], t2[0], t3[0]});
-        const double y0 = std::min({t1[1], t2[1], t3[1]}), y1 = std::max({t1[1], t2[1], t3[1]});
-        const int i0 = std::max(0, static_cast<int>(std::floor(x0 * kRes - 0.5))), i1 = std::min(kRes - 1, static_cast<int>(std::ceil(x1 * kRes)));
-        const int j0 = std::max(0, static_cast<int>(std::floor(y0 * kRes - 0.5))), j1 = std::min(kRes - 1, static_cast<int>(std::ceil(y1 * kRes)));
-        if (auv2 != 0)
-          for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) {
-              const double x = (i + 0.5) / kRes, y = (j + 0.5) / kRes;
-              auto edge = [&](const Vec2d& a, const Vec2d& b) { return (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]); };
-              const double e1 = edge(t1, t2), e2 = edge(t2, t3), e3 = edge(t3, t1);
-              if ((e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0)) covered[j * kRes + i] = 1;
+  const Sums sums = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<size_t>(0, nf, 16384), Sums{},
+      [&](const tbb::blocked_range<size_t>& r, Sums acc) {
+        std::vector<OpenMesh::HalfedgeHandle> hs;
+        for (size_t fi = r.begin(); fi < r.end(); ++fi) {
+          hs.clear();
+          for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(fi)))) hs.push_back(h);
+          double face_uv_area = 0;
+          for (size_t k = 1; k + 1 < hs.size(); ++k) {
+            Tri& slot = tris[first[fi] + k - 1];
+            slot = Tri{-1, 0, 0};
+            const Vec3d p1 = om.point(om.to_vertex_handle(hs[0])), p2 = om.point(om.to_vertex_handle(hs[k])),
+                        p3 = om.point(om.to_vertex_handle(hs[k + 1]));
+            const Vec2d t1 = om.texcoord2D(hs[0]), t2 = om.texcoord2D(hs[k]), t3 = om.texcoord2D(hs[k + 1]);
+            const double a3 = 0.5 * cross(p2 - p1, p3 - p1).norm();
+            const double auv2 = (t2[0] - t1[0]) * (t3[1] - t1[1]) - (t3[0] - t1[0]) * (t2[1] - t1[1]);
+            face_uv_area += 0.5 * auv2;
+            // Coverage: cell centres inside the UV triangle.
+            {
+              const double x0 = std::min({t1[0], t2[0], t3[0]}), x1 = std::max({t1[0], t2[0], t3[0]});
+              const double y0 = std::min({t1[1], t2[1], t3[1]}), y1 = std::max({t1[1], t2[1], t3[1]});
+              const int i0 = std::max(0, static_cast<int>(std::floor(x0 * kRes - 0.5))), i1 = std::min(kRes - 1, static_cast<int>(std::ceil(x1 * kRes)));
+              const int j0 = std::max(0, static_cast<int>(std::floor(y0 * kRes - 0.5))), j1 = std::min(kRes - 1, static_cast<int>(std::ceil(y1 * kRes)));
+              if (auv2 != 0)
+                for (int j = j0; j <= j1; ++j)
+                  for (int i = i0; i <= i1; ++i) {
+                    const double x = (i + 0.5) / kRes, y = (j + 0.5) / kRes;
+                    auto edge = [&](const Vec2d& a, const Vec2d& b) { return (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]); };
+                    const double e1 = edge(t1, t2), e2 = edge(t2, t3), e3 = edge(t3, t1);
+                    if ((e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0))
+                      covered[j * kRes + i].store(1, std::memory_order_relaxed);
+                  }
             }
-      }
-      if (auv2 == 0 || a3 == 0) continue;
-      Vec3d Ss, St;
-      sander_derivatives(p1, p2, p3, t1, t2, t3, auv2, Ss, St);
-      const double a = dot(Ss, Ss), b = dot(Ss, St), c = dot(St, St);
-      const double G = std::sqrt(0.5 * ((a + c) + std::sqrt((a - c) * (a - c) + 4 * b * b)));
-      l2acc += 0.5 * (a + c) * a3;
-      gmax = std::max(gmax, G);
-      sum3 += a3;
-      sumuv += 0.5 * std::abs(auv2);
-      tris.push_back({a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))});
-      const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
-      angle_sum += std::abs(angle3(p2 - p1, p3 - p1) - angle(u1, u2)) + std::abs(angle3(p1 - p2, p3 - p2) - angle(-u1, u3)) +
-                   std::abs(angle3(p1 - p3, p2 - p3) - angle(-u2, -u3));
-      angle_n += 3;
-    }
-    if (face_uv_area == 0) ++q.zero_area_faces;
-    else if (face_uv_area < 0) ++q.flipped_faces;
-  }
+            if (auv2 == 0 || a3 == 0) continue;
+            Vec3d Ss, St;
+            sander_derivatives(p1, p2, p3, t1, t2, t3, auv2, Ss, St);
+            const double a = dot(Ss, Ss), b = dot(Ss, St), c = dot(St, St);
+            const double G = std::sqrt(0.5 * ((a + c) + std::sqrt((a - c) * (a - c) + 4 * b * b)));
+            acc.l2acc += 0.5 * (a + c) * a3;
+            acc.gmax = std::max(acc.gmax, G);
+            acc.sum3 += a3;
+            acc.sumuv += 0.5 * std::abs(auv2);
+            slot = Tri{a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))};
+            const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
+            acc.angle_sum += std::abs(angle3(p2 - p1, p3 - p1) - angle(u1, u2)) + std::abs(angle3(p1 - p2, p3 - p2) - angle(-u1, u3)) +
+                             std::abs(angle3(p1 - p3, p2 - p3) - angle(-u2, -u3));
+            acc.angle_n += 3;
+          }
+          if (face_uv_area == 0) ++acc.zero_area;
+          else if (face_uv_area < 0) ++acc.flipped;
+        }
+        return acc;
+      },
+      [](Sums x, const Sums& y) {
+        x.sum3 += y.sum3, x.sumuv += y.sumuv, x.l2acc += y.l2acc, x.gmax = std::max(x.gmax, y.gmax);
+        x.angle_sum += y.angle_sum, x.angle_n += y.angle_n, x.zero_area += y.zero_area, x.flipped += y.flipped;
+        return x;
+      });
+  q.zero_area_faces = sums.zero_area;
+  q.flipped_faces = sums.flipped;
+  const double sum3 = sums.sum3, sumuv = sums.sumuv;
   if (sum3 > 0 && sumuv > 0) {
     const double norm = std::sqrt(sumuv / sum3);  // Sander's normalization: stretch 1 for a uniform scaling
-    q.l2_stretch = std::sqrt(l2acc / sum3) * norm;
-    q.linf_stretch = gmax * norm;
-    double ad = 0;
-    for (const Tri& t : tris) ad += t.a3 * std::abs(std::log((t.auv / sumuv) / (t.a3 / sum3)));
-    q.area_distortion = ad / sum3;
-    // Area-weighted quantiles of the per-triangle stretch.
-    std::vector<Tri> sorted = tris;
-    std::sort(sorted.begin(), sorted.end(), [](const Tri& x, const Tri& y) { return x.l2 < y.l2; });
+    q.l2_stretch = std::sqrt(sums.l2acc / sum3) * norm;
+    q.linf_stretch = sums.gmax * norm;
+    q.area_distortion = tbb::parallel_deterministic_reduce(
+                            tbb::blocked_range<size_t>(0, tris.size(), 65536), 0.0,
+                            [&](const tbb::blocked_range<size_t>& r, double ad) {
+                              for (size_t i = r.begin(); i < r.end(); ++i)
+                                if (tris[i].a3 >= 0) ad += tris[i].a3 * std::abs(std::log((tris[i].auv / sumuv) / (tris[i].a3 / sum3)));
+                              return ad;
+                            },
+                            std::plus<double>()) /
+                        sum3;
+    // Area-weighted quantiles of the per-triangle stretch (sorted by stretch; among equal stretches the order of
+    // their areas does not change the value returned).
+    std::vector<Tri> sorted;
+    sorted.reserve(tris.size());
+    for (const Tri& t : tris)
+      if (t.a3 >= 0) sorted.push_back(t);
+    tbb::parallel_sort(sorted.begin(), sorted.end(), [](const Tri& x, const Tri& y) { return x.l2 < y.l2; });
     auto quantile = [&](double p) {
       double acc = 0;
       for (const Tri& t : sorted) {
@@ -99,7 +144,7 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
     q.l2_stretch_median = quantile(0.5);
     q.l2_stretch_p95 = quantile(0.95);
   }
-  if (angle_n) q.mean_angle_distortion_deg = angle_sum / angle_n * 180.0 / M_PI;
+  if (sums.angle_n) q.mean_angle_distortion_deg = sums.angle_sum / sums.angle_n * 180.0 / M_PI;
   for (auto e : om.edges()) {
     if (om.is_boundary(e)) continue;
     const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
@@ -108,7 +153,7 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
       q.seam_length += om.calc_edge_length(e);
   }
   size_t cov = 0;
-  for (char c : covered) cov += c;
+  for (int i = 0; i < kRes * kRes; ++i) cov += covered[i].load(std::memory_order_relaxed);
   q.coverage = static_cast<double>(cov) / (kRes * kRes);
   return q;
 }
