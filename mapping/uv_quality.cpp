@@ -145,13 +145,20 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
     q.l2_stretch_p95 = quantile(0.95);
   }
   if (sums.angle_n) q.mean_angle_distortion_deg = sums.angle_sum / sums.angle_n * 180.0 / M_PI;
-  for (auto e : om.edges()) {
-    if (om.is_boundary(e)) continue;
-    const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
-    if (om.texcoord2D(h0) != om.texcoord2D(om.prev_halfedge_handle(h1)) ||
-        om.texcoord2D(om.prev_halfedge_handle(h0)) != om.texcoord2D(h1))
-      q.seam_length += om.calc_edge_length(e);
-  }
+  q.seam_length = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<size_t>(0, om.n_edges(), 65536), 0.0,
+      [&](const tbb::blocked_range<size_t>& r, double len) {
+        for (size_t i = r.begin(); i < r.end(); ++i) {
+          const OpenMesh::EdgeHandle e(static_cast<int>(i));
+          if (om.is_boundary(e)) continue;
+          const auto h0 = om.halfedge_handle(e, 0), h1 = om.halfedge_handle(e, 1);
+          if (om.texcoord2D(h0) != om.texcoord2D(om.prev_halfedge_handle(h1)) ||
+              om.texcoord2D(om.prev_halfedge_handle(h0)) != om.texcoord2D(h1))
+            len += om.calc_edge_length(e);
+        }
+        return len;
+      },
+      std::plus<double>());
   size_t cov = 0;
   for (int i = 0; i < kRes * kRes; ++i) cov += covered[i].load(std::memory_order_relaxed);
   q.coverage = static_cast<double>(cov) / (kRes * kRes);

@@ -11,28 +11,42 @@
 
 namespace texmap {
 
-bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
-                        std::vector<int>& corner_he) {
+namespace {
+
+// The corners' faces and cyclic neighbours. Triangles: by arithmetic (no per-corner array: a 2M-triangle read holds
+// 24 MB less, and the hot sorts and walks read no memory for them); any polygons: through a per-corner face array.
+struct Triangles {
+  uint32_t face(uint32_t k) const { return k / 3; }
+  uint32_t next(uint32_t k) const { return k % 3 == 2 ? k - 2 : k + 1; }
+  uint32_t prev(uint32_t k) const { return k % 3 == 0 ? k + 2 : k - 1; }
+};
+struct AnyPolygons {
+  const std::vector<uint32_t>& offs;
+  std::vector<uint32_t> face_of;
+  uint32_t face(uint32_t k) const { return face_of[k]; }
+  uint32_t next(uint32_t k) const { return k + 1 < offs[face_of[k] + 1] ? k + 1 : offs[face_of[k]]; }
+  uint32_t prev(uint32_t k) const { return k > offs[face_of[k]] ? k - 1 : offs[face_of[k] + 1] - 1; }
+};
+
+template <class F>
+void each(size_t n, F&& body) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) body(i);
+  });
+}
+
+template <class Layout>
+bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
+           std::vector<int>& corner_he, const Layout& layout) {
   using OpenMesh::FaceHandle;
   using OpenMesh::HalfedgeHandle;
   using OpenMesh::VertexHandle;
   const size_t nc = cv.size();
-  if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
   const size_t nf = offs.size() - 1;
-  if (nc >= (size_t(1) << 30) || nv >= (size_t(1) << 31)) return false;  // halfedge ids are ints: 2 per corner
   // The loops over vertices and corners run in parallel (each writes only its own element; the halfedges they set are
   // distinct: every halfedge is one corner's, or the boundary twin of one, and the next of exactly one).
-  auto each = [](size_t n, auto&& body) {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i < r.end(); ++i) body(i);
-    });
-  };
-  std::vector<uint32_t> face(nc);
-  each(nf, [&](size_t f) {
-    for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) face[k] = static_cast<uint32_t>(f);
-  });
-  auto next = [&](uint32_t k) { return k + 1 < offs[face[k] + 1] ? k + 1 : offs[face[k]]; };
-  auto prev = [&](uint32_t k) { return k > offs[face[k]] ? k - 1 : offs[face[k] + 1] - 1; };
+  auto next = [&](uint32_t k) { return layout.next(k); };
+  auto prev = [&](uint32_t k) { return layout.prev(k); };
   auto to = [&](uint32_t k) { return cv[next(k)]; };
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
@@ -95,7 +109,7 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
     int c_he = -1;
     while (true) {
       ++steps;
-      if (face[c] >= last_face) last_face = face[c], c_he = he[c];
+      if (layout.face(c) >= last_face) last_face = layout.face(c), c_he = he[c];
       const int t = twin[prev(c)];
       if (t < 0) {
         if (open == 0) {  // cannot happen in a closed fan
@@ -122,7 +136,7 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
     const uint32_t k = static_cast<uint32_t>(kk);
     const HalfedgeHandle h(he[k]);
     om.set_vertex_handle(h, VertexHandle(static_cast<int>(to(k))));
-    om.set_face_handle(h, FaceHandle(static_cast<int>(face[k])));
+    om.set_face_handle(h, FaceHandle(static_cast<int>(layout.face(k))));
     om.set_next_halfedge_handle(h, HalfedgeHandle(he[next(k)]));
     if (twin[k] < 0) {  // the boundary halfedge opposite: it points to this corner's vertex, then leaves it
       const HalfedgeHandle o(he[k] ^ 1);
@@ -138,6 +152,28 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
   each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });
   corner_he.swap(twin);
   return true;
+}
+
+}  // namespace
+
+bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
+                        std::vector<int>& corner_he) {
+  const size_t nc = cv.size();
+  if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
+  const size_t nf = offs.size() - 1;
+  if (nc >= (size_t(1) << 30) || nv >= (size_t(1) << 31)) return false;  // halfedge ids are ints: 2 per corner
+  if (offs[nf] != nc) return false;
+  std::atomic<bool> triangles{nc == 3 * nf && offs[0] == 0};
+  if (triangles)
+    each(nf, [&](size_t f) {
+      if (offs[f + 1] != 3 * (f + 1)) triangles.store(false, std::memory_order_relaxed);
+    });
+  if (triangles) return build(om, nv, cv, offs, corner_he, Triangles{});
+  AnyPolygons layout{offs, std::vector<uint32_t>(nc)};
+  each(nf, [&](size_t f) {
+    for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) layout.face_of[k] = static_cast<uint32_t>(f);
+  });
+  return build(om, nv, cv, offs, corner_he, layout);
 }
 
 }  // namespace texmap
