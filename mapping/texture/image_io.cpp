@@ -16,6 +16,7 @@
 #include <cctype>
 #include <cstdio>
 #include <memory>
+#include <vector>
 #include <sys/stat.h>
 
 namespace texmap {
@@ -91,6 +92,69 @@ void check_exr_header(const std::string& path, uint64_t file_bytes) {
   throw MeshError(path, "OpenEXR file declares too many parts or attributes");
 }
 
+// OpenImageIO 2.4's JPEG reader trusts the lengths inside a Photoshop APP13 (IPTC) block: the block's size and each
+// record's, read past the marker's end (found by the fuzzer: a 44-byte marker whose block claimed 89 bytes and a
+// record 84, AddressSanitizer's heap-buffer-overflow in decode_iptc_iim). The markers are walked here first, as
+// libjpeg walks them (garbage between markers skipped, up to the start of scan), and every IPTC block OpenImageIO would
+// decode is checked to lie within its marker, record by record, before OpenImageIO opens the file.
+void check_jpeg_markers(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
+  auto byte = [&]() { return std::fgetc(f); };
+  if (byte() != 0xFF || byte() != 0xD8) return;  // not a JPEG: the reader says so
+  for (int markers = 0; markers < 100000; ++markers) {
+    int c = byte();
+    while (c != EOF && c != 0xFF) c = byte();  // (bytes between markers: skipped, as libjpeg does)
+    while (c == 0xFF) c = byte();              // fill bytes
+    if (c == EOF || c == 0xDA || c == 0xD9) return;  // the scan starts (or the image ends): no more markers
+    if (c == 0x00 || c == 0x01 || (c >= 0xD0 && c <= 0xD7)) continue;  // markers without a length
+    const int hi = byte(), lo = byte();
+    if (hi == EOF || lo == EOF) return;
+    const int length = (hi << 8 | lo) - 2;
+    if (length < 0) return;
+    if (c != 0xED) {
+      if (std::fseek(f, length, SEEK_CUR) != 0) return;
+      continue;
+    }
+    std::vector<unsigned char> p(static_cast<size_t>(length));
+    if (std::fread(p.data(), 1, p.size(), f) != p.size()) return;  // truncated: libjpeg stops there too
+    static const char kSig[] = "Photoshop 3.0";  // OpenImageIO compares it with strcmp: its NUL is read too
+    if (p.size() < 13 || std::memcmp(p.data(), kSig, 13) != 0) continue;
+    auto refuse = [&](const std::string& what) {
+      throw MeshError(path, "JPEG APP13 (Photoshop IPTC) marker of " + std::to_string(p.size()) + " bytes: " + what +
+                                " (corrupt or hostile)");
+    };
+    if (p.size() < 14) refuse("its signature runs to the marker's end");
+    if (p[13] != 0) continue;
+    if (p.size() < 18) refuse("truncated after the signature");
+    if (std::memcmp(p.data() + 14, "8BIM", 4) != 0) continue;
+    if (p.size() < 20) refuse("truncated after 8BIM");
+    if ((p[18] << 8 | p[19]) != 1028) continue;
+    if (p.size() < 26) refuse("truncated in the IPTC block's header");
+    const size_t segment = static_cast<size_t>(p[24] << 8 | p[25]);
+    // OpenImageIO's loop: while bytes remain in the block and the next starts 1C 01 or 1C 02, a record of 5 header
+    // bytes and its declared size. Every byte it would read must lie within the marker.
+    size_t at = 26;
+    long remaining = static_cast<long>(segment);
+    while (remaining > 0) {
+      if (at >= p.size()) refuse("its IPTC block declares " + std::to_string(segment) + " bytes, more than the marker holds");
+      if (p[at] != 0x1C) break;
+      if (at + 1 >= p.size()) refuse("an IPTC record runs past the marker's end");
+      if (p[at + 1] != 0x01 && p[at + 1] != 0x02) break;
+      if (at + 5 > p.size()) refuse("an IPTC record's header runs past the marker's end");
+      const size_t size = static_cast<size_t>(p[at + 3] << 8 | p[at + 4]);
+      if (at + 5 + size > p.size())
+        refuse("an IPTC record declares " + std::to_string(size) + " bytes, more than the marker holds");
+      at += 5 + size;
+      remaining -= static_cast<long>(5 + size);
+    }
+  }
+}
+
 // Opens a map with the one reader its extension names: OpenImageIO's own open() falls back to every other reader when
 // that one fails, which sent IFF data in a file named .png to the IFF reader (heap corruption in OpenImageIO 2.4).
 // Only regular files are opened (a FIFO would block forever).
@@ -101,6 +165,7 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path, uint64_t& 
   if (!S_ISREG(st.st_mode)) throw MeshError(path, "cannot read: not a regular file (a FIFO, device or socket)");
   file_bytes = static_cast<uint64_t>(st.st_size);
   if (lower_extension(path) == ".exr") check_exr_header(path, file_bytes);
+  if (lower_extension(path) == ".jpg" || lower_extension(path) == ".jpeg") check_jpeg_markers(path);
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);  // chosen by the extension only
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
   if (!in->valid_file(path)) throw MeshError(path, std::string("not a valid ") + in->format_name() + " file (corrupt, or named with the wrong extension)");

@@ -240,6 +240,36 @@ TEST(Hostile, Images) {
     write_bytes(d.file("attr.exr"), exr);
     expect_refused("lookup " + d.file("attr.exr") + " --uv 0.5,0.5", d.file("attr.exr"), "more than the");
   }
+  // A JPEG whose Photoshop APP13 (IPTC) record claims more bytes than its marker holds: OpenImageIO 2.4 read past the
+  // marker (AddressSanitizer, found by the fuzzer). Refused before OpenImageIO opens it; a well-formed block still reads.
+  {
+    Image px;
+    px.width = px.height = 8, px.channels = 3;
+    px.texels.assign(8 * 8 * 3, 0.5f);
+    write_image(px, d.file("plain.jpg"));
+    const std::string plain = test::read_text(d.file("plain.jpg"));
+    ASSERT_EQ(plain.substr(0, 2), "\xFF\xD8");
+    auto with_iptc = [&](int record_size, const std::string& data) {
+      std::string block = std::string("Photoshop 3.0\0" "8BIM\x04\x04\0\0\0\0", 24);
+      const size_t segment = 5 + data.size();
+      block += static_cast<char>(segment >> 8), block += static_cast<char>(segment & 0xFF);
+      block += std::string("\x1C\x02\x78", 3);
+      block += static_cast<char>(record_size >> 8), block += static_cast<char>(record_size & 0xFF);
+      block += data;
+      const size_t len = block.size() + 2;
+      std::string marker = "\xFF\xED";
+      marker += static_cast<char>(len >> 8), marker += static_cast<char>(len & 0xFF);
+      return plain.substr(0, 2) + marker + block + plain.substr(2);
+    };
+    write_bytes(d.file("iptc_ok.jpg"), with_iptc(5, "hello"));
+    EXPECT_EQ(read_image(d.file("iptc_ok.jpg")).width, 8);
+    write_bytes(d.file("iptc_bad.jpg"), with_iptc(84, "hello"));
+    expect_refused("lookup " + d.file("iptc_bad.jpg") + " --uv 0.5,0.5", d.file("iptc_bad.jpg"), "IPTC record declares 84 bytes");
+    // The fuzzer's own input (its first byte chose the extension).
+    const std::string found = test::read_text(std::string(TEXMAP_SOURCE_DIR) + "/tests/fuzz/regressions/image/jpeg_iptc_record_past_marker.bin");
+    write_bytes(d.file("found.jpg"), found.substr(1));
+    expect_refused("lookup " + d.file("found.jpg") + " --uv 0.5,0.5", d.file("found.jpg"), "APP13");
+  }
   write_bytes(d.file("map.iff"), "FOR4");
   expect_refused("lookup " + d.file("map.iff") + " --uv 0.5,0.5", d.file("map.iff"), "not an image format texmap reads");
 }
