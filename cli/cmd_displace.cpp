@@ -28,8 +28,9 @@ namespace {
 
 struct DisplaceCli {
   std::string input, output, map, report, preview;
-  // --scale, --midlevel, --tolerance, --max-faces, --max-rounds and --uniform, bound to the library's options (and
-  // their defaults); displace_one fills the filter, channel and progress.
+  // --scale, --midlevel, --tolerance, --max-faces and --uniform, bound to the library's options (and their
+  // defaults); displace_one fills the filter, channel and progress, and max_rounds from --max-rounds, which the
+  // projection options add (proj.opt.max_rounds) and which bounds both refinements.
   DisplaceOptions opt;
   bool in_place = false, limit = false;
   PatchCli patch;

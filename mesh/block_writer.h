@@ -6,7 +6,7 @@
 
 #include "atomic_file.h"
 
-#include <charconv>
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <functional>
@@ -43,11 +43,6 @@ class TextBlock {
   std::unique_ptr<char[]> data_;
   size_t size_ = 0, cap_ = 0;
 };
-
-// The shortest decimal that reads back as exactly x, at p (needs 24 bytes of room); returns the end.
-inline char* put_number(char* p, double x) { return std::to_chars(p, p + 32, x).ptr; }
-inline char* put_number(char* p, long long x) { return std::to_chars(p, p + 24, x).ptr; }
-constexpr size_t kNumberRoom = 32;  // room to ask for per number
 
 // Appends items [begin, end) to `text`; called concurrently for disjoint ranges.
 using FormatBlock = std::function<void(size_t begin, size_t end, TextBlock& text)>;

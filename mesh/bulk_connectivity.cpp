@@ -1,9 +1,7 @@
 #include "bulk_connectivity.h"
 
+#include "parallel_each.h"
 #include "silence_openmesh.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
@@ -27,13 +25,6 @@ struct AnyPolygons {
   uint32_t next(uint32_t k) const { return k + 1 < offs[face_of[k] + 1] ? k + 1 : offs[face_of[k]]; }
   uint32_t prev(uint32_t k) const { return k > offs[face_of[k]] ? k - 1 : offs[face_of[k] + 1] - 1; }
 };
-
-template <class F>
-void each(size_t n, F&& body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) body(i);
-  });
-}
 
 template <class Layout>
 bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
@@ -61,7 +52,7 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
   std::vector<int32_t> key;  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
   key.resize(nc);
   std::atomic<bool> manifold{true};
-  each(nv, [&](size_t v) {
+  parallel_each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
     if (e - b > 1)
       std::sort(by_vertex.begin() + b, by_vertex.begin() + e,
@@ -74,7 +65,7 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
   if (!manifold) return false;
   // The twin of corner k (a -> b) is b's corner pointing to a, if any.
   std::vector<int> twin(nc, -1);
-  each(nc, [&](size_t k) {
+  parallel_each(nc, [&](size_t k) {
     const size_t b = static_cast<size_t>(to(static_cast<uint32_t>(k)));
     const auto lo = key.begin() + start[b], hi = key.begin() + start[b + 1];
     const auto it = std::lower_bound(lo, hi, static_cast<int32_t>(cv[k]));
@@ -94,7 +85,7 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
   // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
   // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
   std::vector<int> vertex_he(nv, -1);
-  each(nv, [&](size_t v) {
+  parallel_each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
     if (b == e) return;  // isolated
     uint32_t first = by_vertex[b];
@@ -132,7 +123,7 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
 
   silence_openmesh();
   om.resize(nv, static_cast<size_t>(ne), nf);
-  each(nc, [&](size_t kk) {
+  parallel_each(nc, [&](size_t kk) {
     const uint32_t k = static_cast<uint32_t>(kk);
     const HalfedgeHandle h(he[k]);
     om.set_vertex_handle(h, VertexHandle(static_cast<int>(to(k))));
@@ -149,7 +140,7 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
     if (vertex_he[v] >= 0) om.set_halfedge_handle(VertexHandle(static_cast<int>(v)), HalfedgeHandle(vertex_he[v]));
   // Corner k's attributes live on the halfedge that points to its vertex: the previous corner's.
   // (into twin's storage, no longer needed: one array fewer at the peak of a read)
-  each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });
+  parallel_each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });
   corner_he.swap(twin);
   return true;
 }
@@ -165,12 +156,12 @@ bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv,
   if (offs[nf] != nc) return false;
   std::atomic<bool> triangles{nc == 3 * nf && offs[0] == 0};
   if (triangles)
-    each(nf, [&](size_t f) {
+    parallel_each(nf, [&](size_t f) {
       if (offs[f + 1] != 3 * (f + 1)) triangles.store(false, std::memory_order_relaxed);
     });
   if (triangles) return build(om, nv, cv, offs, corner_he, Triangles{});
   AnyPolygons layout{offs, std::vector<uint32_t>(nc)};
-  each(nf, [&](size_t f) {
+  parallel_each(nf, [&](size_t f) {
     for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) layout.face_of[k] = static_cast<uint32_t>(f);
   });
   return build(om, nv, cv, offs, corner_he, layout);

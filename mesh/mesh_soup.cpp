@@ -2,6 +2,7 @@
 
 #include "bulk_connectivity.h"
 #include "normals.h"
+#include "parallel_each.h"
 #include "silence_openmesh.h"
 
 #include <tbb/blocked_range.h>
@@ -295,18 +296,13 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)
-    auto each = [](size_t n, auto&& body) {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i < r.end(); ++i) body(i);
-      });
-    };
-    each(nv, [&](size_t i) {
+    parallel_each(nv, [&](size_t i) {
       const OpenMesh::VertexHandle vh(static_cast<int>(i));
       om.set_point(vh, s.positions[i]);
       vertex_attributes(vh, static_cast<int64_t>(i));
     });
     std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
-    each(offsets.size() - 1, [&](size_t f) {
+    parallel_each(offsets.size() - 1, [&](size_t f) {
       if (!zero_area_face(f)) return;
       ++zero;
       for (size_t cur = first_zero.load(); f < cur && !first_zero.compare_exchange_weak(cur, f);) {
@@ -315,7 +311,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     zero_area = zero;
     if (zero_area) first_zero_area = source_face(first_zero);
     if (a.corner_uvs || a.corner_normals)
-      each(cv.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
+      parallel_each(cv.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
   } else {
     om.reserve(nv, cv.size(), offsets.size() - 1);
     source_vertex.reserve(nv);

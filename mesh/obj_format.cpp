@@ -29,15 +29,6 @@
 #include <cstring>
 
 namespace texmap {
-namespace {
-
-inline bool is_space(char c) { return obj_is_space(c); }
-inline bool parse_corner(const char*& p, const char* end, long long idx[3], bool has[3]) {
-  return parse_obj_corner(p, end, idx, has);
-}
-
-}  // namespace
-
 MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   const FileBytes file(path);
   const std::string_view data = file.view();
@@ -109,13 +100,13 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
     const char* eol = static_cast<const char*>(memchr(p, '\n', end - p));
     if (!eol) eol = end;
     const char* q = p;
-    while (q < eol && is_space(*q)) ++q;
+    while (q < eol && obj_is_space(*q)) ++q;
     const char* le = eol;
-    while (le > q && is_space(le[-1])) --le;
+    while (le > q && obj_is_space(le[-1])) --le;
     p = eol + 1;
     if (q >= le || *q == '#') continue;
     const char* kw = q;
-    while (q < le && !is_space(*q)) ++q;
+    while (q < le && !obj_is_space(*q)) ++q;
     const size_t kwlen = q - kw;
     auto fail = [&](const std::string& msg) { throw MeshError(path, line, msg); };
 
@@ -123,7 +114,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       double x[7];
       int n = 0;
       while (n < 7 && parse_number(q, le, x[n])) ++n;
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       if (n < 3 || q != le) fail("cannot read vertex: expected 'v x y z' (optionally 'w' or 'r g b')");
       s.positions.emplace_back(x[0], x[1], x[2]);
       if (n == 6) {
@@ -149,24 +140,24 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       double x[3] = {0, 0, 0};
       int n = 0;
       while (n < 3 && parse_number(q, le, x[n])) ++n;
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       if (n < 1 || q != le) fail("cannot read texture coordinate: expected 'vt u v'");
       s.uv_pool.emplace_back(x[0], x[1]);
     } else if (kwlen == 2 && kw[0] == 'v' && kw[1] == 'n') {
       double x[3];
       int n = 0;
       while (n < 3 && parse_number(q, le, x[n])) ++n;
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       if (n != 3 || q != le) fail("cannot read normal: expected 'vn x y z'");
       s.normal_pool.emplace_back(x[0], x[1], x[2]);
     } else if (kwlen == 1 && kw[0] == 'f') {
       size_t count = 0;
       while (true) {
-        while (q < le && is_space(*q)) ++q;
+        while (q < le && obj_is_space(*q)) ++q;
         if (q >= le) break;
         long long idx[3] = {0, 0, 0};
         bool has[3];
-        if (!parse_corner(q, le, idx, has)) fail("cannot read face: corners must be 'v', 'v/vt', 'v//vn' or 'v/vt/vn'");
+        if (!parse_obj_corner(q, le, idx, has)) fail("cannot read face: corners must be 'v', 'v/vt', 'v//vn' or 'v/vt/vn'");
         const size_t pools[3] = {s.positions.size(), s.uv_pool.size(), s.normal_pool.size()};
         const char* names[3] = {"vertex", "texture coordinate", "normal"};
         int64_t resolved[3] = {-1, -1, -1};
@@ -195,9 +186,9 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       if (track_groups) s.groups.face.push_back(group_state);
     } else if ((kwlen == 1 && (kw[0] == 'o' || kw[0] == 'g' || kw[0] == 's')) || (kwlen == 6 && !memcmp(kw, "usemtl", 6))) {
       // The argument, as written (trimmed): a name, several group names, or a smoothing group number / "off".
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       const char* ae = le;
-      while (ae > q && is_space(ae[-1])) --ae;
+      while (ae > q && obj_is_space(ae[-1])) --ae;
       const std::string arg(q, ae);
       const int kind = kw[0] == 'o' ? FaceGroups::Object : kw[0] == 'g' ? FaceGroups::Group : kw[0] == 's' ? FaceGroups::Smoothing
                                                                                                          : FaceGroups::Material;
@@ -213,9 +204,9 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
         group_state[kind] = it->second;
       }
     } else if (kwlen == 6 && !memcmp(kw, "mtllib", 6)) {
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       const char* ae = le;
-      while (ae > q && is_space(ae[-1])) --ae;
+      while (ae > q && obj_is_space(ae[-1])) --ae;
       if (ae > q) s.groups.mtllibs.emplace_back(q, ae);
       s.groups.mtllib_dir = std::filesystem::path(path).parent_path().string();
     } else if (kwlen == 1 && (kw[0] == 'l' || kw[0] == 'p')) {
@@ -224,13 +215,13 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       ++ignored_statements;
     } else if (kwlen == 1 && kw[0] == 't') {
       // OpenSubdiv's tags: t NAME nint/nfloat/nstring ints... floats...
-      while (q < le && is_space(*q)) ++q;
+      while (q < le && obj_is_space(*q)) ++q;
       const char* name = q;
-      while (q < le && !is_space(*q)) ++q;
+      while (q < le && !obj_is_space(*q)) ++q;
       const std::string tag = excerpt(std::string(name, q), 40);
       size_t cnt[3] = {0, 0, 0};
       for (int i = 0; i < 3; ++i) {
-        while (q < le && (is_space(*q) || (i > 0 && *q == '/'))) ++q;
+        while (q < le && (obj_is_space(*q) || (i > 0 && *q == '/'))) ++q;
         const char* st = q;
         while (q < le && *q >= '0' && *q <= '9') ++q;
         if (q == st) fail("tag '" + tag + "': expected the argument counts 'ints/floats/strings'");
@@ -258,9 +249,9 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
         if (!parse_number(q, le, x) || !std::isfinite(x) || x < 0) fail("tag '" + tag + "': expected " + std::to_string(floats.size()) + " sharpness value(s) >= 0");
       std::vector<std::string> strings;
       for (size_t i = 0; i < cnt[2]; ++i) {
-        while (q < le && is_space(*q)) ++q;
+        while (q < le && obj_is_space(*q)) ++q;
         const char* b = q;
-        while (q < le && !is_space(*q)) ++q;
+        while (q < le && !obj_is_space(*q)) ++q;
         if (q == b) fail("tag '" + tag + "': expected " + std::to_string(cnt[2]) + " string argument(s)");
         strings.emplace_back(b, q);
       }
@@ -399,11 +390,10 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
       const OpenMesh::VertexHandle v(static_cast<int>(i));
       char* p = t.room(3 + 6 * kNumberRoom);
       *p++ = 'v';
-      const Vec3d& x = om.point(v);
-      for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, x[k]);
+      p = put_numbers(p, om.point(v), 3);
       if (a.vertex_colors) {
         const Vec4uc c = om.color(v);
-        for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, c[k] / 255.0);
+        p = put_numbers(p, Vec3d(c[0] / 255.0, c[1] / 255.0, c[2] / 255.0), 3);
       }
       *p++ = '\n';
       t.commit(p);
@@ -459,10 +449,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             const int64_t local = vt_of[h.idx()];
             if (local == next_vt) {
               ++next_vt;
-              char* p = t.room(4 + 2 * kNumberRoom);
-              const Vec2d& uv = om.texcoord2D(h);
-              *p++ = 'v', *p++ = 't', *p++ = ' ', p = put_number(p, uv[0]), *p++ = ' ', p = put_number(p, uv[1]), *p++ = '\n';
-              t.commit(p);
+              t.commit(put_line(t.room(4 + 2 * kNumberRoom), "vt", om.texcoord2D(h), 2));
             }
             vt_of[h.idx()] = static_cast<int32_t>(vt_base[i] + local + 1);
           }
@@ -470,12 +457,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
             const int64_t local = vn_of[h.idx()];
             if (local == next_vn) {
               ++next_vn;
-              char* p = t.room(5 + 3 * kNumberRoom);
-              const Vec3d& n = om.normal(h);
-              *p++ = 'v', *p++ = 'n';
-              for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, n[k]);
-              *p++ = '\n';
-              t.commit(p);
+              t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(h), 3));
             }
             vn_of[h.idx()] = static_cast<int32_t>(vn_base[i] + local + 1);
           }
@@ -486,12 +468,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   if (a.vertex_normals && !a.corner_normals) {
     write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
       for (size_t i = b; i < e; ++i) {
-        char* p = t.room(5 + 3 * kNumberRoom);
-        const Vec3d& n = om.normal(OpenMesh::VertexHandle(static_cast<int>(i)));
-        *p++ = 'v', *p++ = 'n';
-        for (int k = 0; k < 3; ++k) *p++ = ' ', p = put_number(p, n[k]);
-        *p++ = '\n';
-        t.commit(p);
+        t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(OpenMesh::VertexHandle(static_cast<int>(i))), 3));
       }
     });
   }
@@ -515,9 +492,11 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
           state[k] = g[k];
         }
       }
-      char* p = t.room(2 + om.valence(f) * (3 + 3 * kNumberRoom));
+      char* p = t.room(1);
       *p++ = 'f';
       for (auto h : om.fh_range(f)) {
+        t.commit(p);
+        p = t.room(4 + 3 * kNumberRoom);  // per corner (a face's size is known only by walking it), with the final newline
         *p++ = ' ';
         const long long vi = om.to_vertex_handle(h).idx() + 1;
         p = put_number(p, vi);

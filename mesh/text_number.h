@@ -2,29 +2,51 @@
 #pragma once
 
 #include <charconv>
+#include <cstring>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 
 namespace texmap {
 
-// Appends the shortest decimal that reads back as exactly `x`.
+constexpr size_t kNumberRoom = 32;  // room to leave per number (the longest shortest double is 24 characters)
+
+// Writes the shortest decimal that reads back as exactly x at p (kNumberRoom bytes of room); returns the end.
+inline char* put_number(char* p, double x) { return std::to_chars(p, p + kNumberRoom, x).ptr; }
+inline char* put_number(char* p, long long x) { return std::to_chars(p, p + kNumberRoom, x).ptr; }
+
+// " x0 x1 ..." (n components, each after a space).
+template <class V>
+inline char* put_numbers(char* p, const V& v, int n) {
+  for (int i = 0; i < n; ++i) *p++ = ' ', p = put_number(p, static_cast<double>(v[i]));
+  return p;
+}
+// A whole line "TAG x0 x1 ...\n" (room: the tag's size + 1 + n * kNumberRoom).
+template <class V>
+inline char* put_line(char* p, std::string_view tag, const V& v, int n) {
+  std::memcpy(p, tag.data(), tag.size());
+  p = put_numbers(p + tag.size(), v, n);
+  *p++ = '\n';
+  return p;
+}
+
+// The same appended to a string.
 inline void append_number(std::string& out, double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, r.ptr);
+  char buf[kNumberRoom];
+  out.append(buf, put_number(buf, x));
 }
 inline void append_number(std::string& out, long long x) {
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, r.ptr);
+  char buf[kNumberRoom];
+  out.append(buf, put_number(buf, x));
 }
 
 // Appends the components separated by single spaces.
 template <class V>
 inline void append_numbers(std::string& out, const V& v, int n) {
+  char buf[kNumberRoom];
   for (int i = 0; i < n; ++i) {
     if (i) out += ' ';
-    append_number(out, static_cast<double>(v[i]));
+    out.append(buf, put_number(buf, static_cast<double>(v[i])));
   }
 }
 

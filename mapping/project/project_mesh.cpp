@@ -287,13 +287,9 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       local.seam_faces += moved;
       written.resize(n);
       for (uint32_t k = 0; k < n; ++k) {
-        if (skip[k]) {
-          written[k] = g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k];
-          put(b + k, written[k]);
-          continue;
-        }
-        written[k] = Vec2d(cu[k].u, cu[k].v);
+        written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
         put(b + k, written[k]);
+        if (skip[k]) continue;
         local.poles += pole[b + k] != 0;
         if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
       }

@@ -4,8 +4,7 @@
 
 #include "mesh/mesh_soup.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "mesh/parallel_each.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,25 +20,21 @@ Polygons from_mesh(const Mesh& mesh, std::vector<int>* corner_he) {
   g.P = om.points();
   g.nv = nv;
   g.offs.assign(nf + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const auto& r) {
-    for (size_t f = r.begin(); f < r.end(); ++f) g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f)));
-  });
+  parallel_each(nf, [&](size_t f) { g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f))); });
   for (size_t f = 0; f < nf; ++f) g.offs[f + 1] += g.offs[f];
   const size_t nc = g.offs[nf];
   g.cv.resize(nc);
   if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
   if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
   if (corner_he) corner_he->resize(nc);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 16384), [&](const auto& r) {
-    for (size_t f = r.begin(); f < r.end(); ++f) {
-      uint32_t k = g.offs[f];
-      for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
-        g.cv[k] = om.to_vertex_handle(h).idx();
-        if (corner_he) (*corner_he)[k] = h.idx();
-        if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
-        if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
-        ++k;
-      }
+  parallel_each(nf, [&](size_t f) {
+    uint32_t k = g.offs[f];
+    for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
+      g.cv[k] = om.to_vertex_handle(h).idx();
+      if (corner_he) (*corner_he)[k] = h.idx();
+      if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
+      if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
+      ++k;
     }
   });
   if (mesh.attrs.vertex_colors && nv) g.color.assign(om.vertex_colors(), om.vertex_colors() + nv);

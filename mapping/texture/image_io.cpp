@@ -25,18 +25,22 @@ Image read_subimage(OIIO::ImageInput& in, const std::string& path, int sub, cons
 
 namespace {
 
+// The file a header check reads before OpenImageIO opens it; closed when the check returns or throws.
+using FileHandle = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+FileHandle open_to_check(const std::string& path) {
+  FileHandle f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
+  return f;
+}
+
 // OpenEXR allocates what its header declares before texmap can see the spec: a 615-byte file whose 'string'
 // attribute claims 1.9 GB made it allocate 2 GB over 5 s (found by the fuzzer). The header is walked here first
 // (OpenEXR's layout: magic, version, then per part name\0 type\0 int32 size, value, ..., an empty name ending a
 // header, an empty header ending a multi-part file) and every attribute size is checked against the bytes left, and
 // every data window against what the file can hold, before OpenEXR opens it.
 void check_exr_header(const std::string& path, uint64_t file_bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{f};
+  const FileHandle file = open_to_check(path);
+  std::FILE* f = file.get();
   uint64_t at = 0;
   auto bytes = [&](void* out, size_t n) {
     if (std::fread(out, 1, n, f) != n) throw MeshError(path, "not a valid OpenEXR file: the header is truncated");
@@ -98,12 +102,8 @@ void check_exr_header(const std::string& path, uint64_t file_bytes) {
 // libjpeg walks them (garbage between markers skipped, up to the start of scan), and every IPTC block OpenImageIO would
 // decode is checked to lie within its marker, record by record, before OpenImageIO opens the file.
 void check_jpeg_markers(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw MeshError(path, std::string("cannot read: ") + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{f};
+  const FileHandle file = open_to_check(path);
+  std::FILE* f = file.get();
   auto byte = [&]() { return std::fgetc(f); };
   if (byte() != 0xFF || byte() != 0xD8) return;  // not a JPEG: the reader says so
   for (int markers = 0; markers < 100000; ++markers) {
