@@ -27,8 +27,8 @@ struct AnyPolygons {
 };
 
 template <class Layout>
-bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
-           std::vector<int>& corner_he, const Layout& layout) {
+bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+           BulkVector<int>& corner_he, const Layout& layout) {
   using OpenMesh::FaceHandle;
   using OpenMesh::HalfedgeHandle;
   using OpenMesh::VertexHandle;
@@ -42,15 +42,15 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
   // of each (small) range. Two corners pointing the same way along one edge make it non-manifold.
-  std::vector<uint32_t> start(nv + 1, 0), by_vertex(nc);
+  std::vector<uint32_t> start(nv + 1, 0);
+  BulkVector<uint32_t> by_vertex(nc);  // (BulkVector: arrays written whole before they are read, not zeroed first)
   for (int64_t v : cv) ++start[static_cast<size_t>(v) + 1];
   for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   {
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
   }
-  std::vector<int32_t> key;  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
-  key.resize(nc);
+  BulkVector<int32_t> key(nc);  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
   std::atomic<bool> manifold{true};
   parallel_each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
@@ -64,18 +64,18 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
   });
   if (!manifold) return false;
   // The twin of corner k (a -> b) is b's corner pointing to a, if any.
-  std::vector<int> twin(nc, -1);
+  BulkVector<int> twin(nc);
   parallel_each(nc, [&](size_t k) {
     const size_t b = static_cast<size_t>(to(static_cast<uint32_t>(k)));
     const auto lo = key.begin() + start[b], hi = key.begin() + start[b + 1];
     const auto it = std::lower_bound(lo, hi, static_cast<int32_t>(cv[k]));
-    if (it != hi && *it == cv[k]) twin[k] = static_cast<int>(by_vertex[static_cast<size_t>(it - key.begin())]);
+    twin[k] = it != hi && *it == cv[k] ? static_cast<int>(by_vertex[static_cast<size_t>(it - key.begin())]) : -1;
   });
   key.clear();
   key.shrink_to_fit();
   // Halfedges as add_face numbers them: a new edge per corner in order, unless an earlier corner made its twin.
-  std::vector<int>& he = corner_he;
-  he.assign(nc, -1);
+  BulkVector<int>& he = corner_he;
+  he.resize(nc);  // (every element written below, in order)
   int ne = 0;
   for (uint32_t k = 0; k < nc; ++k) {
     const int t = twin[k];
@@ -147,8 +147,8 @@ bool build(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::v
 
 }  // namespace
 
-bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& cv, const std::vector<uint32_t>& offs,
-                        std::vector<int>& corner_he) {
+bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+                        BulkVector<int>& corner_he) {
   const size_t nc = cv.size();
   if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
   const size_t nf = offs.size() - 1;

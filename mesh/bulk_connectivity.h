@@ -11,6 +11,7 @@
 // refused, and the caller adds the faces one by one with its repairs.
 #pragma once
 
+#include "bulk_vector.h"
 #include "mesh.h"
 
 #include <cstdint>
@@ -23,7 +24,7 @@ namespace texmap {
 // empty; every property `om` has requested is sized to match. Returns false, leaving `om` empty, when the faces are
 // not an oriented 2-manifold. On success, `corner_halfedge[k]` is the halfedge that points to corner k's vertex in
 // its face (where OpenMesh keeps per-corner attributes).
-bool build_connectivity(PolyMesh& om, size_t nv, const std::vector<int64_t>& corner_vertex,
-                        const std::vector<uint32_t>& offsets, std::vector<int>& corner_halfedge);
+bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& corner_vertex,
+                        const std::vector<uint32_t>& offsets, BulkVector<int>& corner_halfedge);
 
 }  // namespace texmap

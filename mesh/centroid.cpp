@@ -1,5 +1,7 @@
 #include "centroid.h"
 
+#include "parallel_each.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
@@ -11,15 +13,11 @@ namespace texmap {
 Centroid mesh_centroid(const PolyMesh& om) {
   Centroid c;
   if (om.n_vertices() == 0) return c;
-  Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (auto v : om.vertices()) lo.minimize(om.point(v)), hi.maximize(om.point(v));
+  const auto [lo, hi] = parallel_bounds(om.n_vertices(), [&](size_t i) { return om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
   const Vec3d o = 0.5 * (lo + hi);
-  bool closed = om.n_faces() > 0;
-  for (auto h : om.halfedges())
-    if (om.is_boundary(h)) {
-      closed = false;
-      break;
-    }
+  const bool closed = om.n_faces() > 0 && !parallel_any(om.n_halfedges(), [&](size_t i) {
+    return om.is_boundary(OpenMesh::HalfedgeHandle(static_cast<int>(i)));
+  });
   // Fan triangles of each face, relative to o; summed in parallel in a fixed tree of blocks (parallel_deterministic_
   // reduce with a fixed grain): the same sums, bit for bit, whatever the number of threads.
   struct Sums {

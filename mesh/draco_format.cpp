@@ -256,7 +256,7 @@ struct Sink {
     }
   }
   template <class T> void pod(const T& x) { put(&x, sizeof x); }
-  template <class T> void vec(const std::vector<T>& v) {
+  template <class T, class A> void vec(const std::vector<T, A>& v) {
     pod(static_cast<uint64_t>(v.size()));
     put(v.data(), v.size() * sizeof(T));
   }
@@ -275,7 +275,7 @@ struct Source {
     at += n;
   }
   template <class T> void pod(T& x) { get(&x, sizeof x); }
-  template <class T> void vec(std::vector<T>& v) {
+  template <class T, class A> void vec(std::vector<T, A>& v) {
     uint64_t n;
     pod(n);
     if (n > (bytes.size() - at) / sizeof(T)) throw std::runtime_error("short");

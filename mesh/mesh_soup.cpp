@@ -105,7 +105,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   size_t removed_repeats = 0, dropped_faces = 0, first_repeat_face = 0;
   size_t repeating_faces = 0, first_repeating_face = 0;  // faces repeating a vertex (options.copy_repeated_vertices)
   std::vector<uint32_t> repeating;                        // those faces, ascending
-  std::vector<int64_t>& cv = s.corner_vertex;
+  BulkVector<int64_t>& cv = s.corner_vertex;
   std::vector<int64_t>& cuv = s.corner_uv;
   std::vector<int64_t>& cn = s.corner_normal;
   std::vector<uint32_t>& offsets = s.face_offsets;
@@ -292,7 +292,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   };
 
   size_t nonmanifold = 0, first_nonmanifold = 0;
-  std::vector<int> corner_he;
+  BulkVector<int> corner_he;
   if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)

@@ -2,6 +2,7 @@
 // build_mesh() validates them (indices, finiteness, degenerate and non-manifold faces) and builds a Mesh.
 #pragma once
 
+#include "bulk_vector.h"
 #include "diagnostics.h"
 #include "mesh.h"
 
@@ -26,7 +27,9 @@ struct MeshSoup {
   std::vector<Vec3d> normal_pool;
 
   std::vector<uint32_t> face_offsets{0};  // face f has corners [face_offsets[f], face_offsets[f+1])
-  std::vector<int64_t> corner_vertex;     // index into positions (already resolved from negative indices)
+  // Index into positions (already resolved from negative indices). A BulkVector: resize() does not zero it (the
+  // parallel OBJ reader fills its 48 MB on a 2M-triangle file itself); a reader that resizes it writes every element.
+  BulkVector<int64_t> corner_vertex;
   std::vector<int64_t> corner_uv;         // index into uv_pool, -1 for none; empty if no face has any
   std::vector<int64_t> corner_normal;     // index into normal_pool, -1 for none; empty if no face has any
   std::vector<long> face_line;            // source line per face (text formats), else empty

@@ -6,6 +6,7 @@
 #include "formats.h"
 
 #include "atomic_file.h"
+#include "bulk_vector.h"
 #include "block_writer.h"
 #include "file_bytes.h"
 #include "mesh_soup.h"
@@ -405,7 +406,9 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // order: each vertex's distinct values counted first (in parallel), then numbered and written.
   const size_t nh = om.n_halfedges(), nv = om.n_vertices();
   // (32-bit: halfedge indices are ints, so no count of corners reaches 2^31)
-  std::vector<int32_t> vt_of(a.corner_uvs ? nh : 0, -1), vn_of(a.corner_normals ? nh : 0, -1);
+  // (BulkVector: every face halfedge's entry is set by the count below before anything reads it; boundary ones are
+  // never read)
+  BulkVector<int32_t> vt_of(a.corner_uvs ? nh : 0), vn_of(a.corner_normals ? nh : 0);
   if (a.corner_uvs || a.corner_normals) {
     // Per vertex: its corners (incoming halfedges that have a face) get the index of their value's first corner
     // among them, counted from 0; `count` the distinct values.
@@ -419,20 +422,16 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         for (size_t c = 0; c < seen.size(); ++c) {
           const auto h = seen[c];
           if (a.corner_uvs) {
-            for (size_t j = 0; j < c; ++j)
-              if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) {
-                vt_of[h.idx()] = vt_of[seen[j].idx()];
-                break;
-              }
-            if (vt_of[h.idx()] < 0) vt_of[h.idx()] = vt_count[i + 1]++;
+            int32_t id = -1;
+            for (size_t j = 0; j < c && id < 0; ++j)
+              if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) id = vt_of[seen[j].idx()];
+            vt_of[h.idx()] = id >= 0 ? id : static_cast<int32_t>(vt_count[i + 1]++);
           }
           if (a.corner_normals) {
-            for (size_t j = 0; j < c; ++j)
-              if (om.normal(seen[j]) == om.normal(h)) {
-                vn_of[h.idx()] = vn_of[seen[j].idx()];
-                break;
-              }
-            if (vn_of[h.idx()] < 0) vn_of[h.idx()] = vn_count[i + 1]++;
+            int32_t id = -1;
+            for (size_t j = 0; j < c && id < 0; ++j)
+              if (om.normal(seen[j]) == om.normal(h)) id = vn_of[seen[j].idx()];
+            vn_of[h.idx()] = id >= 0 ? id : static_cast<int32_t>(vn_count[i + 1]++);
           }
         }
       }

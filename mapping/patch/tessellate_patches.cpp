@@ -423,7 +423,7 @@ TessellatedPoints assemble_points(const PatchSet& set, const Tessellator& tz, co
   soup.positions.resize(nout);
   soup.vertex_normals.resize(nout);
   soup.uv_pool.resize(ncoords);  // one UV per face coordinate: corners index them
-  soup.corner_vertex.resize(ncorners);
+  soup.corner_vertex.assign(ncorners, 0);
   soup.corner_uv.resize(ncorners);
   soup.face_offsets.resize(nfacets + 1);
   du.resize(opt.derivatives ? ncoords : 0), dv.resize(du.size());
@@ -519,7 +519,7 @@ PatchTessellation build_output(TessellatedPoints&& pts, const TessellateOptions&
   std::vector<int64_t> corner_coord;
   if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
   const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
-  const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? soup.corner_vertex : std::vector<int64_t>();
+  const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? std::vector<int64_t>(soup.corner_vertex.begin(), soup.corner_vertex.end()) : std::vector<int64_t>();
   const std::vector<uint32_t> offs = (opt.derivatives || opt.frames) ? soup.face_offsets : std::vector<uint32_t>();
   Warnings w;  // (a tessellation is manifold: build_mesh finds nothing to warn of)
   // Constructed in place: OpenMesh meshes copy rather than move.

@@ -1,8 +1,11 @@
 #include "fit_surface.h"
 
 #include "mesh/diagnostics.h"
+#include "mesh/parallel_each.h"
 
 #include <Eigen/Eigenvalues>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <charconv>
@@ -11,17 +14,12 @@
 #include <string_view>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace texmap {
 
 void local_extent(const PolyMesh& om, const Frame& f, Vec3d& lo, Vec3d& hi) {
-  lo = Vec3d(std::numeric_limits<double>::infinity());
-  hi = -lo;
-  for (auto v : om.vertices()) {
-    const Vec3d l = f.local(om.point(v));
-    lo.minimize(l);
-    hi.maximize(l);
-  }
+  std::tie(lo, hi) = parallel_bounds(om.n_vertices(), [&](size_t i) { return f.local(om.point(OpenMesh::VertexHandle(static_cast<int>(i)))); });
 }
 
 void check_positive(double x, const char* what) {
@@ -36,32 +34,51 @@ void check_positive(double x, const char* what) {
 double coordinate_resolution(const PolyMesh& om) {
   const size_t n = om.n_vertices();
   const size_t step = std::max<size_t>(1, n / 65536);
-  double decimal = std::numeric_limits<double>::infinity(), float_ulp = 0, double_ulp = 0;
-  bool all_float = true;
-  char buf[64];
-  for (size_t i = 0; i < n; i += step) {
-    const Vec3d& p = om.point(OpenMesh::VertexHandle(static_cast<int>(i)));
-    for (int k = 0; k < 3; ++k) {
-      const double x = p[k];
-      if (x == 0 || !std::isfinite(x)) continue;
-      const float xf = static_cast<float>(x);
-      if (static_cast<double>(xf) == x) float_ulp = std::max(float_ulp, double(std::abs(std::nextafter(xf, 0.0f) - xf)));
-      else all_float = false;
-      double_ulp = std::max(double_ulp, std::abs(std::nextafter(x, 0.0) - x));
-      // The shortest decimal that reads back as x: the place of its last digit. Every coordinate of a file written
-      // with D decimals lies on the 10^-D grid (some by chance on a coarser one), so the grid is the finest place seen.
-      const auto res = std::to_chars(buf, buf + sizeof buf, x);
-      const std::string_view t(buf, static_cast<size_t>(res.ptr - buf));
-      const size_t e = t.find('e');
-      const std::string_view mant = t.substr(0, e);
-      const int exp10 = e == std::string_view::npos ? 0 : std::atoi(std::string(t.substr(e + 1)).c_str());
-      const size_t dot = mant.find('.');
-      const int frac = dot == std::string_view::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
-      decimal = std::min(decimal, std::pow(10.0, exp10 - frac));
-    }
-  }
-  if (all_float && float_ulp > 0) return float_ulp;  // float32 data (binary PLY, STL, Draco)
-  return std::isfinite(decimal) ? std::max(decimal, double_ulp) : double_ulp;
+  // Over a sample of the coordinates, in parallel (every part is a min, a max or an and: the same for any order).
+  struct Grid {
+    double decimal = std::numeric_limits<double>::infinity(), float_ulp = 0, double_ulp = 0;
+    bool all_float = true;
+  };
+  const Grid g = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, (n + step - 1) / step, 4096), Grid{},
+      [&](const tbb::blocked_range<size_t>& r, Grid acc) {
+        char buf[64];
+        for (size_t s = r.begin(); s < r.end(); ++s) {
+          const Vec3d& p = om.point(OpenMesh::VertexHandle(static_cast<int>(s * step)));
+          for (int k = 0; k < 3; ++k) {
+            const double x = p[k];
+            if (x == 0 || !std::isfinite(x)) continue;
+            const float xf = static_cast<float>(x);
+            if (static_cast<double>(xf) == x) acc.float_ulp = std::max(acc.float_ulp, double(std::abs(std::nextafter(xf, 0.0f) - xf)));
+            else acc.all_float = false;
+            acc.double_ulp = std::max(acc.double_ulp, std::abs(std::nextafter(x, 0.0) - x));
+            // The shortest decimal that reads back as x: the place of its last digit. Every coordinate of a file
+            // written with D decimals lies on the 10^-D grid (some by chance on a coarser one), so the grid is the
+            // finest place seen.
+            const auto res = std::to_chars(buf, buf + sizeof buf, x);
+            const std::string_view t(buf, static_cast<size_t>(res.ptr - buf));
+            const size_t e = t.find('e');
+            const std::string_view mant = t.substr(0, e);
+            int exp10 = 0;
+            if (e != std::string_view::npos) {
+              const char* q = t.data() + e + 1;
+              if (*q == '+') ++q;
+              std::from_chars(q, t.data() + t.size(), exp10);
+            }
+            const size_t dot = mant.find('.');
+            const int frac = dot == std::string_view::npos ? 0 : static_cast<int>(mant.size() - dot - 1);
+            acc.decimal = std::min(acc.decimal, std::pow(10.0, exp10 - frac));
+          }
+        }
+        return acc;
+      },
+      [](Grid a, const Grid& b) {
+        a.decimal = std::min(a.decimal, b.decimal), a.float_ulp = std::max(a.float_ulp, b.float_ulp);
+        a.double_ulp = std::max(a.double_ulp, b.double_ulp), a.all_float = a.all_float && b.all_float;
+        return a;
+      });
+  if (g.all_float && g.float_ulp > 0) return g.float_ulp;  // float32 data (binary PLY, STL, Draco)
+  return std::isfinite(g.decimal) ? std::max(g.decimal, g.double_ulp) : g.double_ulp;
 }
 
 const char* to_string(Via v) {

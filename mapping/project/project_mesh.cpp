@@ -32,9 +32,10 @@ struct Sample {
 // What assign keeps of a sample, per vertex (or corner) of the soup: 40 bytes, not the 150 of a Sample with its
 // gradients and landing point (the projection is memory-bound: a 2M-triangle mesh has 1M of these). The landing
 // points are kept apart, and only for surfaces with charts (a mesh target needs them per face).
+// (No default member values: the samples array is a BulkVector, sized without a pass over it; `of` sets every field.)
 struct Stored {
-  double u = 0, v = 0, dist = 0;
-  bool u_defined = true, v_defined = true, miss = false, fell_back = false, missed = false;
+  double u, v, dist;
+  bool u_defined, v_defined, miss, fell_back, missed;
   static Stored of(const Sample& s) {
     Stored o;
     o.u = s.uv.u, o.v = s.uv.v, o.dist = s.dist;
@@ -59,7 +60,7 @@ struct Context {
   std::vector<FaceContext> face_ctx;  // per face of the current soup (filled by assign)
   std::vector<char> beyond;           // mesh targets: per corner, 1 when it lies beyond its face's side of a seam
   std::vector<char> cut_vertex;       // mesh targets: per vertex, 1 for a vertex made on a seam cut
-  std::vector<Stored> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
+  BulkVector<Stored> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
   std::vector<SurfacePoint> landed;           // surfaces with charts: where each sample landed
 };
 
@@ -137,10 +138,10 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   const size_t ncorner = g.cv.size();
   // Per-vertex samples of earlier rounds stay valid: every soup operation (split, cut_faces, split_faces_at) keeps
   // the vertices it had, at their indices and with their normals, and appends the new ones. Only those are mapped.
-  std::vector<Stored>& samples = cx.vertex_samples;
+  BulkVector<Stored>& samples = cx.vertex_samples;
   const size_t known = per_corner ? 0 : std::min(samples.size(), g.nv);
-  if (per_corner) samples.assign(ncorner, Stored{});
-  else samples.resize(g.nv);
+  if (per_corner) samples.resize(ncorner);  // every one mapped below (known = 0)
+  else samples.resize(g.nv);              // the new vertices mapped below
   if (S::has_charts) cx.landed.resize(samples.size());
   // Per-face contexts only where a surface has any (48 bytes a face: 96 MB of zeros on 2M faces otherwise).
   if (S::face_dependent || S::has_charts) cx.face_ctx.assign(nf, FaceContext{});
@@ -502,7 +503,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
   // writes them straight into the mesh's halfedge texcoords; a split at the axis (below) redoes them in corner order.
   const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
-  std::vector<int> corner_he;
+  BulkVector<int> corner_he;
   Polygons g = from_mesh(mesh, direct ? &corner_he : nullptr);
   UVSink sink;
   if (direct) {

@@ -11,7 +11,7 @@
 
 namespace texmap {
 
-Polygons from_mesh(const Mesh& mesh, std::vector<int>* corner_he) {
+Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   // Face by face in parallel (a 2M-triangle mesh is a hot path of every projection): the offsets from the faces'
   // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;

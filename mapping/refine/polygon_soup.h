@@ -3,6 +3,7 @@
 // conforming split of marked edges (red-green on fan triangles) that --max-uv-error and displacement share.
 #pragma once
 
+#include "mesh/bulk_vector.h"
 #include "mesh/diagnostics.h"
 #include "mesh/mesh.h"
 
@@ -35,7 +36,7 @@ struct Polygons {
 };
 
 // corner_he (optional): per corner, the halfedge that holds its attributes (the one pointing to its vertex).
-Polygons from_mesh(const Mesh& mesh, std::vector<int>* corner_he = nullptr);
+Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he = nullptr);
 Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
 Vec3d poly_center(const Polygons& g, size_t f);
 Vec3d unit_or_zero(const Vec3d& v);

@@ -15,7 +15,7 @@ namespace {
 
 struct Faces {
   size_t nv = 0;
-  std::vector<int64_t> cv;
+  BulkVector<int64_t> cv;
   std::vector<uint32_t> offs{0};
   void add(std::initializer_list<int64_t> f) {
     cv.insert(cv.end(), f.begin(), f.end());
@@ -70,7 +70,7 @@ bool manifold(const PolyMesh& om) {
 }
 
 // Every element's links, compared; the corner halfedges point to the corners' vertices in their faces.
-void expect_same(const PolyMesh& a, const PolyMesh& b, const Faces& F, const std::vector<int>& corner_he) {
+void expect_same(const PolyMesh& a, const PolyMesh& b, const Faces& F, const BulkVector<int>& corner_he) {
   ASSERT_EQ(a.n_vertices(), b.n_vertices());
   ASSERT_EQ(a.n_edges(), b.n_edges());
   ASSERT_EQ(a.n_faces(), b.n_faces());
@@ -96,7 +96,7 @@ void expect_same(const PolyMesh& a, const PolyMesh& b, const Faces& F, const std
 bool check(const Faces& F) {
   PolyMesh ref, bulk;
   const bool ref_ok = one_by_one(F, ref);
-  std::vector<int> corner_he;
+  BulkVector<int> corner_he;
   const bool ok = build_connectivity(bulk, F.nv, F.cv, F.offs, corner_he);
   if (!ok) {
     EXPECT_EQ(bulk.n_vertices(), 0u);

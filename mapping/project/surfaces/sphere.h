@@ -9,6 +9,7 @@
 #include "mapping/project/fit_input.h"
 #include "mapping/project/project_options.h"
 #include "mesh/diagnostics.h"
+#include "mesh/parallel_each.h"
 
 #include <cmath>
 
@@ -33,8 +34,9 @@ struct SphereSurface {
   static SphereSurface fit(const FitInput& in, const ProjectOptions& opt) {
     SphereSurface s;
     s.frame = in.frame;
-    double rmax = 0;
-    for (auto v : in.om.vertices()) rmax = std::max(rmax, (in.om.point(v) - s.frame.c).norm());
+    const double rmax = opt.radius ? 0 : parallel_max(in.om.n_vertices(), [&](size_t i) {
+      return (in.om.point(OpenMesh::VertexHandle(static_cast<int>(i))) - s.frame.c).norm();
+    });
     s.R = opt.radius.value_or(rmax > 0 ? rmax : in.size);
     s.axis_eps = in.pole_eps;
     s.noise = in.noise;
