@@ -3,6 +3,9 @@
 #include "parallel_each.h"
 #include "silence_openmesh.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <atomic>
 #include <limits>
@@ -42,13 +45,31 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
   // of each (small) range. Two corners pointing the same way along one edge make it non-manifold.
+  // The counting sort in parallel: the corners cut into one run per thread, each run counted into its own histogram,
+  // then placed after the runs before it at each vertex. Within a vertex the corners stay in ascending order, as the
+  // serial counting sort leaves them.
   std::vector<uint32_t> start(nv + 1, 0);
   BulkVector<uint32_t> by_vertex(nc);  // (BulkVector: arrays written whole before they are read, not zeroed first)
-  for (int64_t v : cv) ++start[static_cast<size_t>(v) + 1];
-  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
+    const size_t runs = std::clamp<size_t>(static_cast<size_t>(tbb::this_task_arena::max_concurrency()), 1, 16);
+    const size_t run = (nc + runs - 1) / runs;
+    std::vector<BulkVector<uint32_t>> at(runs);  // run r's next place for each vertex (first its count there)
+    tbb::parallel_for(size_t(0), runs, [&](size_t r) {
+      at[r].assign(nv, 0);
+      for (size_t k = r * run; k < std::min(nc, (r + 1) * run); ++k) ++at[r][static_cast<size_t>(cv[k])];
+    });
+    for (size_t v = 0; v < nv; ++v) {
+      uint32_t place = start[v];
+      for (size_t r = 0; r < runs; ++r) {
+        const uint32_t count = at[r][v];
+        at[r][v] = place;
+        place += count;
+      }
+      start[v + 1] = place;
+    }
+    tbb::parallel_for(size_t(0), runs, [&](size_t r) {
+      for (size_t k = r * run; k < std::min(nc, (r + 1) * run); ++k) by_vertex[at[r][static_cast<size_t>(cv[k])]++] = static_cast<uint32_t>(k);
+    });
   }
   BulkVector<int32_t> key(nc);  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
   std::atomic<bool> manifold{true};
@@ -74,13 +95,29 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   key.clear();
   key.shrink_to_fit();
   // Halfedges as add_face numbers them: a new edge per corner in order, unless an earlier corner made its twin.
+  // In parallel: the new edges counted per block of corners, numbered from the blocks before; then each other
+  // corner takes its (earlier, so new) twin's edge.
   BulkVector<int>& he = corner_he;
-  he.resize(nc);  // (every element written below, in order)
-  int ne = 0;
-  for (uint32_t k = 0; k < nc; ++k) {
-    const int t = twin[k];
-    he[k] = (t >= 0 && static_cast<uint32_t>(t) < k) ? (he[static_cast<size_t>(t)] ^ 1) : 2 * ne++;
-  }
+  he.resize(nc);  // (every element written below)
+  auto makes_edge = [&](size_t k) { return !(twin[k] >= 0 && static_cast<size_t>(twin[k]) < k); };
+  const size_t blocks = std::max<size_t>(1, std::min<size_t>(256, nc / 16384));
+  const size_t per_block = (nc + blocks - 1) / blocks;
+  std::vector<int> first_edge(blocks + 1, 0);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    int n = 0;
+    for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k) n += makes_edge(k);
+    first_edge[b + 1] = n;
+  });
+  for (size_t b = 0; b < blocks; ++b) first_edge[b + 1] += first_edge[b];
+  const int ne = first_edge[blocks];
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    int e = first_edge[b];
+    for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k)
+      if (makes_edge(k)) he[k] = 2 * e++;
+  });
+  parallel_each(nc, [&](size_t k) {
+    if (!makes_edge(k)) he[k] = he[static_cast<size_t>(twin[k])] ^ 1;
+  });
   // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
   // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
   // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
@@ -135,9 +172,10 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
       om.set_next_halfedge_handle(o, HalfedgeHandle(vertex_he[static_cast<size_t>(cv[k])]));
     }
   });
-  for (size_t f = 0; f < nf; ++f) om.set_halfedge_handle(FaceHandle(static_cast<int>(f)), HalfedgeHandle(he[offs[f + 1] - 1]));
-  for (size_t v = 0; v < nv; ++v)
+  parallel_each(nf, [&](size_t f) { om.set_halfedge_handle(FaceHandle(static_cast<int>(f)), HalfedgeHandle(he[offs[f + 1] - 1])); });
+  parallel_each(nv, [&](size_t v) {
     if (vertex_he[v] >= 0) om.set_halfedge_handle(VertexHandle(static_cast<int>(v)), HalfedgeHandle(vertex_he[v]));
+  });
   // Corner k's attributes live on the halfedge that points to its vertex: the previous corner's.
   // (into twin's storage, no longer needed: one array fewer at the peak of a read)
   parallel_each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });

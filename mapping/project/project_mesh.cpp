@@ -203,16 +203,31 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   tbb::combinable<AssignStats> part;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& range) {
     AssignStats& local = part.local();  // this thread's counts, summed into st below
-    std::vector<CornerUV> cu;
-    std::vector<double> x;
-    std::vector<char> defined, skip;
-    std::vector<SurfacePoint> qs;
-    std::vector<Vec2d> written;
+    // Per-face scratch: on the stack for faces of up to 8 corners (no vector bookkeeping per face of a 2M-triangle
+    // mesh), in these vectors for larger ones.
+    constexpr uint32_t kSmall = 8;
+    std::vector<CornerUV> cu_big;
+    std::vector<double> x_big;
+    std::vector<char> defined_big, skip_big;
+    std::vector<SurfacePoint> qs_big;
+    std::vector<Vec2d> written_big;
+    CornerUV cu_small[kSmall];
+    double x_small[kSmall];
+    char defined_small[kSmall], skip_small[kSmall];
+    Vec2d written_small[kSmall];
+    auto scratch = [](auto* small, auto& big, uint32_t n) {
+      if (n <= kSmall) return small;
+      big.resize(n);
+      return big.data();
+    };
     for (size_t f = range.begin(); f < range.end(); ++f) {
       const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
       auto at = [&](uint32_t k) -> size_t { return per_corner ? k : static_cast<size_t>(g.cv[k]); };
-      cu.resize(n);
-      skip.resize(n);
+      CornerUV* cu = scratch(cu_small, cu_big, n);
+      char* skip = scratch(skip_small, skip_big, n);
+      double* x = scratch(x_small, x_big, n);
+      char* defined = scratch(defined_small, defined_big, n);
+      Vec2d* written = scratch(written_small, written_big, n);
       for (uint32_t k = 0; k < n; ++k) {
         const Stored& st_k = samples[at(b + k)];
         cu[k] = CornerUV{st_k.u, st_k.v, st_k.u_defined, st_k.v_defined};
@@ -221,15 +236,16 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       if constexpr (S::has_charts) {
         // Corners on several triangles: the face is evaluated on the side of the target's seams its centre lands on
         // (MeshSurface::face_side); a face with a corner whose value that changes crosses a seam.
-        qs.resize(n);
+        qs_big.resize(n);
+        SurfacePoint* qs = qs_big.data();
         for (uint32_t k = 0; k < n; ++k) qs[k] = cx.landed[at(b + k)];
-        if (S::spans_elements(qs.data(), skip.data(), n)) {
+        if (S::spans_elements(qs, skip, n)) {
           Vec3d nc(0, 0, 0);
           for (uint32_t k = b; k < e; ++k) nc += !g.CN.empty() ? g.CN[k] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[k]];
           Sample centre;
           const Vec3d pc = poly_center(g, f), ncu = unit_or_zero(nc);
           const bool landed = land(surf, cx.centroid_local, cx.opt->via, pc, ncu, centre);
-          if (landed) cx.face_ctx[f] = surf.face_side(centre.q, qs.data(), skip.data(), n);
+          if (landed) cx.face_ctx[f] = surf.face_side(centre.q, qs, skip, n);
           if (landed && cx.face_ctx[f].anchor >= 0) {
             bool across = false;
             const double tol = surf.seam_tolerance();
@@ -256,20 +272,18 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
           const uint32_t k2 = k + 1 < n ? k + 1 : 0;
           all = !skip[k] && !skip[k2] && cu[k].u_defined && cu[k2].u_defined;
           const double d = cu[k2].u - cu[k].u;
-          turn += d - std::nearbyint(d);  // = remainder(d, 1), exactly (ties to even), without libm's slow remainder
+          turn += d - nearest_integer(d);  // = remainder(d, 1), exactly (ties to even), without libm's slow remainder
         }
         if (all && std::abs(turn) > 0.5) (*winds)[f] = 1;
       }
       bool moved = false;
       for (int axis = 0; axis < 2; ++axis) {
-        x.resize(n);
-        defined.resize(n);
         for (uint32_t k = 0; k < n; ++k) {
           x[k] = axis ? cu[k].v : cu[k].u;
           defined[k] = axis ? cu[k].v_defined : cu[k].u_defined;
         }
         if (period[axis] > 0) {
-          moved |= unwrap_periodic(x.data(), defined.data(), skip.data(), n, period[axis]).moved;
+          moved |= unwrap_periodic(x, defined, skip, n, period[axis]).moved;
         } else {
           // No period: an undefined value (a sphere's centre has no direction) is the mean of the others.
           double sum = 0;
@@ -286,7 +300,6 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         }
       }
       local.seam_faces += moved;
-      written.resize(n);
       for (uint32_t k = 0; k < n; ++k) {
         written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
         put(b + k, written[k]);

@@ -9,6 +9,20 @@
 
 namespace texmap {
 
+// std::nearbyint and std::floor in the default rounding mode, bit for bit (ties to even, the sign of zero kept), without
+// the libm call a baseline x86-64 build makes for each (no SSE4.1 roundsd): adding 1.5 * 2^52 rounds |x| < 2^51 to an
+// integer in one addition. Larger values (already integers) and NaN go to the library.
+inline double nearest_integer(double x) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  const double a = std::abs(x);
+  if (!(a < 2251799813685248.0)) return std::nearbyint(x);  // 2^51
+  return std::copysign((a + kShift) - kShift, x);
+}
+inline double floor_integer(double x) {
+  const double r = nearest_integer(x);
+  return r > x ? r - 1 : r;
+}
+
 struct UnwrapResult {
   bool moved = false;   // some corner or the face moved by a period: the face crosses the seam
   int undefined = 0;    // corners given the mean
@@ -33,13 +47,13 @@ inline UnwrapResult unwrap_periodic(double* x, const char* defined, const char* 
     for (size_t k = 0; k < n; ++k) {
       if ((skip && skip[k]) || !defined[k]) continue;
       // The period that puts this corner within half a period of the reference corner.
-      const double turns = std::nearbyint((x[ref] - x[k]) / period);
+      const double turns = nearest_integer((x[ref] - x[k]) / period);
       if (turns != 0) r.moved = true;
       x[k] += turns * period;
       sum += x[k], ++cnt;
     }
     r.mean = sum / cnt;
-    const double shift = std::floor(r.mean / period) * period;
+    const double shift = floor_integer(r.mean / period) * period;
     if (shift != 0) r.moved = true;
     r.mean -= shift;
     for (size_t k = 0; k < n; ++k)

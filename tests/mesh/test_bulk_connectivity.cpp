@@ -6,6 +6,7 @@
 #include "tests/support/shapes.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <random>
@@ -126,6 +127,21 @@ TEST(BulkConnectivity, SameAsAddFace) {
       }
     }
     EXPECT_GE(accepted, 10);
+  }
+}
+
+// Large enough that the parallel parts split: the counting sort into one run per thread, the edge numbering into
+// blocks of 16384 corners (the shapes above fit in one).
+TEST(BulkConnectivity, SameAsAddFaceWhenLarge) {
+  std::mt19937 rng(11);
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, 4);  // four runs even on a two-core machine
+  const Mesh shapes_list[] = {shapes::uv_sphere(200, 120), shapes::grid(150, 130), shapes::torus(200, 90)};
+  for (const Mesh& m : shapes_list) {
+    const Faces F = faces_of(m.om);
+    ASSERT_GT(F.cv.size(), 4u * 16384);
+    EXPECT_TRUE(check(F));
+    EXPECT_TRUE(check(shuffled(F, rng, 0.0)));
+    check(shuffled(F, rng, 0.15));  // (15% of the faces dropped: holes, and vertices of two fans refused)
   }
 }
 
