@@ -1,6 +1,7 @@
 # texmap_mesh: the mesh type, reading and writing (OpenMesh, Draco), validation and statistics.
 add_library(texmap_mesh STATIC
   atomic_file.cpp
+  shortest_double.cpp
   centroid.cpp
   normals.cpp
   bulk_connectivity.cpp

@@ -1,5 +1,7 @@
-// Shortest round-trip decimal formatting and strict parsing (std::to_chars / std::from_chars, locale-free).
+// Shortest round-trip decimal formatting and strict parsing (std::to_chars's layout, std::from_chars, locale-free).
 #pragma once
+
+#include "shortest_double.h"
 
 #include <charconv>
 #include <cstring>
@@ -9,10 +11,10 @@
 
 namespace texmap {
 
-constexpr size_t kNumberRoom = 32;  // room to leave per number (the longest shortest double is 24 characters)
+constexpr size_t kNumberRoom = kShortestRoom;  // room to leave per number (the longest shortest double is 24 characters)
 
 // Writes the shortest decimal that reads back as exactly x at p (kNumberRoom bytes of room); returns the end.
-inline char* put_number(char* p, double x) { return std::to_chars(p, p + kNumberRoom, x).ptr; }
+inline char* put_number(char* p, double x) { return put_shortest(p, x); }
 inline char* put_number(char* p, long long x) { return std::to_chars(p, p + kNumberRoom, x).ptr; }
 
 // " x0 x1 ..." (n components, each after a space).

@@ -1,0 +1,83 @@
+#include "shortest_double.h"
+
+// Only Dragonbox's digit generation is taken from fmt (its header-only build, in this one file): fmt's own "{}"
+// layout differs from std::to_chars's (it switches to an exponent from 1e16 on, std::to_chars when that is
+// shorter), and the files texmap writes keep std::to_chars's layout. fmt 9 exports to_decimal from its detail
+// namespace; tests/mesh/test_shortest_double.cpp holds the result to std::to_chars on every kind of double.
+#define FMT_HEADER_ONLY
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace texmap {
+namespace {
+
+constexpr char kPairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The n decimal digits of v at p (n = its digit count).
+inline void put_digits(char* p, uint64_t v, int n) {
+  char* q = p + n;
+  while (v >= 100) {
+    q -= 2;
+    std::memcpy(q, kPairs + 2 * (v % 100), 2);
+    v /= 100;
+  }
+  if (v >= 10) {
+    q -= 2;
+    std::memcpy(q, kPairs + 2 * v, 2);
+  } else {
+    *--q = static_cast<char>('0' + v);
+  }
+}
+
+}  // namespace
+
+char* put_shortest(char* p, double x) {
+  if (!std::isfinite(x) || x == 0) return std::to_chars(p, p + kShortestRoom, x).ptr;
+  char* const start = p;
+  if (std::signbit(x)) *p++ = '-';
+  const auto d = fmt::detail::dragonbox::to_decimal(std::abs(x));  // |x| = significand * 10^exponent, shortest
+  const uint64_t sig = d.significand;
+  const int n = fmt::detail::count_digits(sig);
+  const int e = d.exponent;
+  const int sexp = e + n - 1;  // the scientific exponent
+  const int aexp = sexp < 0 ? -sexp : sexp;
+  const int sci_len = n + (n > 1) + 2 + (aexp >= 100 ? 3 : 2);  // d[.ddd]e+XX
+  const int fix_len = e >= 0 ? n + e : n + e > 0 ? n + 1 : 2 - e;  // ddd000 | dd.dd | 0.00ddd
+  if (fix_len <= sci_len) {
+    // An integer written in full: std::to_chars prints its exact digits, not the shortest ones padded with zeros.
+    if (e > 0) return std::to_chars(start, start + kShortestRoom, x).ptr;
+    if (e == 0) {
+      put_digits(p, sig, n);
+      return p + n;
+    }
+    if (n + e > 0) {  // dd.dd: the digits, then the fraction moved up one for the point
+      put_digits(p, sig, n);
+      std::memmove(p + n + e + 1, p + n + e, static_cast<size_t>(-e));
+      p[n + e] = '.';
+      return p + n + 1;
+    }
+    const int zeros = -(n + e);  // 0.00ddd
+    p[0] = '0', p[1] = '.';
+    std::memset(p + 2, '0', static_cast<size_t>(zeros));
+    put_digits(p + 2 + zeros, sig, n);
+    return p + 2 + zeros + n;
+  }
+  put_digits(p + 1, sig, n);  // the digits one up, the first moved in front of the point
+  p[0] = p[1];
+  if (n > 1) p[1] = '.', p += n + 1;
+  else p += 1;
+  *p++ = 'e';
+  *p++ = sexp < 0 ? '-' : '+';
+  if (aexp >= 100) *p++ = static_cast<char>('0' + aexp / 100);
+  std::memcpy(p, kPairs + 2 * (aexp % 100), 2);
+  return p + 2;
+}
+
+}  // namespace texmap
