@@ -4,7 +4,6 @@
 #include "silence_openmesh.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -45,31 +44,15 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
   // of each (small) range. Two corners pointing the same way along one edge make it non-manifold.
-  // The counting sort in parallel: the corners cut into one run per thread, each run counted into its own histogram,
-  // then placed after the runs before it at each vertex. Within a vertex the corners stay in ascending order, as the
-  // serial counting sort leaves them.
+  // (Serial: a parallel counting sort needs a histogram per thread, nv entries each; on two cores it gained nothing
+  // measurable, and on a many-core machine with a large mesh it would hold gigabytes.)
   std::vector<uint32_t> start(nv + 1, 0);
   BulkVector<uint32_t> by_vertex(nc);  // (BulkVector: arrays written whole before they are read, not zeroed first)
+  for (int64_t v : cv) ++start[static_cast<size_t>(v) + 1];
+  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   {
-    const size_t runs = std::clamp<size_t>(static_cast<size_t>(tbb::this_task_arena::max_concurrency()), 1, 16);
-    const size_t run = (nc + runs - 1) / runs;
-    std::vector<BulkVector<uint32_t>> at(runs);  // run r's next place for each vertex (first its count there)
-    tbb::parallel_for(size_t(0), runs, [&](size_t r) {
-      at[r].assign(nv, 0);
-      for (size_t k = r * run; k < std::min(nc, (r + 1) * run); ++k) ++at[r][static_cast<size_t>(cv[k])];
-    });
-    for (size_t v = 0; v < nv; ++v) {
-      uint32_t place = start[v];
-      for (size_t r = 0; r < runs; ++r) {
-        const uint32_t count = at[r][v];
-        at[r][v] = place;
-        place += count;
-      }
-      start[v + 1] = place;
-    }
-    tbb::parallel_for(size_t(0), runs, [&](size_t r) {
-      for (size_t k = r * run; k < std::min(nc, (r + 1) * run); ++k) by_vertex[at[r][static_cast<size_t>(cv[k])]++] = static_cast<uint32_t>(k);
-    });
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
   }
   BulkVector<int32_t> key(nc);  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
   std::atomic<bool> manifold{true};

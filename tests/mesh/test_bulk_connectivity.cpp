@@ -130,11 +130,10 @@ TEST(BulkConnectivity, SameAsAddFace) {
   }
 }
 
-// Large enough that the parallel parts split: the counting sort into one run per thread, the edge numbering into
-// blocks of 16384 corners (the shapes above fit in one).
+// Large enough that the parallel edge numbering splits into blocks of 16384 corners (the shapes above fit in one).
 TEST(BulkConnectivity, SameAsAddFaceWhenLarge) {
   std::mt19937 rng(11);
-  tbb::global_control c(tbb::global_control::max_allowed_parallelism, 4);  // four runs even on a two-core machine
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, 4);  // blocks on four threads even on two cores
   const Mesh shapes_list[] = {shapes::uv_sphere(200, 120), shapes::grid(150, 130), shapes::torus(200, 90)};
   for (const Mesh& m : shapes_list) {
     const Faces F = faces_of(m.om);
