@@ -95,9 +95,11 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
             acc.sum3 += a3;
             acc.sumuv += 0.5 * std::abs(auv2);
             slot = Tri{a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))};
+            // The third angle from the other two (a triangle's angles sum to pi, in 3-D and in UV alike, flipped or not):
+            // four arctangents a triangle instead of six, a quarter of a report's analysis of a 2M-triangle mesh.
             const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
-            acc.angle_sum += std::abs(angle3(p2 - p1, p3 - p1) - angle(u1, u2)) + std::abs(angle3(p1 - p2, p3 - p2) - angle(-u1, u3)) +
-                             std::abs(angle3(p1 - p3, p2 - p3) - angle(-u2, -u3));
+            const double d1 = angle(u1, u2) - angle3(p2 - p1, p3 - p1), d2 = angle(-u1, u3) - angle3(p1 - p2, p3 - p2);
+            acc.angle_sum += std::abs(d1) + std::abs(d2) + std::abs(d1 + d2);
             acc.angle_n += 3;
           }
           if (face_uv_area == 0) ++acc.zero_area;

@@ -128,6 +128,27 @@ TEST(UVQuality, AShearHasItsSingularValuesAndAngles) {
   }
 }
 
+TEST(UVQuality, EveryCornerAngleOfAGeneralTriangleCounts) {
+  // One scalene triangle whose UV triangle changes all three angles (each by a different amount and sign): the mean
+  // |3-D angle - UV angle| over its corners, from the law of cosines on the side lengths.
+  MeshSoup s;
+  s.file = "triangle";
+  s.positions = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0.3, 0.8, 0)};
+  s.uv_pool = {Vec2d(0.1, 0.1), Vec2d(0.7, 0.1), Vec2d(0.5, 0.8)};
+  s.corner_vertex = {0, 1, 2};
+  s.corner_uv = {0, 1, 2};
+  s.face_offsets = {0, 3};
+  Warnings w;
+  const UVQuality q = measure_uv_quality(build_mesh(std::move(s), w));
+  auto d = [](double ax, double ay, double bx, double by) { return std::hypot(bx - ax, by - ay); };
+  // Sides opposite corners 0, 1, 2.
+  const auto a3 = angles(d(1, 0, 0.3, 0.8), d(0, 0, 0.3, 0.8), 1.0);
+  const auto auv = angles(d(0.7, 0.1, 0.5, 0.8), d(0.1, 0.1, 0.5, 0.8), d(0.1, 0.1, 0.7, 0.1));
+  const double expected = (std::abs(a3[0] - auv[0]) + std::abs(a3[1] - auv[1]) + std::abs(a3[2] - auv[2])) / 3 * 180 / M_PI;
+  ASSERT_GT(std::min({std::abs(a3[0] - auv[0]), std::abs(a3[1] - auv[1]), std::abs(a3[2] - auv[2])}), 0.05);
+  EXPECT_NEAR(q.mean_angle_distortion_deg, expected, 1e-9);
+}
+
 TEST(UVQuality, MirroredFacesCountAsFlippedAndTheirBorderAsASeam) {
   // The left half's UVs mirrored in u: its 2 x (n/2) x n triangles are flipped, and the column of edges between the
   // halves (n unit edges) carries different UVs on its two sides.
