@@ -56,10 +56,8 @@ struct SphereSurface {
   FaceContext face_context(const Vec3d&) const { return {}; }
 
   // On the axis (a pole direction) or at the centre, to within rounding.
-  bool on_axis(const Vec3d& l) const {
-    const double rho = std::hypot(l[0], l[1]);
-    return !(rho > std::max(axis_eps, 1e-14 * std::hypot(rho, l[2])));
-  }
+  bool on_axis(const Vec3d& l) const { return on_axis_at(std::hypot(l[0], l[1]), l[2]); }
+  bool on_axis_at(double rho, double z) const { return !(rho > std::max(axis_eps, 1e-14 * std::hypot(rho, z))); }
   bool at_centre(const Vec3d& l) const { return !(l.norm() > axis_eps); }
 
   SurfaceUV map(const SurfacePoint& p, const FaceContext& = {}) const {
@@ -67,11 +65,13 @@ struct SphereSurface {
     SurfaceUV s;
     const double rho = std::hypot(l[0], l[1]);
     s.v_defined = !at_centre(l);
-    s.u_defined = !on_axis(l);
+    s.u_defined = !on_axis_at(rho, l[2]);
     // phi from atan2 is accurate everywhere, unlike acos(z / len) near the poles.
     const double phi = s.v_defined ? std::atan2(rho, l[2]) : 0.5 * (f0 + f1);
     double th = s.u_defined ? std::atan2(l[1], l[0]) : t0;
-    th = t0 + std::fmod(th - t0, 2 * M_PI);
+    // (fmod(a, 2 pi) is a itself when |a| < 2 pi, as on a whole sphere: the library call only past that)
+    const double a = th - t0;
+    th = t0 + (std::abs(a) < 2 * M_PI ? a : std::fmod(a, 2 * M_PI));
     if (th < t0) th += 2 * M_PI;
     if (th >= t0 + 2 * M_PI) th -= 2 * M_PI;
     s.u = (th - t0) / (t1 - t0);
