@@ -171,6 +171,10 @@ TEST(Hostile, Draco) {
   EXPECT_EQ(test::run_measured(TEXMAP_BINARY, "info " + d.file("grey.drc")).exit_code, 0);
   write_bytes(d.file("hungry.drc"), std::string(reinterpret_cast<const char*>(kHungryDraco), sizeof kHungryDraco));
   expect_refused("info " + d.file("hungry.drc"), d.file("hungry.drc"), "the limit for a 133-byte file");
+  // CI's fuzz find: Draco's texture-coordinate predictor spins for 8.7 s on it in process; refused at the limit.
+  write_bytes(d.file("slow.drc"),
+              test::read_text(std::string(TEXMAP_SOURCE_DIR) + "/tests/fuzz/regressions/drc/decoder_slow_texcoords_133_bytes.drc"));
+  expect_refused("info " + d.file("slow.drc"), d.file("slow.drc"), "Draco decoding took longer than 1.5 s");  // (the limit hit)
 }
 
 TEST(Hostile, Writers) {

@@ -33,7 +33,14 @@ run_one() {
   # single allocation over 2 GB is still a finding. Every other target: 2 GB.
   local rss=2048
   [ "$t" = image ] && rss=6144
-  if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb="$rss" -malloc_limit_mb=2048 -timeout=10 -seed="$SEED" \
+  # Draco's decoder (uninstrumented, Debian's) spins for seconds on some 133-byte files whose declared counts make its
+  # texture-coordinate predictor loop: 8.7 s in process in a release build, 9.4 s here. The product decodes in a child
+  # it kills after its time limit (1.5 s for such a file, tests/cli/test_cli_hostile.cpp); under the sanitizers the
+  # decode runs in this process for coverage, unbounded, so a 10-s timeout made a loaded machine's run fail on the
+  # library's speed. The drc target gets 60 s per input; a hang is still a finding.
+  local timeout=10
+  [ "$t" = drc ] && timeout=60
+  if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb="$rss" -malloc_limit_mb=2048 -timeout="$timeout" -seed="$SEED" \
        -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     echo "ok" >"$B/logs/$t.status"
   else
