@@ -1,5 +1,7 @@
 #include "uv_quality.h"
 
+#include "mesh/parallel_each.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
@@ -40,11 +42,13 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
   };
   // Fan triangle slots: face f's are [first[f], first[f + 1]).
   const size_t nf = om.n_faces();
+  // (each face's count in parallel, as from_mesh takes its offsets, then the running sum)
   std::vector<size_t> first(nf + 1, 0);
-  for (size_t f = 0; f < nf; ++f) {
+  parallel_each(nf, [&](size_t f) {
     const size_t n = om.valence(OpenMesh::FaceHandle(static_cast<int>(f)));
-    first[f + 1] = first[f] + (n >= 2 ? n - 2 : 0);
-  }
+    first[f + 1] = n >= 2 ? n - 2 : 0;
+  });
+  for (size_t f = 0; f < nf; ++f) first[f + 1] += first[f];
   std::vector<Tri> tris(first[nf]);
   struct Sums {
     double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;

@@ -9,6 +9,7 @@
 #include "mesh/diagnostics.h"
 #include "mesh/mesh_soup.h"
 #include "mesh/normals.h"
+#include "mesh/parallel_each.h"
 
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -643,8 +644,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   rep.surface = fit_surface(mesh.om, opt, cen.point);
   double min_width = 0;
   if (opt.max_uv_error > 0) {
-    Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (auto v : mesh.om.vertices()) lo.minimize(mesh.om.point(v)), hi.maximize(mesh.om.point(v));
+    const auto [lo, hi] = parallel_bounds(mesh.om.n_vertices(), [&](size_t i) { return mesh.om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
     min_width = std::min(coordinate_resolution(mesh.om), 1e-6 * (hi - lo).norm());
   }
   std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width); }, rep.surface);
