@@ -54,18 +54,36 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE_DIR}")
 
 option(TEXMAP_WERROR "Treat the project's own warnings as errors (CI sets it)" OFF)
+# The project's warnings, on an interface target each of its own targets links (texmap_own_code), not on the
+# directory: a consumer of the installed libraries gets none of them (BUILD_INTERFACE: the export does not name it). No -Wno-error exceptions: OpenMesh's one false positive is silenced where its property
+# vectors are instantiated (mesh/openmesh_properties.cpp), nowhere else.
+add_library(texmap_warnings INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # -Wshadow: a shadowed per-thread accumulator once hid the real one (project_mesh.cpp's assign()).
-  add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
-  if(TEXMAP_WERROR)
-    add_compile_options(-Werror)
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      # GCC 12's false positives in libstdc++'s allocator inlined into OpenMesh's property vectors (reported at
-      # new_allocator.h / stl_vector.h, so no pragma at the OpenMesh include reaches them): still shown, not errors.
-      add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=aggressive-loop-optimizations)
-    endif()
-  endif()
+  target_compile_options(texmap_warnings INTERFACE -Wall -Wextra -Wshadow -Wno-unused-parameter $<$<BOOL:${TEXMAP_WERROR}>:-Werror>)
 endif()
+function(texmap_own_code)
+  foreach(t ${ARGN})
+    target_link_libraries(${t} PRIVATE $<BUILD_INTERFACE:texmap_warnings>)
+  endforeach()
+endfunction()
+# Configure-time check that no target of the tree was left without them (a new test or tool, say).
+function(texmap_check_own_code dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    if(type MATCHES "LIBRARY|EXECUTABLE" AND NOT type STREQUAL "INTERFACE_LIBRARY")
+      get_target_property(libs ${t} LINK_LIBRARIES)
+      if(NOT "$<BUILD_INTERFACE:texmap_warnings>" IN_LIST libs)
+        message(FATAL_ERROR "target ${t} (${dir}) does not take the project's warnings: add it to texmap_own_code")
+      endif()
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(d ${subdirs})
+    texmap_check_own_code(${d})
+  endforeach()
+endfunction()
 
 if(TEXMAP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -75,6 +93,7 @@ if(TEXMAP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(mesh)
   add_subdirectory(tests/fuzz)
+  texmap_check_own_code(${PROJECT_SOURCE_DIR})
   return()
 endif()
 
@@ -140,3 +159,4 @@ if(TEXMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+texmap_check_own_code(${PROJECT_SOURCE_DIR})

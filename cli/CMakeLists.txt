@@ -28,3 +28,4 @@ target_link_libraries(texmap PRIVATE texmap_hypertexture texmap_patch texmap_map
 # The command line's own files are option parsing and report writing, none of it hot; most of their build time is
 # -O3 code generation of CLI11's header-only parser in every file (measured: a precompiled header of CLI11 and nlohmann/json saved 7 s of 105; -O1 saves 37 s): -O1 here.
 target_compile_options(texmap PRIVATE $<$<CONFIG:Release>:-O1>)
+texmap_own_code(texmap)

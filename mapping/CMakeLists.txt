@@ -65,3 +65,4 @@ add_library(texmap_patch STATIC
 target_include_directories(texmap_patch PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texmap>)
 set_target_properties(texmap_patch PROPERTIES EXPORT_NAME patch)
 target_link_libraries(texmap_patch PUBLIC texmap_mapping texmap_mesh PRIVATE OpenSubdiv::osdCPU TBB::tbb)
+texmap_own_code(texmap_mapping texmap_imageio texmap_hypertexture texmap_patch)

@@ -16,6 +16,7 @@ add_library(texmap_mesh STATIC
   gltf_primitive.cpp
   gltf_scene.cpp
   mesh.cpp
+  openmesh_properties.cpp
   mesh_io.cpp
   mesh_soup.cpp
   mesh_stats.cpp
@@ -30,3 +31,4 @@ target_include_directories(texmap_mesh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 set_target_properties(texmap_mesh PROPERTIES EXPORT_NAME mesh)
 target_compile_definitions(texmap_mesh PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(texmap_mesh PUBLIC OpenMeshCore PRIVATE draco::draco nlohmann_json::nlohmann_json TBB::tbb)
+texmap_own_code(texmap_mesh)

@@ -80,10 +80,11 @@ FileFacts file_facts(const MeshSoup& s) {
   for (size_t i = 0; i < sides.size();) {
     size_t j = i;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
-    const int64_t a = static_cast<int64_t>(sides[i].key >> 32), c = static_cast<int64_t>(sides[i].key & 0xffffffffu);
-    for (size_t k = i + 1; k < j; ++k)
-      for (int64_t v : {a, c}) {
-        const size_t x = index_of(v, sides[i].face), y = index_of(v, sides[k].face);
+    const int64_t ends[2] = {static_cast<int64_t>(sides[i].key >> 32), static_cast<int64_t>(sides[i].key & 0xffffffffu)};
+    const uint32_t first = sides[i].face;
+    for (auto side = sides.begin() + static_cast<std::ptrdiff_t>(i) + 1; side != sides.begin() + static_cast<std::ptrdiff_t>(j); ++side)
+      for (int64_t v : ends) {
+        const size_t x = index_of(v, first), y = index_of(v, side->face);
         if (x < inc.size() && y < inc.size()) parent[find(x)] = find(y);
       }
     i = j;

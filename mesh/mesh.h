@@ -6,6 +6,13 @@
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+// OpenMesh's property vectors of the types below are compiled once, in openmesh_properties.cpp, not in every file
+// that touches a mesh: their push_back copies a default-constructed VectorT (left uninitialized by OpenMesh's
+// design), which GCC 12 reports as maybe-uninitialized wherever it is instantiated. That one file silences it.
+extern template class OpenMesh::PropertyT<OpenMesh::Vec3d>;
+extern template class OpenMesh::PropertyT<OpenMesh::Vec2d>;
+extern template class OpenMesh::PropertyT<OpenMesh::Vec4uc>;
+
 #include <array>
 #include <cstdint>
 

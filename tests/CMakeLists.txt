@@ -29,9 +29,6 @@ target_link_libraries(texmap_make_samples PRIVATE texmap_testsupport texmap_patc
 file(GLOB_RECURSE TEXMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(texmap_tests ${TEXMAP_TEST_SOURCES})
-# OpenMesh's PropertyT::push_back copies a default-constructed VectorT (uninitialized by design); inlined through
-# add_vertex into this file GCC 12 reports it in libstdc++'s allocator, where no pragma reaches: off for this file.
-set_source_files_properties(mesh/test_bulk_connectivity.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(texmap_tests PRIVATE texmap_testsupport texmap_cgalref texmap_hypertexture texmap_patch texmap_mapping texmap_mesh draco::draco GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(texmap_tests PRIVATE
@@ -93,6 +90,10 @@ add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf_vali
 set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME blender_gltf_interchange COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_gltf_interchange.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(blender_gltf_interchange PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+texmap_own_code(texmap_testsupport texmap_cgalref texmap_tangent_frames texmap_normal_map_error texmap_make_samples
+                texmap_tests texmap_bench_io texmap_bench_project texmap_bench_texture texmap_bench_bump texmap_bench_envmap
+                texmap_bench_displace texmap_bench_noise texmap_bench_patch texmap_bench_ray)
 
 add_subdirectory(fuzz)
 
