@@ -20,8 +20,8 @@ constexpr char kPairs[201] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-// The n decimal digits of v at p (n = its digit count).
-inline void put_digits(char* p, uint64_t v, int n) {
+// The n decimal digits of v < 10^9 at p (n = its digit count).
+inline void put_digits32(char* p, uint32_t v, int n) {
   char* q = p + n;
   while (v >= 100) {
     q -= 2;
@@ -34,6 +34,24 @@ inline void put_digits(char* p, uint64_t v, int n) {
   } else {
     *--q = static_cast<char>('0' + v);
   }
+}
+
+// Exactly 8 digits of v < 10^8 (leading zeros kept), as two independent 4-digit halves.
+inline void put_8_digits(char* p, uint32_t v) {
+  const uint32_t hi = v / 10000, lo = v % 10000;
+  std::memcpy(p, kPairs + 2 * (hi / 100), 2);
+  std::memcpy(p + 2, kPairs + 2 * (hi % 100), 2);
+  std::memcpy(p + 4, kPairs + 2 * (lo / 100), 2);
+  std::memcpy(p + 6, kPairs + 2 * (lo % 100), 2);
+}
+
+// The n decimal digits of v at p (n = its digit count, at most 17 here). A 17-digit significand is cut once into its
+// last 8 digits and the rest, formatted in 32-bit arithmetic: shorter chains of dependent divisions than one 64-bit
+// loop over all of them.
+inline void put_digits(char* p, uint64_t v, int n) {
+  if (n <= 8) return put_digits32(p, static_cast<uint32_t>(v), n);
+  put_digits32(p, static_cast<uint32_t>(v / 100000000), n - 8);
+  put_8_digits(p + n - 8, static_cast<uint32_t>(v % 100000000));
 }
 
 }  // namespace

@@ -42,18 +42,23 @@ inline UnwrapResult unwrap_periodic(double* x, const char* defined, const char* 
   if (ref < 0) {
     r.mean = 0.5 * period;
   } else {
+    // In periods. A period of 1 (a whole turn: most surfaces) divides and multiplies exactly, so it is skipped: the
+    // same bits without a division per corner (the per-face loop's largest cost on a 2M-triangle sphere).
+    const bool unit = period == 1;
+    auto periods = [&](double a) { return unit ? a : a / period; };
+    auto length = [&](double t) { return unit ? t : t * period; };
     double sum = 0;
     int cnt = 0;
     for (size_t k = 0; k < n; ++k) {
       if ((skip && skip[k]) || !defined[k]) continue;
       // The period that puts this corner within half a period of the reference corner.
-      const double turns = nearest_integer((x[ref] - x[k]) / period);
+      const double turns = nearest_integer(periods(x[ref] - x[k]));
       if (turns != 0) r.moved = true;
-      x[k] += turns * period;
+      x[k] += length(turns);
       sum += x[k], ++cnt;
     }
     r.mean = sum / cnt;
-    const double shift = floor_integer(r.mean / period) * period;
+    const double shift = length(floor_integer(periods(r.mean)));
     if (shift != 0) r.moved = true;
     r.mean -= shift;
     for (size_t k = 0; k < n; ++k)

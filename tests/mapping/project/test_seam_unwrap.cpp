@@ -67,5 +67,40 @@ TEST(SeamUnwrap, PoleGetsTheMeanAndAFaceInAnotherPeriodMovesBack) {
   EXPECT_DOUBLE_EQ(y[2], 2.3 - 2);
 }
 
+TEST(SeamUnwrap, WholeTurnSkipsTheDivisionWithTheSameBits) {
+  // A period of 1 takes the branch without division; a period of 2 (or 4) the general one. Scaling values and period
+  // by a power of two is exact, so each face must come out as exactly the scaled result of the other: the two branches
+  // held to each other on random faces, across the seam and in other periods, with undefined and skipped corners.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> turn(-3, 3);
+  int moved = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const size_t n = 3 + rng() % 4;
+    double a[6], b[6], c[6];
+    char defined[6], skip[6];
+    for (size_t k = 0; k < n; ++k) {
+      a[k] = turn(rng);
+      b[k] = 2 * a[k];
+      c[k] = 4 * a[k];
+      defined[k] = rng() % 8 != 0;
+      skip[k] = rng() % 16 == 0;
+    }
+    const UnwrapResult ra = unwrap_periodic(a, defined, skip, n, 1.0);
+    const UnwrapResult rb = unwrap_periodic(b, defined, skip, n, 2.0);
+    const UnwrapResult rc = unwrap_periodic(c, defined, skip, n, 4.0);
+    ASSERT_EQ(ra.moved, rb.moved);
+    ASSERT_EQ(ra.moved, rc.moved);
+    ASSERT_EQ(ra.undefined, rb.undefined);
+    ASSERT_TRUE(same_bits(2 * ra.mean, rb.mean)) << ra.mean << " " << rb.mean;
+    ASSERT_TRUE(same_bits(4 * ra.mean, rc.mean)) << ra.mean << " " << rc.mean;
+    for (size_t k = 0; k < n; ++k) {
+      ASSERT_TRUE(same_bits(2 * a[k], b[k])) << i << " corner " << k << ": " << a[k] << " " << b[k];
+      ASSERT_TRUE(same_bits(4 * a[k], c[k])) << i << " corner " << k << ": " << a[k] << " " << c[k];
+    }
+    moved += ra.moved;
+  }
+  EXPECT_GT(moved, 50000);  // most random faces span the seam or lie in another period: both paths exercised
+}
+
 }  // namespace
 }  // namespace texmap
