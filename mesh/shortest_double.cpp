@@ -1,5 +1,7 @@
 #include "shortest_double.h"
 
+#include "decimal_digits.h"
+
 // Only Dragonbox's digit generation is taken from fmt (its header-only build, in this one file): fmt's own "{}"
 // layout differs from std::to_chars's (it switches to an exponent from 1e16 on, std::to_chars when that is
 // shorter), and the files texmap writes keep std::to_chars's layout. fmt 9 exports to_decimal from its detail
@@ -14,36 +16,6 @@
 
 namespace texmap {
 namespace {
-
-constexpr char kPairs[201] =
-    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-    "8081828384858687888990919293949596979899";
-
-// The n decimal digits of v < 10^9 at p (n = its digit count).
-inline void put_digits32(char* p, uint32_t v, int n) {
-  char* q = p + n;
-  while (v >= 100) {
-    q -= 2;
-    std::memcpy(q, kPairs + 2 * (v % 100), 2);
-    v /= 100;
-  }
-  if (v >= 10) {
-    q -= 2;
-    std::memcpy(q, kPairs + 2 * v, 2);
-  } else {
-    *--q = static_cast<char>('0' + v);
-  }
-}
-
-// Exactly 8 digits of v < 10^8 (leading zeros kept), as two independent 4-digit halves.
-inline void put_8_digits(char* p, uint32_t v) {
-  const uint32_t hi = v / 10000, lo = v % 10000;
-  std::memcpy(p, kPairs + 2 * (hi / 100), 2);
-  std::memcpy(p + 2, kPairs + 2 * (hi % 100), 2);
-  std::memcpy(p + 4, kPairs + 2 * (lo / 100), 2);
-  std::memcpy(p + 6, kPairs + 2 * (lo % 100), 2);
-}
 
 // The n decimal digits of v at p (n = its digit count, at most 17 here). A 17-digit significand is cut once into its
 // last 8 digits and the rest, formatted in 32-bit arithmetic: shorter chains of dependent divisions than one 64-bit
@@ -94,7 +66,7 @@ char* put_shortest(char* p, double x) {
   *p++ = 'e';
   *p++ = sexp < 0 ? '-' : '+';
   if (aexp >= 100) *p++ = static_cast<char>('0' + aexp / 100);
-  std::memcpy(p, kPairs + 2 * (aexp % 100), 2);
+  std::memcpy(p, kDigitPairs + 2 * (aexp % 100), 2);
   return p + 2;
 }
 
