@@ -1,6 +1,6 @@
 // body(i) for every i in [0, n), in parallel on TBB's threads (blocks of `grain`): the loops over vertices, faces and
-// corners whose bodies each write only their own element. And the two reductions those passes need whose result
-// cannot depend on the order (min / max, any): the bounds of points, a largest value, whether any element passes a test.
+// corners whose bodies each write only their own element. And the reductions those passes need, each with a result
+// that does not depend on the thread count: min / max and any (exact in any order), and a sum over fixed blocks.
 #pragma once
 
 #include "mesh.h"
@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace texmap {
 
@@ -70,6 +71,23 @@ bool parallel_any(size_t n, F&& test, size_t grain = 16384) {
       }
   });
   return found.load();
+}
+
+// The sum of value(i) over i in [0, n): each block of `grain` summed in order, then the blocks' sums in order. The
+// blocks do not depend on the threads, so neither do the bits (unlike tbb::parallel_reduce's splits); they differ
+// from one serial loop's only by the summation's rounding (a relative 1e-16 n at worst, much less in practice).
+template <class F>
+double parallel_sum(size_t n, F&& value, size_t grain = 16384) {
+  const size_t blocks = (n + grain - 1) / grain;
+  std::vector<double> part(blocks, 0.0);
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    double s = 0;
+    for (size_t i = b * grain; i < std::min(n, (b + 1) * grain); ++i) s += static_cast<double>(value(i));
+    part[b] = s;
+  });
+  double s = 0;
+  for (double p : part) s += p;
+  return s;
 }
 
 }  // namespace texmap

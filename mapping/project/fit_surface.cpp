@@ -125,7 +125,7 @@ Vec3d principal_axis(const PolyMesh& om) {
   return Vec3d(e[0], e[1], e[2]).normalized();
 }
 
-Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& centroid) {
+Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& centroid, std::optional<double> resolution) {
   const Vec3d c = opt.center.value_or(centroid);
   Vec3d axis = opt.axis, ref = opt.ref;
   if (opt.axis_auto) {
@@ -144,11 +144,12 @@ Surface fit_surface(const PolyMesh& om, const ProjectOptions& opt, const Vec3d& 
   const double axis_eps = 16 * std::numeric_limits<double>::epsilon() * (mag + size);
   // Poles and axis points: also within the error of a fitted centre (the data's own resolution, see above).
   // Never more than 1e-6 of the mesh's size: past that a point is off the axis whatever the data's grid.
-  const double pole_eps = opt.center ? axis_eps : std::max(axis_eps, std::min(coordinate_resolution(om), 1e-6 * size));
+  const double pole_eps = opt.center ? axis_eps : std::max(axis_eps, std::min(resolution ? *resolution : coordinate_resolution(om), 1e-6 * size));
   // Normals computed from positions carry that error divided by the edge lengths they come from.
-  double edge_sum = 0;
-  if (opt.via == Via::Normal)  // only lines along normals use it
-    for (auto e : om.edges()) edge_sum += om.calc_edge_length(e);
+  const double edge_sum = opt.via != Via::Normal ? 0.0  // only lines along normals use it
+                                                 : parallel_sum(om.n_edges(), [&](size_t e) {
+                                                     return om.calc_edge_length(OpenMesh::EdgeHandle(static_cast<int>(e)));
+                                                   });
   const double mean_edge = om.n_edges() && edge_sum > 0 ? edge_sum / om.n_edges() : size;
   NoiseLevel noise;
   noise.position = axis_eps;

@@ -641,11 +641,13 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   const Centroid cen = mesh_centroid(mesh.om);
   rep.centroid = opt.centroid.value_or(cen.point);
   rep.centroid_is_volume = !opt.centroid && cen.volume;
-  rep.surface = fit_surface(mesh.om, opt, cen.point);
+  // The input's coordinate resolution, once: the fit's pole tolerance and --max-uv-error's narrowest tested face.
+  const std::optional<double> resolution = opt.max_uv_error > 0 ? std::optional<double>(coordinate_resolution(mesh.om)) : std::nullopt;
+  rep.surface = fit_surface(mesh.om, opt, cen.point, resolution);
   double min_width = 0;
-  if (opt.max_uv_error > 0) {
+  if (resolution) {
     const auto [lo, hi] = parallel_bounds(mesh.om.n_vertices(), [&](size_t i) { return mesh.om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
-    min_width = std::min(coordinate_resolution(mesh.om), 1e-6 * (hi - lo).norm());
+    min_width = std::min(*resolution, 1e-6 * (hi - lo).norm());
   }
   std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width); }, rep.surface);
   return rep;

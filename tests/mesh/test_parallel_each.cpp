@@ -49,6 +49,28 @@ TEST(ParallelEach, AnyFindsASingleElementAnywhere) {
   EXPECT_FALSE(parallel_any(0, [](size_t) { return true; }));
 }
 
+TEST(ParallelEach, SumIsTheBlockwiseSerialSumOnAnyThreadCount) {
+  const std::vector<Vec3d> P = random_points(250007, 3);
+  const size_t grain = 1000;
+  // The same blocks summed on one thread, by hand: the helper must give exactly these bits whatever the threads.
+  double blockwise = 0;
+  for (size_t b = 0; b * grain < P.size(); ++b) {
+    double s = 0;
+    for (size_t i = b * grain; i < std::min(P.size(), (b + 1) * grain); ++i) s += P[i].norm();
+    blockwise += s;
+  }
+  long double exact = 0;
+  for (const Vec3d& p : P) exact += p.norm();
+  for (int threads : {1, 2, 8}) {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+    const double s = parallel_sum(P.size(), [&](size_t i) { return P[i].norm(); }, grain);
+    EXPECT_EQ(s, blockwise) << threads;
+    EXPECT_NEAR(s, static_cast<double>(exact), 1e-12 * static_cast<double>(exact)) << threads;
+  }
+  EXPECT_EQ(parallel_sum(0, [](size_t) { return 1.0; }), 0.0);
+  EXPECT_EQ(parallel_sum(5, [](size_t i) { return static_cast<double>(i); }, 2), 10.0);
+}
+
 TEST(ParallelEach, EachVisitsEveryIndexOnce) {
   std::vector<int> hits(123457, 0);
   parallel_each(hits.size(), [&](size_t i) { ++hits[i]; }, 100);
