@@ -1,7 +1,14 @@
 #include "normals.h"
 
+#include "bulk_vector.h"
+#include "parallel_each.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace texmap {
 
@@ -12,31 +19,44 @@ Vec3d newell_normal(const PolyMesh& om, OpenMesh::FaceHandle f) {
 }
 
 std::vector<Vec3d> vertex_normals(const PolyMesh& om, NormalWeighting w) {
-  std::vector<Vec3d> vn(om.n_vertices(), Vec3d(0, 0, 0));
-  for (auto f : om.faces()) {
-    const Vec3d fn = newell_normal(om, f);
-    const double len = fn.norm();
-    if (!(len > 0)) continue;
-    const Vec3d unit = fn / len;
-    for (auto h : om.fh_range(f)) {
-      const auto v = om.to_vertex_handle(h);
-      double weight = 1;
-      if (w == NormalWeighting::Area) {
-        weight = 0.5 * len / om.valence(f);
-      } else if (w == NormalWeighting::Angle) {
-        const Vec3d p = om.point(v);
-        const Vec3d e0 = om.point(om.from_vertex_handle(h)) - p;
-        const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(h))) - p;
-        // atan2(|e0 x e1|, e0.e1) is accurate for small and obtuse angles alike.
-        weight = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
+  // In parallel, with the serial definition's bits: each face's Newell normal first (per face), then each vertex sums
+  // its corners' terms in increasing face order, the order a serial loop over the faces adds them in (a vertex is a
+  // corner of a face at most once: build_mesh gives a repeated corner a copy of its vertex). A serial loop was a quarter of a 2M-
+  // triangle `project --via normal` (6M atan2 on one thread).
+  const size_t nf = om.n_faces(), nv = om.n_vertices();
+  BulkVector<Vec3d> fn(nf);
+  parallel_each(nf, [&](size_t f) { fn[f] = newell_normal(om, OpenMesh::FaceHandle(static_cast<int>(f))); });
+  std::vector<Vec3d> vn(nv);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    std::vector<std::pair<int, OpenMesh::HalfedgeHandle>> corners;  // (face, the halfedge pointing to the vertex)
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const OpenMesh::VertexHandle v(static_cast<int>(i));
+      corners.clear();
+      for (auto h : om.vih_range(v))
+        if (om.face_handle(h).is_valid()) corners.emplace_back(om.face_handle(h).idx(), h);
+      std::sort(corners.begin(), corners.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      Vec3d sum(0, 0, 0);
+      for (const auto& [f, h] : corners) {
+        const Vec3d& n = fn[static_cast<size_t>(f)];
+        const double len = n.norm();
+        if (!(len > 0)) continue;
+        const Vec3d unit = n / len;
+        double weight = 1;
+        if (w == NormalWeighting::Area) {
+          weight = 0.5 * len / om.valence(OpenMesh::FaceHandle(f));
+        } else if (w == NormalWeighting::Angle) {
+          const Vec3d p = om.point(v);
+          const Vec3d e0 = om.point(om.from_vertex_handle(h)) - p;
+          const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(h))) - p;
+          // atan2(|e0 x e1|, e0.e1) is accurate for small and obtuse angles alike.
+          weight = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
+        }
+        sum += weight * unit;
       }
-      vn[v.idx()] += weight * unit;
+      const double len = sum.norm();
+      vn[i] = len > 0 ? sum / len : Vec3d(0, 0, 0);
     }
-  }
-  for (auto& n : vn) {
-    const double len = n.norm();
-    n = len > 0 ? n / len : Vec3d(0, 0, 0);
-  }
+  });
   return vn;
 }
 
