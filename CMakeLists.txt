@@ -55,8 +55,9 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES
 
 option(TEXMAP_WERROR "Treat the project's own warnings as errors (CI sets it)" OFF)
 # The project's warnings, on an interface target each of its own targets links (texmap_own_code), not on the
-# directory: a consumer of the installed libraries gets none of them (BUILD_INTERFACE: the export does not name it). No -Wno-error exceptions: OpenMesh's one false positive is silenced where its property
-# vectors are instantiated (mesh/openmesh_properties.cpp), nowhere else.
+# directory: a consumer of the installed libraries gets none of them (BUILD_INTERFACE: the export does not name it).
+# No -Wno-error exceptions: OpenMesh's one false positive is silenced where its property vectors are instantiated
+# (mesh/openmesh_properties.cpp), nowhere else.
 add_library(texmap_warnings INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # -Wshadow: a shadowed per-thread accumulator once hid the real one (project_mesh.cpp's assign()).
