@@ -1,49 +1,63 @@
 #include "surface_derivatives.h"
 
 #include "mesh/normals.h"
+#include "mesh/parallel_each.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 #include <cmath>
 
 namespace texmap {
 
 FaceDerivatives face_derivatives(const PolyMesh& om) {
+  // Per face in parallel: each face writes only its own entries (and counts its own invalidity), so the result is
+  // the serial loop's, bit for bit, on any number of threads.
   FaceDerivatives fd;
   const size_t nf = om.n_faces();
   fd.Ou.assign(nf, Vec3d(0, 0, 0));
   fd.Ov.assign(nf, Vec3d(0, 0, 0));
   fd.valid.assign(nf, 0);
-  std::vector<Vec3d> P;
-  std::vector<Vec2d> T;
-  for (auto f : om.faces()) {
-    P.clear(), T.clear();
-    for (auto h : om.fh_range(f)) {
-      P.push_back(om.point(om.to_vertex_handle(h)));
-      T.push_back(om.texcoord2D(h));
+  std::atomic<size_t> invalid{0};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    std::vector<Vec3d> P;
+    std::vector<Vec2d> T;
+    size_t local_invalid = 0;
+    for (size_t fi = r.begin(); fi < r.end(); ++fi) {
+      const OpenMesh::FaceHandle f(static_cast<int>(fi));
+      P.clear(), T.clear();
+      for (auto h : om.fh_range(f)) {
+        P.push_back(om.point(om.to_vertex_handle(h)));
+        T.push_back(om.texcoord2D(h));
+      }
+      // Least squares about the centroid: minimize sum |dP_i - Ou du_i - Ov dv_i|^2.
+      Vec3d pc(0, 0, 0);
+      Vec2d tc(0, 0);
+      for (size_t i = 0; i < P.size(); ++i) pc += P[i], tc += T[i];
+      pc /= static_cast<double>(P.size());
+      tc /= static_cast<double>(T.size());
+      double a = 0, b = 0, c = 0;
+      Vec3d ru(0, 0, 0), rv(0, 0, 0);
+      for (size_t i = 0; i < P.size(); ++i) {
+        const Vec2d d = T[i] - tc;
+        const Vec3d dp = P[i] - pc;
+        a += d[0] * d[0], b += d[0] * d[1], c += d[1] * d[1];
+        ru += d[0] * dp, rv += d[1] * dp;
+      }
+      const double det = a * c - b * b;
+      // Zero UV area (or a degenerate UV polygon): relative to the UV extent, not an absolute threshold.
+      if (!(std::abs(det) > 1e-24 * (a + c) * (a + c)) || !std::isfinite(det)) {
+        ++local_invalid;
+        continue;
+      }
+      fd.Ou[fi] = (c * ru - b * rv) / det;
+      fd.Ov[fi] = (a * rv - b * ru) / det;
+      fd.valid[fi] = 1;
     }
-    // Least squares about the centroid: minimize sum |dP_i - Ou du_i - Ov dv_i|^2.
-    Vec3d pc(0, 0, 0);
-    Vec2d tc(0, 0);
-    for (size_t i = 0; i < P.size(); ++i) pc += P[i], tc += T[i];
-    pc /= static_cast<double>(P.size());
-    tc /= static_cast<double>(T.size());
-    double a = 0, b = 0, c = 0;
-    Vec3d ru(0, 0, 0), rv(0, 0, 0);
-    for (size_t i = 0; i < P.size(); ++i) {
-      const Vec2d d = T[i] - tc;
-      const Vec3d dp = P[i] - pc;
-      a += d[0] * d[0], b += d[0] * d[1], c += d[1] * d[1];
-      ru += d[0] * dp, rv += d[1] * dp;
-    }
-    const double det = a * c - b * b;
-    // Zero UV area (or a degenerate UV polygon): relative to the UV extent, not an absolute threshold.
-    if (!(std::abs(det) > 1e-24 * (a + c) * (a + c)) || !std::isfinite(det)) {
-      ++fd.invalid;
-      continue;
-    }
-    fd.Ou[f.idx()] = (c * ru - b * rv) / det;
-    fd.Ov[f.idx()] = (a * rv - b * ru) / det;
-    fd.valid[f.idx()] = 1;
-  }
+    invalid += local_invalid;
+  });
+  fd.invalid = invalid.load();
   return fd;
 }
 
@@ -52,7 +66,10 @@ std::vector<CornerFrame> corner_frames(const Mesh& mesh, const FaceDerivatives& 
   std::vector<Vec3d> vn;
   if (!mesh.attrs.corner_normals && !mesh.attrs.vertex_normals) vn = vertex_normals(om, NormalWeighting::Angle);
   std::vector<CornerFrame> out(om.n_halfedges());
-  for (auto v : om.vertices()) {
+  // Per vertex in parallel: a vertex writes the frames of its own incoming halfedges only (each halfedge points to
+  // one vertex), so the frames are the serial loop's on any number of threads.
+  parallel_each(om.n_vertices(), [&](size_t vi) {
+    const OpenMesh::VertexHandle v(static_cast<int>(vi));
     // Corners of v (incoming halfedges with a face), with the angle at each.
     for (auto h : om.vih_range(v)) {
       if (om.is_boundary(h)) continue;
@@ -83,7 +100,7 @@ std::vector<CornerFrame> corner_frames(const Mesh& mesh, const FaceDerivatives& 
       }
       out[h.idx()] = cf;
     }
-  }
+  }, 1024);
   return out;
 }
 
