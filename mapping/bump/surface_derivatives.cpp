@@ -1,7 +1,6 @@
 #include "surface_derivatives.h"
 
 #include "mesh/normals.h"
-#include "mesh/parallel_each.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -67,40 +66,57 @@ std::vector<CornerFrame> corner_frames(const Mesh& mesh, const FaceDerivatives& 
   if (!mesh.attrs.corner_normals && !mesh.attrs.vertex_normals) vn = vertex_normals(om, NormalWeighting::Angle);
   std::vector<CornerFrame> out(om.n_halfedges());
   // Per vertex in parallel: a vertex writes the frames of its own incoming halfedges only (each halfedge points to
-  // one vertex), so the frames are the serial loop's on any number of threads.
-  parallel_each(om.n_vertices(), [&](size_t vi) {
-    const OpenMesh::VertexHandle v(static_cast<int>(vi));
-    // Corners of v (incoming halfedges with a face), with the angle at each.
-    for (auto h : om.vih_range(v)) {
-      if (om.is_boundary(h)) continue;
-      CornerFrame cf;
-      Vec3d n = mesh.attrs.corner_normals ? om.normal(h) : mesh.attrs.vertex_normals ? om.normal(v) : vn[v.idx()];
-      const double nl = n.norm();
-      cf.N = nl > 0 ? n / nl : Vec3d(0, 0, 0);
-      double wsum = 0;
-      Vec3d ou(0, 0, 0), ovv(0, 0, 0);
-      const Vec2d uv = om.texcoord2D(h);
+  // one vertex), so the frames are the serial loop's on any number of threads. Each corner's angle is computed once
+  // per vertex and reused for every corner of the vertex that shares its UV (it was recomputed for each: valence^2
+  // atan2 a vertex, a fifth of `texmap bump` on a 2M-triangle mesh); the sums run in the same order as before.
+  struct Corner {
+    OpenMesh::HalfedgeHandle h;
+    Vec2d uv;
+    int face;
+    double angle;  // at the vertex (0 where the face has no O_u, O_v: not used)
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, om.n_vertices(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    std::vector<Corner> around;
+    for (size_t vi = r.begin(); vi < r.end(); ++vi) {
+      const OpenMesh::VertexHandle v(static_cast<int>(vi));
+      // Corners of v (incoming halfedges with a face), with the angle at each.
+      around.clear();
+      const Vec3d p = om.point(v);
       for (auto g : om.vih_range(v)) {
-        if (om.is_boundary(g) || om.texcoord2D(g) != uv) continue;  // only the faces on this side of a seam
+        if (om.is_boundary(g)) continue;
         const int f = om.face_handle(g).idx();
-        if (!fd.valid[f]) continue;
-        const Vec3d p = om.point(v);
-        const Vec3d e0 = om.point(om.from_vertex_handle(g)) - p;
-        const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(g))) - p;
-        const double w = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
-        ou += w * fd.Ou[f], ovv += w * fd.Ov[f];
-        wsum += w;
+        double w = 0;
+        if (fd.valid[f]) {
+          const Vec3d e0 = om.point(om.from_vertex_handle(g)) - p;
+          const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(g))) - p;
+          w = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
+        }
+        around.push_back({g, om.texcoord2D(g), f, w});
       }
-      if (wsum > 0 && cf.N.sqrnorm() > 0) {
-        ou /= wsum, ovv /= wsum;
-        // Into the normal's tangent plane, so O_u x O_v points along N.
-        cf.Ou = ou - dot(ou, cf.N) * cf.N;
-        cf.Ov = ovv - dot(ovv, cf.N) * cf.N;
-        cf.valid = cf.Ou.sqrnorm() > 0 && cf.Ov.sqrnorm() > 0;
+      for (const Corner& c : around) {
+        CornerFrame cf;
+        Vec3d n = mesh.attrs.corner_normals ? om.normal(c.h) : mesh.attrs.vertex_normals ? om.normal(v) : vn[v.idx()];
+        const double nl = n.norm();
+        cf.N = nl > 0 ? n / nl : Vec3d(0, 0, 0);
+        double wsum = 0;
+        Vec3d ou(0, 0, 0), ovv(0, 0, 0);
+        for (const Corner& g : around) {
+          if (g.uv != c.uv) continue;  // only the faces on this side of a seam
+          if (!fd.valid[g.face]) continue;
+          ou += g.angle * fd.Ou[g.face], ovv += g.angle * fd.Ov[g.face];
+          wsum += g.angle;
+        }
+        if (wsum > 0 && cf.N.sqrnorm() > 0) {
+          ou /= wsum, ovv /= wsum;
+          // Into the normal's tangent plane, so O_u x O_v points along N.
+          cf.Ou = ou - dot(ou, cf.N) * cf.N;
+          cf.Ov = ovv - dot(ovv, cf.N) * cf.N;
+          cf.valid = cf.Ou.sqrnorm() > 0 && cf.Ov.sqrnorm() > 0;
+        }
+        out[c.h.idx()] = cf;
       }
-      out[h.idx()] = cf;
     }
-  }, 1024);
+  });
   return out;
 }
 
