@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Two texmap builds side by side on one input, alternating (A B A B ...), the output removed before each run: the
+# medians of each stage's seconds from `--report` (read, project, write) and of the wall time. How the README's
+# "before -> after" stage figures are measured; the machines are noisy, so only runs of one invocation are compared.
+#   tests/bench/ab_stages.sh OLD_TEXMAP NEW_TEXMAP INPUT.obj RUNS [project options...]
+# e.g. tests/bench/ab_stages.sh /tmp/texmap_old build/cli/texmap /tmp/in.obj 8 --onto sphere --via normal
+# (INPUT: e.g. `build/tests/texmap_make_samples --sphere 2000000 /tmp/in.obj`). Also checks the outputs are identical.
+set -euo pipefail
+[ $# -ge 4 ] || { sed -n 2,7p "$0" >&2; exit 2; }
+A=$1 B=$2 IN=$3 RUNS=$4
+shift 4
+W=$(mktemp -d)
+trap 'rm -rf "$W"' EXIT
+for ((i = 0; i < RUNS; ++i)); do
+  for side in A B; do
+    bin=$A
+    [ $side = B ] && bin=$B
+    rm -f "$W/$side.obj" "$W/$side.json"
+    s=$(date +%s.%N)
+    "$bin" -q project "$IN" -o "$W/$side.obj" --report "$W/$side.json" "$@"
+    e=$(date +%s.%N)
+    python3 -c "import json,sys; j=json.load(open('$W/$side.json'))['seconds']; print('$side', j['read'], j['project'], j['write'], $e - $s)" >> "$W/rows"
+  done
+done
+if cmp -s "$W/A.obj" "$W/B.obj"; then echo "outputs: identical"; else echo "outputs: DIFFER"; fi
+python3 - "$W/rows" "$RUNS" <<'PY'
+import statistics, sys
+rows = [l.split() for l in open(sys.argv[1])]
+print(f"| build | runs | read s | project s | write s | wall s (with --report) |")
+print("|---|---|---|---|---|---|")
+for side in ("A", "B"):
+    r = [list(map(float, x[1:])) for x in rows if x[0] == side]
+    med = [statistics.median(c) for c in zip(*r)]
+    print(f"| {side} | {len(r)} | {med[0]:.3f} | {med[1]:.3f} | {med[2]:.3f} | {med[3]:.3f} |")
+PY
