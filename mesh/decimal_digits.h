@@ -1,5 +1,7 @@
 // Decimal digits two at a time from a pair table: the one digit writer behind the numbers texmap writes (the
-// doubles' significands in shortest_double.cpp, the integers of face lines in text_number.h).
+// doubles' significands in shortest_double.cpp, the integers of face lines in text_number.h). fmt has the same table
+// (detail::digits2) but only in its detail namespace and header-only build, which stays in shortest_double.cpp's one
+// file; the writers' hot loops need these inline.
 #pragma once
 
 #include <cstdint>

@@ -19,10 +19,10 @@ Vec3d newell_normal(const PolyMesh& om, OpenMesh::FaceHandle f) {
 }
 
 std::vector<Vec3d> vertex_normals(const PolyMesh& om, NormalWeighting w) {
-  // In parallel, with the serial definition's bits: each face's Newell normal first (per face), then each vertex sums
-  // its corners' terms in increasing face order, the order a serial loop over the faces adds them in (a vertex is a
-  // corner of a face at most once: build_mesh gives a repeated corner a copy of its vertex). A serial loop was a quarter of a 2M-
-  // triangle `project --via normal` (6M atan2 on one thread).
+  // In parallel, with the serial definition's bits: each face's Newell normal first (per face), then each vertex
+  // sums its corners' terms in increasing face order, the order a serial loop over the faces adds them in (a vertex
+  // is a corner of a face at most once: build_mesh gives a repeated corner a copy of its vertex). The serial loop was
+  // a quarter of a 2M-triangle `project --via normal` (6M atan2 on one thread).
   const size_t nf = om.n_faces(), nv = om.n_vertices();
   BulkVector<Vec3d> fn(nf);
   parallel_each(nf, [&](size_t f) { fn[f] = newell_normal(om, OpenMesh::FaceHandle(static_cast<int>(f))); });
@@ -45,11 +45,7 @@ std::vector<Vec3d> vertex_normals(const PolyMesh& om, NormalWeighting w) {
         if (w == NormalWeighting::Area) {
           weight = 0.5 * len / om.valence(OpenMesh::FaceHandle(f));
         } else if (w == NormalWeighting::Angle) {
-          const Vec3d p = om.point(v);
-          const Vec3d e0 = om.point(om.from_vertex_handle(h)) - p;
-          const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(h))) - p;
-          // atan2(|e0 x e1|, e0.e1) is accurate for small and obtuse angles alike.
-          weight = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
+          weight = corner_angle(om, h);
         }
         sum += weight * unit;
       }

@@ -3,6 +3,8 @@
 
 #include "mesh.h"
 
+#include <cmath>
+
 #include <vector>
 
 namespace texmap {
@@ -34,6 +36,16 @@ class FanNormal {
 // Newell's normal of face f: its direction is the face's orientation, its length twice the (projected) area.
 // Zero for a face with no area.
 Vec3d newell_normal(const PolyMesh& om, OpenMesh::FaceHandle f);
+
+// The angle of face(h) at the vertex h points to (between its edges to the previous and the next corner), in
+// radians: atan2(|e0 x e1|, e0 . e1), accurate for small and obtuse angles alike. The angle weight of vertex normals
+// and of the bump frames' per-corner averages.
+inline double corner_angle(const PolyMesh& om, OpenMesh::HalfedgeHandle h) {
+  const Vec3d p = om.point(om.to_vertex_handle(h));
+  const Vec3d e0 = om.point(om.from_vertex_handle(h)) - p;
+  const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(h))) - p;
+  return std::atan2(cross(e0, e1).norm(), dot(e0, e1));
+}
 
 // Unit vertex normals: each face's unit normal weighted by the corner angle (Thürmer & Wüthrich 1998), by the face
 // area, or (Face) unit face normals averaged unweighted. A vertex whose weights cancel or sum to zero gets (0,0,0).

@@ -19,7 +19,7 @@ namespace {
 
 // The n decimal digits of v at p (n = its digit count, at most 17 here). A 17-digit significand is cut once into its
 // last 8 digits and the rest, formatted in 32-bit arithmetic: shorter chains of dependent divisions than one 64-bit
-// loop over all of them.
+// loop over all of them (fmt's own detail::format_decimal is that 64-bit loop; this was 65 -> 59 ns a number).
 inline void put_digits(char* p, uint64_t v, int n) {
   if (n <= 8) return put_digits32(p, static_cast<uint32_t>(v), n);
   put_digits32(p, static_cast<uint32_t>(v / 100000000), n - 8);

@@ -81,17 +81,10 @@ std::vector<CornerFrame> corner_frames(const Mesh& mesh, const FaceDerivatives& 
       const OpenMesh::VertexHandle v(static_cast<int>(vi));
       // Corners of v (incoming halfedges with a face), with the angle at each.
       around.clear();
-      const Vec3d p = om.point(v);
       for (auto g : om.vih_range(v)) {
         if (om.is_boundary(g)) continue;
         const int f = om.face_handle(g).idx();
-        double w = 0;
-        if (fd.valid[f]) {
-          const Vec3d e0 = om.point(om.from_vertex_handle(g)) - p;
-          const Vec3d e1 = om.point(om.to_vertex_handle(om.next_halfedge_handle(g))) - p;
-          w = std::atan2(cross(e0, e1).norm(), dot(e0, e1));
-        }
-        around.push_back({g, om.texcoord2D(g), f, w});
+        around.push_back({g, om.texcoord2D(g), f, fd.valid[f] ? corner_angle(om, g) : 0.0});
       }
       for (const Corner& c : around) {
         CornerFrame cf;
