@@ -162,7 +162,7 @@ void write_json(const nlohmann::json& j, const std::string& path) {
     return;
   }
   AtomicFile af(path);
-  OutFile out(af.temp_path(), path);
+  OutFile out(af);
   out.write(text);
   out.close();
   af.commit();

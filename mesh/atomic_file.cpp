@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <random>
 #include <unistd.h>
+#ifdef __linux__
+#include <fcntl.h>
+#endif
 
 namespace texmap {
 namespace fs = std::filesystem;
@@ -76,6 +79,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (dir.empty()) dir = ".";
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw MeshError(target_, "cannot write: folder '" + dir.string() + "' does not exist");
+  replaces_ = fs::exists(fs::symlink_status(t, ec));
   std::random_device rd;
   char tag[32];
   std::snprintf(tag, sizeof tag, "%d-%08x", static_cast<int>(getpid()), rd());
@@ -102,13 +106,24 @@ OutFile::OutFile(const std::string& path, const std::string& display_name) : nam
   fp_ = f;
 }
 
+OutFile::OutFile(const AtomicFile& af) : OutFile(af.temp_path(), af.target()) { write_behind_ = af.replaces(); }
+
 OutFile::~OutFile() {
   if (fp_) std::fclose(static_cast<FILE*>(fp_));
 }
 
 void OutFile::write(const void* data, size_t n) {
-  if (n && std::fwrite(data, 1, n, static_cast<FILE*>(fp_)) != n)
-    throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
+  FILE* f = static_cast<FILE*>(fp_);
+  if (n && std::fwrite(data, 1, n, f) != n) throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
+  written_ += n;
+#ifdef __linux__
+  if (write_behind_ && written_ - started_ >= kWriteBehind) {
+    if (std::fflush(f) != 0) throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
+    // (advisory: an error here is an I/O error the final fflush/fclose reports too)
+    ::sync_file_range(fileno(f), static_cast<off64_t>(started_), static_cast<off64_t>(written_ - started_), SYNC_FILE_RANGE_WRITE);
+    started_ = written_;
+  }
+#endif
 }
 
 void OutFile::close() {

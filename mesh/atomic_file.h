@@ -15,17 +15,22 @@ class AtomicFile {
 
   const std::string& temp_path() const { return temp_; }
   const std::string& target() const { return target_; }
+  bool replaces() const { return replaces_; }  // the target existed when this was made: commit() replaces it
   void commit();  // rename the temporary file onto the target; throws MeshError on failure
 
  private:
   std::string target_, temp_;
   bool committed_ = false;
+  bool replaces_ = false;
 };
 
 // Buffered binary writer on a FILE*, with errors as MeshError naming the file.
 class OutFile {
  public:
   explicit OutFile(const std::string& path, const std::string& display_name);
+  // The temporary file of `af`, errors naming its target. When `af` replaces an existing file, the kernel's writeback
+  // of what is written starts as it is written (write_behind below).
+  explicit OutFile(const AtomicFile& af);
   ~OutFile();
   void write(const void* data, size_t n);
   void write(const std::string& s) { write(s.data(), s.size()); }
@@ -34,6 +39,15 @@ class OutFile {
  private:
   std::string name_;
   void* fp_ = nullptr;
+  // Write-behind: every kWriteBehind bytes, the kernel is asked to start writing them to disk (sync_file_range,
+  // asynchronous; Linux only). Why: ext4 (auto_da_alloc, its default) writes a file back synchronously inside the
+  // rename() that replaces an existing file with it, so that a crash cannot leave the target empty: 0.15 s of a
+  // 190 MB OBJ, serial, at the very end of a job. Started as the text is written, the same work runs while the other
+  // threads format (block_writer.cpp writes from a thread of its own), and rename() finds it done. Not done for a
+  // new target: its writeback is the kernel's background work, none of the job's time.
+  static constexpr size_t kWriteBehind = size_t(8) << 20;
+  bool write_behind_ = false;
+  size_t written_ = 0, started_ = 0;
 };
 
 }  // namespace texmap

@@ -1,8 +1,10 @@
 #include "block_writer.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <future>
 #include <vector>
 
 namespace texmap {
@@ -12,16 +14,35 @@ void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t bloc
   block = std::max<size_t>(block, 1);
   const size_t blocks = (n + block - 1) / block;
   const size_t window = 32;  // blocks formatted at once: a few MB of text
-  std::vector<TextBlock> text(std::min(window, blocks));
-  for (size_t w0 = 0; w0 < blocks; w0 += window) {
+  // Two windows of buffers: while TBB's threads format one window, another thread writes the one before (the write
+  // calls copy the text into the page cache: serial work that otherwise leaves the other cores idle between windows).
+  // Windows are written one at a time, in order, so the file is the serial writer's, byte for byte. On one thread
+  // (--threads 1) no second thread is started.
+  const bool overlap = tbb::this_task_arena::max_concurrency() > 1 && blocks > window;
+  std::vector<TextBlock> text[2];
+  text[0].resize(std::min(window, blocks));
+  if (overlap) text[1].resize(text[0].size());
+  auto write_window = [&out](const std::vector<TextBlock>& t, size_t count) {
+    for (size_t b = 0; b < count; ++b) out.write(t[b].data(), t[b].size());
+  };
+  std::future<void> writing;  // (declared after the buffers: destroyed, so joined, before them)
+  size_t i = 0;
+  for (size_t w0 = 0; w0 < blocks; w0 += window, ++i) {
     const size_t w1 = std::min(blocks, w0 + window);
+    std::vector<TextBlock>& t = text[overlap ? i % 2 : 0];
     tbb::parallel_for(w0, w1, [&](size_t b) {
-      TextBlock& t = text[b - w0];
-      t.clear();
-      format(b * block, std::min(n, (b + 1) * block), t);
+      TextBlock& tb = t[b - w0];
+      tb.clear();
+      format(b * block, std::min(n, (b + 1) * block), tb);
     });
-    for (size_t b = w0; b < w1; ++b) out.write(text[b - w0].data(), text[b - w0].size());
+    if (!overlap) {
+      write_window(t, w1 - w0);
+      continue;
+    }
+    if (writing.valid()) writing.get();  // the previous window is written (rethrows its error: disk full)
+    writing = std::async(std::launch::async, write_window, std::cref(t), w1 - w0);
   }
+  if (writing.valid()) writing.get();
 }
 
 }  // namespace texmap

@@ -602,7 +602,7 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
   if (extra > 0) report.notes.push_back("Draco holds triangles only: " + std::to_string(extra) + " extra triangle(s) from polygons");
 
   AtomicFile af(path);
-  OutFile f(af.temp_path(), path);
+  OutFile f(af);
   f.write(out.data(), out.size());
   f.close();
   af.commit();

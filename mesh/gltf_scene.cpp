@@ -435,7 +435,7 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
   }
   if (glb) {
     AtomicFile af(path);
-    OutFile f(af.temp_path(), path);
+    OutFile f(af);
     f.write(gltf::glb_container(out.json_text, out.bin));
     f.close();
     af.commit();
@@ -443,12 +443,12 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
     const std::string bin_path = gltf_buffer_path(path);
     AtomicFile ab(bin_path), aj(path);
     {
-      OutFile f(ab.temp_path(), bin_path);
+      OutFile f(ab);
       f.write(out.bin);
       f.close();
     }
     {
-      OutFile f(aj.temp_path(), path);
+      OutFile f(aj);
       f.write(out.json_text);
       f.close();
     }

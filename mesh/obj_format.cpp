@@ -354,7 +354,7 @@ std::vector<std::string> material_libraries(const FaceGroups& g, const std::stri
       } else {
         const FileBytes bytes(src.string());
         AtomicFile af(dst.string());
-        OutFile f(af.temp_path(), dst.string());
+        OutFile f(af);
         f.write(bytes.view().data(), bytes.view().size());
         f.close();
         af.commit();
@@ -373,7 +373,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   const PolyMesh& om = mesh.om;
   const AttributeSet& a = mesh.attrs;
   AtomicFile af(path);
-  OutFile out(af.temp_path(), path);
+  OutFile out(af);
   std::string buf;
   buf.reserve(1 << 20);
   auto flush = [&](bool force) {

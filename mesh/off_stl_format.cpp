@@ -247,7 +247,7 @@ void write_off_stl(const Mesh& mesh, const std::string& path, const WriteOptions
   if (!is_stl) {
     // OFF by hand: OpenMesh's OFF writer goes through float and would lose the double positions.
     AtomicFile af(path);
-    OutFile out(af.temp_path(), path);
+    OutFile out(af);
     const PolyMesh& om = mesh.om;
     std::string buf = "OFF\n" + std::to_string(om.n_vertices()) + " " + std::to_string(om.n_faces()) + " " +
                       std::to_string(om.n_edges()) + "\n";

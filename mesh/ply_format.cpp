@@ -413,7 +413,7 @@ void write_ply(const Mesh& mesh, const std::string& path, const WriteOptions& op
   report.faces_written = om.n_faces();
 
   AtomicFile af(path);
-  OutFile out(af.temp_path(), path);
+  OutFile out(af);
   std::string h = "ply\nformat ";
   h += opt.ply_ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
   h += "comment written by texmap\n";

@@ -122,7 +122,7 @@ std::vector<BezierPatch> read_bpt(const std::string& path) {
 
 void write_bpt(const std::vector<BezierPatch>& patches, const std::string& path) {
   AtomicFile af(path);
-  OutFile out(af.temp_path(), path);
+  OutFile out(af);
   std::string s = std::to_string(patches.size()) + "\n";
   for (const BezierPatch& p : patches) {
     s += "3 3\n";

@@ -5,8 +5,9 @@
 #   tests/bench/ab_stages.sh OLD_TEXMAP NEW_TEXMAP INPUT.obj RUNS [project options...]
 # e.g. tests/bench/ab_stages.sh /tmp/texmap_old build/cli/texmap /tmp/in.obj 8 --onto sphere --via normal
 # (INPUT: e.g. `build/tests/texmap_make_samples --sphere 2000000 /tmp/in.obj`). Also checks the outputs are identical.
+# REPLACE=1: each run writes over the previous run's output (as a re-run job does) instead of a removed one.
 set -euo pipefail
-[ $# -ge 4 ] || { sed -n 2,7p "$0" >&2; exit 2; }
+[ $# -ge 4 ] || { sed -n 2,8p "$0" >&2; exit 2; }
 A=$1 B=$2 IN=$3 RUNS=$4
 shift 4
 W=$(mktemp -d)
@@ -15,7 +16,8 @@ for ((i = 0; i < RUNS; ++i)); do
   for side in A B; do
     bin=$A
     [ $side = B ] && bin=$B
-    rm -f "$W/$side.obj" "$W/$side.json"
+    [ "${REPLACE:-0}" = 1 ] || rm -f "$W/$side.obj"
+    rm -f "$W/$side.json"
     s=$(date +%s.%N)
     "$bin" -q project "$IN" -o "$W/$side.obj" --report "$W/$side.json" "$@"
     e=$(date +%s.%N)

@@ -1,0 +1,108 @@
+// write_blocks (block_writer.h) against a serial writer of the same text, on one thread (no writing thread) and on
+// several (windows written from a thread of their own while the next is formatted); a write error raised on that
+// thread reaches the caller naming the file; AtomicFile knows whether it replaces a file, and OutFile's write-behind
+// over an existing file leaves exactly the bytes written.
+#include "mesh/atomic_file.h"
+#include "mesh/block_writer.h"
+#include "mesh/diagnostics.h"
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace texmap {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Item i's text: a line whose length varies with i (blocks of different sizes).
+std::string item(size_t i) { return std::to_string(i * 7919 % 1000003) + std::string(i % 13, 'x') + "\n"; }
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("texmap_block_writer_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(BlockWriter, SameBytesAsASerialWriterOnAnyThreadCount) {
+  const size_t n = 300001, block = 1000;  // 301 blocks: ten windows of 32, the last one short
+  std::string expected;
+  for (size_t i = 0; i < n; ++i) expected += item(i);
+  for (int threads : {1, 2, 4}) {
+    const fs::path p = scratch("blocks" + std::to_string(threads) + ".txt");
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      OutFile out(p.string(), p.string());
+      out.write("head\n", 5);
+      write_blocks(out, n, [](size_t b, size_t e, TextBlock& t) {
+        for (size_t i = b; i < e; ++i) t.append(item(i));
+      }, block);
+      out.write("tail\n", 5);
+      out.close();
+    });
+    EXPECT_EQ(read_all(p), "head\n" + expected + "tail\n") << threads << " threads";
+    fs::remove(p);
+  }
+}
+
+TEST(BlockWriter, AWriteErrorOnTheWritingThreadReachesTheCallerNamingTheFile) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  tbb::task_arena arena(2);
+  arena.execute([&] {
+    OutFile out("/dev/full", "model.obj");
+    try {
+      // 40 MB of text: far past stdio's 1 MB buffer, so the writes fail while blocks are still being formatted.
+      write_blocks(out, 4000, [](size_t b, size_t e, TextBlock& t) {
+        for (size_t i = b; i < e; ++i) t.append(std::string(10000, 'v'));
+      }, 10);
+      FAIL() << "no error from a full device";
+    } catch (const MeshError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("model.obj"), std::string::npos) << m;
+      EXPECT_NE(m.find("write failed"), std::string::npos) << m;
+    }
+  });
+}
+
+TEST(BlockWriter, WriteBehindOverAnExistingFileKeepsEveryByte) {
+  const fs::path p = scratch("replaced.bin");
+  fs::remove(p);
+  {
+    AtomicFile fresh(p.string());
+    EXPECT_FALSE(fresh.replaces());
+    OutFile out(fresh);
+    out.write("old\n", 4);
+    out.close();
+    fresh.commit();
+  }
+  AtomicFile af(p.string());
+  EXPECT_TRUE(af.replaces());
+  // 20 MB in pieces of uneven sizes: the writeback is started at least twice, at offsets no piece ends on.
+  std::string expected;
+  {
+    OutFile out(af);
+    for (size_t i = 0; expected.size() < (size_t(20) << 20); ++i) {
+      const std::string piece = std::string(100000 + i * 37 % 5000, static_cast<char>('a' + i % 26)) + "\n";
+      out.write(piece);
+      expected += piece;
+    }
+    out.close();
+  }
+  EXPECT_EQ(read_all(p), "old\n");  // not replaced before commit
+  af.commit();
+  EXPECT_EQ(read_all(p), expected);
+  fs::remove_all(p.parent_path());
+}
+
+}  // namespace
+}  // namespace texmap
