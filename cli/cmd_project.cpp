@@ -5,6 +5,7 @@
 #include "mapping/project/project_mesh.h"
 #include "mapping/uv_quality.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_soup.h"
 #include "projection_cli.h"
 #include "preview_options.h"
 #include "report_json.h"
@@ -97,7 +98,15 @@ Runner add_project_command(CLI::App& app) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     Warnings w;
-    Mesh mesh = read_mesh_staged(c->input, w);
+    // Reading in its two parts (the file parsed into flat arrays; the mesh built and checked), timed apart for the
+    // report: where a large job's read time goes.
+    std::chrono::steady_clock::time_point tp;
+    Mesh mesh = [&] {
+      Stage s("read");
+      MeshSoup soup = read_soup(c->input, w);
+      tp = std::chrono::steady_clock::now();
+      return build_mesh(std::move(soup), w);
+    }();
     print_warnings(w);
     const auto t1 = std::chrono::steady_clock::now();
     Progress progress("project", opt.max_uv_error > 0 ? opt.max_rounds : 0);  // rounds of --max-uv-error
@@ -120,6 +129,7 @@ Runner add_project_command(CLI::App& app) {
       j["uv_quality"] = uv_quality_json(measure_uv_quality(mesh));
       j["write"] = write_report_json(wr);
       j["seconds"] = {{"read", sec(t0, t1)}, {"project", sec(t1, t2)}, {"write", sec(t2, t3)}};
+      j["read_seconds"] = {{"parse", sec(t0, tp)}, {"build", sec(tp, t1)}};  // the parts of seconds.read
       write_report(j, c->report);
     }
     return kOk;

@@ -21,17 +21,18 @@ for ((i = 0; i < RUNS; ++i)); do
     s=$(date +%s.%N)
     "$bin" -q project "$IN" -o "$W/$side.obj" --report "$W/$side.json" "$@"
     e=$(date +%s.%N)
-    python3 -c "import json,sys; j=json.load(open('$W/$side.json'))['seconds']; print('$side', j['read'], j['project'], j['write'], $e - $s)" >> "$W/rows"
+    # (read_seconds: the read's parse and build parts; "nan" from a build older than them)
+    python3 -c "import json,sys; r=json.load(open('$W/$side.json')); j=r['seconds']; p=r.get('read_seconds', {}); print('$side', j['read'], p.get('parse', 'nan'), p.get('build', 'nan'), j['project'], j['write'], $e - $s)" >> "$W/rows"
   done
 done
 if cmp -s "$W/A.obj" "$W/B.obj"; then echo "outputs: identical"; else echo "outputs: DIFFER"; fi
 python3 - "$W/rows" "$RUNS" <<'PY'
 import statistics, sys
 rows = [l.split() for l in open(sys.argv[1])]
-print(f"| build | runs | read s | project s | write s | wall s (with --report) |")
-print("|---|---|---|---|---|---|")
+print(f"| build | runs | read s | (parse s | build s) | project s | write s | wall s (with --report) |")
+print("|---|---|---|---|---|---|---|---|")
 for side in ("A", "B"):
     r = [list(map(float, x[1:])) for x in rows if x[0] == side]
     med = [statistics.median(c) for c in zip(*r)]
-    print(f"| {side} | {len(r)} | {med[0]:.3f} | {med[1]:.3f} | {med[2]:.3f} | {med[3]:.3f} |")
+    print(f"| {side} | {len(r)} | " + " | ".join(f"{m:.3f}" for m in med) + " |")
 PY

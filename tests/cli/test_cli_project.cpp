@@ -27,6 +27,11 @@ TEST(CliProject, SphereReportAndOutput) {
   EXPECT_EQ(p["misses"], 0);
   EXPECT_EQ(p["outside"], 0);
   EXPECT_EQ(j["uv_quality"]["flipped_faces"], 0);
+  // The read's two parts, timed apart, are the read: parse then build, one after the other.
+  const double parse = j["read_seconds"]["parse"], build = j["read_seconds"]["build"], read = j["seconds"]["read"];
+  EXPECT_GT(parse, 0);
+  EXPECT_GT(build, 0);
+  EXPECT_NEAR(parse + build, read, 1e-9 * (1 + read));
   EXPECT_NE(r.err.find("fitted sphere"), std::string::npos);
   // The written UVs: each corner's (u, v) is the closed form of its vertex direction.
   Warnings w;
