@@ -75,6 +75,24 @@ TEST(CliPaths, OutputsNeverOverwriteEachOther) {
                      "--uv-layout", "--preview");
 }
 
+// An output path that is a symbolic link (to a file that is no input) is replaced by the new file: the link's old
+// file keeps its bytes, and nothing temporary is left in either folder.
+TEST(CliPaths, AnOutputThatIsALinkIsReplacedAndItsFileKept) {
+  Fixture f;
+  const std::string other = f.d.file("sub/kept.obj"), link = f.d.file("y.obj");
+  std::filesystem::create_directories(f.d.file("sub"));
+  { std::ofstream(other) << "# someone else's file\n"; }
+  std::filesystem::create_symlink("sub/kept.obj", link);  // (relative, as links usually are)
+  const auto r = test::run(TEXMAP_BINARY, "project " + f.in + " -o " + link + " --onto sphere");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(test::read_text(other), "# someone else's file\n");
+  EXPECT_NE(test::read_text(link).find("\nvt "), std::string::npos);  // the projected mesh, with its UVs
+  for (const std::string& dir : {f.d.file(""), f.d.file("sub")})
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST(CliPaths, UnwritableOutputsFailBeforeTheWork) {
   Fixture f;
   const auto t0 = std::chrono::steady_clock::now();
