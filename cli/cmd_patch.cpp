@@ -47,8 +47,8 @@ Runner add_patch_command(CLI::App& app) {
       "regular n-gon, sub-face k mapped onto the kite at corner k (continuous across sub-faces).\n"
       "Creases and corners: OBJ's 't crease 2/1/0 a b s' and 't corner 1/1/0 v s' tags (OpenSubdiv's shape format).\n"
       ".bpt patches that share an edge's four control points are welded; an edge collapsed to a point is one vertex.");
-  sub->add_option("input", c->input, "Cage mesh (.obj .ply .off .stl .drc) or Bezier patches (.bpt)")->required();
-  sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .off .stl .drc)")->required();
+  sub->add_option("input", c->input, "Cage mesh (.obj .ply .off .stl .drc .gltf .glb) or Bezier patches (.bpt)")->required();
+  sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .off .stl .drc .gltf .glb)")->required();
   add_patch_options(*sub, c->patch, true, "--gutter", "--max-faces");
   sub->add_option("--report", c->report, "Write a JSON report to FILE ('-' for stdout), with every atlas tile");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG (checker in UV)");

@@ -61,7 +61,7 @@ Runner add_project_command(CLI::App& app) {
       "glTF scenes (.gltf/.glb in and out): every mesh (or each --mesh NAME) is projected in its own space with\n"
       "its own fitted surface and report entry; nodes, materials and the other meshes are written as they were.");
   sub->add_option("input", c->input, "Mesh to read")->required();
-  sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .drc keep UVs)")->required();
+  sub->add_option("-o,--output", c->output, "Mesh to write (.obj .ply .drc .gltf .glb keep UVs)")->required();
   add_projection_options(*sub, c->proj, true);
   sub->add_option("--report", c->report, "Write a JSON report (fitted surface, counts, UV quality) to FILE ('-' for stdout)");
   sub->add_option("--preview", c->preview, "Also render the result to this PNG (a checker on two views; see texmap preview)");

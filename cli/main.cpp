@@ -19,7 +19,7 @@ namespace texmap::cli {
 int run_texmap(int argc, const char* const* argv) {
   using namespace texmap;
   CLI::App app{"texmap: mesh texturing and UV parameterization.\n"
-               "Meshes: .obj .ply .off .stl .drc (chosen by extension).\n"
+               "Meshes: .obj .ply .off .stl .drc .gltf .glb (chosen by extension).\n"
                "Exit codes: 0 success, 1 bad input or a failure while working, 2 wrong usage.\n"
                "Messages go to stderr; stdout carries only what you ask for (e.g. --json -).",
                "texmap"};

@@ -23,8 +23,8 @@ struct WriteOptions {
   int draco_normal_bits = 12;
   int draco_color_bits = 8;
   int draco_speed = 5;           // 0 (smallest file) .. 10 (fastest)
-  bool gltf_draco = false;
-  bool copy_materials = false;   // OBJ: copy the input's mtllib files beside the output (else referenced where they are)       // glTF/GLB: compress every primitive (KHR_draco_mesh_compression), else plain accessors
+  bool gltf_draco = false;       // glTF/GLB: compress every primitive (KHR_draco_mesh_compression), else plain accessors
+  bool copy_materials = false;   // OBJ: copy the input's mtllib files beside the output (else referenced where they are)
 };
 
 struct WriteReport {

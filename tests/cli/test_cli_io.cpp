@@ -1,4 +1,5 @@
 // The texmap binary end to end: exit codes, messages on stderr, JSON on stdout, refusing to overwrite the input.
+#include "mesh/mesh_io.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,14 @@ TEST(CliIO, HelpAndUsageErrors) {
   auto r = test::run(TEXMAP_BINARY, "--help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("convert"), std::string::npos);
+  // The help's list of mesh formats is every extension the library reads (glTF was missing from it once).
+  const size_t formats = r.out.find("Meshes:");
+  ASSERT_NE(formats, std::string::npos) << r.out;
+  const std::string line = r.out.substr(formats, r.out.find('\n', formats) - formats);
+  for (const char* ext : {".obj", ".ply", ".off", ".stl", ".drc", ".gltf", ".glb"}) {
+    EXPECT_NO_THROW(format_of(std::string("x") + ext)) << ext;
+    EXPECT_NE(line.find(std::string(ext) + " "), std::string::npos) << ext << " not in: " << line;
+  }
   r = test::run(TEXMAP_BINARY, "convert --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("--draco-position-bits"), std::string::npos);
