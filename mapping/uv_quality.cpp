@@ -4,7 +4,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <atomic>
@@ -25,7 +24,51 @@ void sander_derivatives(const Vec3d& p1, const Vec3d& p2, const Vec3d& p3, const
   St = (p1 * (t3[0] - t2[0]) + p2 * (t1[0] - t3[0]) + p3 * (t2[0] - t1[0])) / auv2;
 }
 
+// The difference of two angles in [0, pi], each given as atan2's (sine, cosine) pair scaled by a positive length:
+// atan2(s1 c2 - c1 s2, c1 c2 + s1 s2), one arctangent instead of two. The pairs are products of two sides (|a||b|),
+// so the cross terms are of the size |a||b||A||B|, between the fourth powers the pairs' own norms already square
+// (cross(A, B).norm()): they overflow or underflow only where those do. A zero-length side gives atan2(0, 0) = 0.
+double angle_difference(double s1, double c1, double s2, double c2) {
+  if (!(std::max(s1, std::abs(c1)) > 0) || !(std::max(s2, std::abs(c2)) > 0)) return std::atan2(s1, c1) - std::atan2(s2, c2);
+  return std::atan2(s1 * c2 - c1 * s2, c1 * c2 + s1 * s2);
+}
+
 }  // namespace
+
+// The area-weighted p-quantile of the triangles' own stretch: the stretch of the first triangle, in order of stretch,
+// at which the running sum of 3-D areas reaches p * total (the largest stretch when rounding leaves the sum short).
+// By selection, not a sort: a three-way quickselect on the stretch that sums the areas of the part below and of the
+// pivot's equals, O(n) expected (sorting 2M triangles was a tenth of a report's analysis). Deterministic: the pivot is
+// the median of the range's first, middle and last values, so any thread count gives the same bits.
+double area_weighted_quantile(std::vector<StretchSample>& v, double p, double total) {
+  const double target = p * total;
+  size_t lo = 0, hi = v.size();
+  double before = 0;  // the areas of everything left of lo (all below the quantile)
+  auto by_stretch = [](const StretchSample& x, const StretchSample& y) { return x.l2 < y.l2; };
+  while (hi - lo > 32) {
+    const double a = v[lo].l2, b = v[lo + (hi - lo) / 2].l2, c = v[hi - 1].l2;
+    const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
+    const auto first = v.begin() + static_cast<std::ptrdiff_t>(lo), last = v.begin() + static_cast<std::ptrdiff_t>(hi);
+    const auto less_end = std::partition(first, last, [&](const StretchSample& t) { return t.l2 < pivot; });
+    const auto equal_end = std::partition(less_end, last, [&](const StretchSample& t) { return t.l2 == pivot; });
+    double less = 0, equal = 0;
+    for (auto it = first; it != less_end; ++it) less += it->a3;
+    for (auto it = less_end; it != equal_end; ++it) equal += it->a3;
+    if (less_end != first && before + less >= target) {  // (the running sum crosses inside the part below)
+      hi = static_cast<size_t>(less_end - v.begin());
+    } else if (before + less + equal >= target) {
+      return pivot;
+    } else {
+      before += less + equal;
+      lo = static_cast<size_t>(equal_end - v.begin());
+    }
+  }
+  std::sort(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(hi), by_stretch);
+  for (size_t i = lo; i < hi; ++i)
+    if ((before += v[i].a3) >= target) return v[i].l2;
+  if (v.empty()) return 0;
+  return std::max_element(v.begin(), v.end(), by_stretch)->l2;
+}
 
 UVQuality measure_uv_quality(const Mesh& mesh) {
   // Every report carries it, so a 2M-triangle job measures 2M triangles: in parallel, deterministically (sums in a
@@ -54,8 +97,10 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
     double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
     size_t angle_n = 0, zero_area = 0, flipped = 0;
   };
-  auto angle = [](const auto& a, const auto& b) { return std::atan2(std::abs(a[0] * b[1] - a[1] * b[0]), a[0] * b[0] + a[1] * b[1]); };
-  auto angle3 = [](const Vec3d& a, const Vec3d& b) { return std::atan2(cross(a, b).norm(), dot(a, b)); };
+  // The UV angle between a and b minus the 3-D angle between A and B.
+  auto angle_change = [](const Vec2d& a, const Vec2d& b, const Vec3d& A, const Vec3d& B) {
+    return angle_difference(std::abs(a[0] * b[1] - a[1] * b[0]), a[0] * b[0] + a[1] * b[1], cross(A, B).norm(), dot(A, B));
+  };
   const Sums sums = tbb::parallel_deterministic_reduce(
       tbb::blocked_range<size_t>(0, nf, 16384), Sums{},
       [&](const tbb::blocked_range<size_t>& r, Sums acc) {
@@ -99,10 +144,10 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
             acc.sum3 += a3;
             acc.sumuv += 0.5 * std::abs(auv2);
             slot = Tri{a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))};
-            // The third angle from the other two (a triangle's angles sum to pi, in 3-D and in UV alike, flipped or not):
-            // four arctangents a triangle instead of six, a quarter of a report's analysis of a 2M-triangle mesh.
+            // The third angle from the other two (a triangle's angles sum to pi, in 3-D and in UV alike, flipped or not),
+            // and each change of angle by one arctangent: two a triangle instead of six.
             const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
-            const double d1 = angle(u1, u2) - angle3(p2 - p1, p3 - p1), d2 = angle(-u1, u3) - angle3(p1 - p2, p3 - p2);
+            const double d1 = angle_change(u1, u2, p2 - p1, p3 - p1), d2 = angle_change(-u1, u3, p1 - p2, p3 - p2);
             acc.angle_sum += std::abs(d1) + std::abs(d2) + std::abs(d1 + d2);
             acc.angle_n += 3;
           }
@@ -132,23 +177,14 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
                             },
                             std::plus<double>()) /
                         sum3;
-    // Area-weighted quantiles of the per-triangle stretch (sorted by stretch; among equal stretches the order of
-    // their areas does not change the value returned).
-    std::vector<Tri> sorted;
-    sorted.reserve(tris.size());
+    // Area-weighted quantiles of the per-triangle stretch (NaN stretches, which have no order, left out).
+    std::vector<StretchSample> samples;
+    samples.reserve(tris.size());
     for (const Tri& t : tris)
-      if (t.a3 >= 0) sorted.push_back(t);
-    tbb::parallel_sort(sorted.begin(), sorted.end(), [](const Tri& x, const Tri& y) { return x.l2 < y.l2; });
-    auto quantile = [&](double p) {
-      double acc = 0;
-      for (const Tri& t : sorted) {
-        acc += t.a3;
-        if (acc >= p * sum3) return t.l2 * norm;
-      }
-      return sorted.empty() ? 0.0 : sorted.back().l2 * norm;
-    };
-    q.l2_stretch_median = quantile(0.5);
-    q.l2_stretch_p95 = quantile(0.95);
+      if (t.a3 >= 0 && !std::isnan(t.l2)) samples.push_back(StretchSample{t.a3, t.l2});
+    tris = {};
+    q.l2_stretch_median = area_weighted_quantile(samples, 0.5, sum3) * norm;
+    q.l2_stretch_p95 = area_weighted_quantile(samples, 0.95, sum3) * norm;
   }
   if (sums.angle_n) q.mean_angle_distortion_deg = sums.angle_sum / sums.angle_n * 180.0 / M_PI;
   q.seam_length = tbb::parallel_deterministic_reduce(

@@ -31,4 +31,12 @@ UVQuality measure_uv_quality(const Mesh& mesh);
 // mesh's overall UV scale); NaN for faces with no UV or 3-D area. Requires corner UVs.
 std::vector<double> face_l2_stretch(const Mesh& mesh);
 
+// One triangle's 3-D area and own L2 stretch, for the quantiles.
+struct StretchSample {
+  double a3, l2;
+};
+// The area-weighted p-quantile of the stretch over `v` (reordered): the stretch of the first sample, in order of
+// stretch, at which the running sum of areas reaches p * total; the largest stretch if it never does; 0 when empty.
+double area_weighted_quantile(std::vector<StretchSample>& v, double p, double total);
+
 }  // namespace texmap

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace texmap {
 namespace {
@@ -156,6 +158,68 @@ TEST(UVQuality, MirroredFacesCountAsFlippedAndTheirBorderAsASeam) {
   const UVQuality q = measure_uv_quality(affine_grid(n, 1, 0, 0, 1, true));
   EXPECT_EQ(q.flipped_faces, static_cast<size_t>(n * n));
   EXPECT_NEAR(q.seam_length, 0.0 + n, 1e-12);
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// The quantile by selection against its definition computed the plain way: sort by stretch, run the areas up, take the
+// first stretch where the running sum reaches p * total. Many ties (stretches on a coarse grid), areas that vary
+// over six orders of magnitude, sizes around the selection's cut-over to a sort (32), and p at the ends.
+TEST(UVQuality, AreaWeightedQuantileBySelectionIsTheSortedDefinition) {
+  std::mt19937_64 rng(7);
+  for (size_t n : {size_t(1), size_t(2), size_t(31), size_t(33), size_t(1000), size_t(100000)}) {
+    std::vector<StretchSample> v(n);
+    for (auto& s : v)
+      s = StretchSample{std::pow(10.0, std::uniform_real_distribution<double>(-3, 3)(rng)),
+                        1 + std::uniform_int_distribution<int>(0, 40)(rng) / 8.0};
+    double total = 0;
+    for (const auto& s : v) total += s.a3;
+    std::vector<StretchSample> sorted = v;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.l2 < b.l2; });
+    for (double p : {0.0, 0.05, 0.5, 0.95, 0.999, 1.0}) {
+      double acc = 0, expected = sorted.back().l2;
+      for (const auto& s : sorted)
+        if ((acc += s.a3) >= p * total) {
+          expected = s.l2;
+          break;
+        }
+      std::vector<StretchSample> w = v;
+      EXPECT_EQ(area_weighted_quantile(w, p, total), expected) << n << " p " << p;
+    }
+  }
+  std::vector<StretchSample> none;
+  EXPECT_EQ(area_weighted_quantile(none, 0.5, 0), 0);
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// The angle change of each corner does not depend on the sizes: the scalene case above with its triangle and its UVs
+// each 1e-60 or 1e+60 times the size (a 3-D side's and a UV side's products are multiplied together) gives the same
+// angle distortion.
+TEST(UVQuality, AngleDistortionDoesNotDependOnScale) {
+  auto measure = [](double scale3, double scale_uv) {
+    MeshSoup s;
+    s.file = "triangle";
+    s.positions = {Vec3d(0, 0, 0), scale3 * Vec3d(1, 0, 0), scale3 * Vec3d(0.3, 0.8, 0)};
+    s.uv_pool = {scale_uv * Vec2d(0.1, 0.1), scale_uv * Vec2d(0.7, 0.1), scale_uv * Vec2d(0.5, 0.8)};
+    s.corner_vertex = {0, 1, 2};
+    s.corner_uv = {0, 1, 2};
+    s.face_offsets = {0, 3};
+    Warnings w;
+    return measure_uv_quality(build_mesh(std::move(s), w)).mean_angle_distortion_deg;
+  };
+  const double unit = measure(1, 1);
+  ASSERT_GT(unit, 1);  // (degrees: the case changes every angle)
+  for (double s3 : {1e-60, 1.0, 1e60})
+    for (double suv : {1e-60, 1.0, 1e60}) EXPECT_NEAR(measure(s3, suv), unit, 1e-9 * unit) << s3 << " " << suv;
 }
 
 }  // namespace
