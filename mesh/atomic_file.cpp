@@ -13,6 +13,7 @@
 #include <unistd.h>
 #ifdef __linux__
 #include <fcntl.h>
+#include <sys/vfs.h>
 #endif
 
 namespace texmap {
@@ -80,6 +81,11 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw MeshError(target_, "cannot write: folder '" + dir.string() + "' does not exist");
   replaces_ = fs::exists(fs::symlink_status(t, ec));
+#ifdef __linux__
+  struct statfs sf {};
+  constexpr decltype(sf.f_type) kExtMagic = 0xEF53;  // EXT2/3/4_SUPER_MAGIC (linux/magic.h)
+  flushed_on_commit_ = replaces_ && ::statfs(dir.c_str(), &sf) == 0 && sf.f_type == kExtMagic;
+#endif
   std::random_device rd;
   char tag[32];
   std::snprintf(tag, sizeof tag, "%d-%08x", static_cast<int>(getpid()), rd());
@@ -106,7 +112,7 @@ OutFile::OutFile(const std::string& path, const std::string& display_name) : nam
   fp_ = f;
 }
 
-OutFile::OutFile(const AtomicFile& af) : OutFile(af.temp_path(), af.target()) { write_behind_ = af.replaces(); }
+OutFile::OutFile(const AtomicFile& af) : OutFile(af.temp_path(), af.target()) { write_behind_ = af.flushed_on_commit(); }
 
 OutFile::~OutFile() {
   if (fp_) std::fclose(static_cast<FILE*>(fp_));

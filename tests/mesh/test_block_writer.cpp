@@ -74,6 +74,39 @@ TEST(BlockWriter, AWriteErrorOnTheWritingThreadReachesTheCallerNamingTheFile) {
   });
 }
 
+// The filesystem type of the mount holding `dir`, from /proc/self/mounts (the longest mount point that contains it):
+// a second way to the answer AtomicFile gets from statfs.
+std::string mount_type(const fs::path& dir) {
+  std::ifstream in("/proc/self/mounts");
+  const std::string path = fs::canonical(dir).string();
+  std::string device, point, type, rest, best_type;
+  size_t best = 0;
+  while (in >> device >> point >> type && std::getline(in, rest)) {
+    const bool inside = path == point || (path.rfind(point, 0) == 0 && (point == "/" || path[point.size()] == '/'));
+    if (inside && point.size() >= best) best = point.size(), best_type = type;
+  }
+  return best_type;
+}
+
+TEST(BlockWriter, OnlyAReplacedFileOnExtIsFlushedOnCommit) {
+  if (!fs::exists("/proc/self/mounts")) GTEST_SKIP() << "no /proc/self/mounts";
+  for (const fs::path& dir : {fs::temp_directory_path(), fs::path("/dev/shm")}) {
+    if (!fs::is_directory(dir)) continue;
+    const fs::path p = dir / ("texmap_flush_" + std::to_string(::getpid()) + ".txt");
+    fs::remove(p);
+    {
+      AtomicFile fresh(p.string());
+      EXPECT_FALSE(fresh.flushed_on_commit()) << dir;  // a new file: never
+      OutFile(fresh).close();
+      fresh.commit();
+    }
+    const std::string type = mount_type(dir);
+    AtomicFile again(p.string());
+    EXPECT_EQ(again.flushed_on_commit(), type == "ext4" || type == "ext3" || type == "ext2") << dir << " is " << type;
+    fs::remove(p);
+  }
+}
+
 TEST(BlockWriter, WriteBehindOverAnExistingFileKeepsEveryByte) {
   const fs::path p = scratch("replaced.bin");
   fs::remove(p);
