@@ -25,9 +25,10 @@ void sander_derivatives(const Vec3d& p1, const Vec3d& p2, const Vec3d& p3, const
 }
 
 // The difference of two angles in [0, pi], each given as atan2's (sine, cosine) pair scaled by a positive length:
-// atan2(s1 c2 - c1 s2, c1 c2 + s1 s2), one arctangent instead of two. The pairs are products of two sides (|a||b|),
-// so the cross terms are of the size |a||b||A||B|, between the fourth powers the pairs' own norms already square
-// (cross(A, B).norm()): they overflow or underflow only where those do. A zero-length side gives atan2(0, 0) = 0.
+// atan2(s1 c2 - c1 s2, c1 c2 + s1 s2), one arctangent instead of two. Each pair is of the size of a product of two
+// sides, |a||b| (UV) and |A||B| (3-D), so the products here are of the size |a||b||A||B|: never beyond the fourth
+// powers that computing the pairs already forms (cross(A, B).norm() squares |A||B|), so no rescaling is needed. A
+// pair of zeros (a zero-length side) keeps the two-arctangent value, atan2(0, 0) = 0 for that angle.
 double angle_difference(double s1, double c1, double s2, double c2) {
   if (!(std::max(s1, std::abs(c1)) > 0) || !(std::max(s2, std::abs(c2)) > 0)) return std::atan2(s1, c1) - std::atan2(s2, c2);
   return std::atan2(s1 * c2 - c1 * s2, c1 * c2 + s1 * s2);
@@ -38,7 +39,8 @@ double angle_difference(double s1, double c1, double s2, double c2) {
 // The area-weighted p-quantile of the triangles' own stretch: the stretch of the first triangle, in order of stretch,
 // at which the running sum of 3-D areas reaches p * total (the largest stretch when rounding leaves the sum short).
 // By selection, not a sort: a three-way quickselect on the stretch that sums the areas of the part below and of the
-// pivot's equals, O(n) expected (sorting 2M triangles was a tenth of a report's analysis). Deterministic: the pivot is
+// pivot's equals, O(n) expected (sorting 2M triangles was a tenth of a report's analysis; std::nth_element selects
+// by rank, not by a running sum of weights, so it does not serve). Deterministic: the pivot is
 // the median of the range's first, middle and last values, so any thread count gives the same bits.
 double area_weighted_quantile(std::vector<StretchSample>& v, double p, double total) {
   const double target = p * total;
@@ -72,8 +74,8 @@ double area_weighted_quantile(std::vector<StretchSample>& v, double p, double to
 
 UVQuality measure_uv_quality(const Mesh& mesh) {
   // Every report carries it, so a 2M-triangle job measures 2M triangles: in parallel, deterministically (sums in a
-  // fixed tree of blocks, per-triangle results at fixed places, a sort of values), so the report is the same bits for
-  // any number of threads.
+  // fixed tree of blocks, per-triangle results at fixed places, the quantiles by a serial selection), so the report is
+  // the same bits for any number of threads.
   const PolyMesh& om = mesh.om;
   UVQuality q;
   if (!mesh.attrs.corner_uvs) return q;

@@ -14,10 +14,12 @@ void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t bloc
   block = std::max<size_t>(block, 1);
   const size_t blocks = (n + block - 1) / block;
   const size_t window = 32;  // blocks formatted at once: a few MB of text
-  // Two windows of buffers: while TBB's threads format one window, another thread writes the one before (the write
-  // calls copy the text into the page cache: serial work that otherwise leaves the other cores idle between windows).
-  // Windows are written one at a time, in order, so the file is the serial writer's, byte for byte. On one thread
-  // (--threads 1) no second thread is started.
+  // Two windows of buffers: while TBB's threads format one window, another thread writes the one before. What that
+  // thread buys is room for OutFile's write-behind (when replacing on ext4, the kernel's writeback started every
+  // 8 MB runs there, beside the formatting, instead of serially inside the final rename: write 0.603 -> 0.524 s on a
+  // 190 MB OBJ); for a new file, where only the copy into the page cache is left, it measured neither gain nor loss
+  // (0.373 / 0.376 s), and one path for both keeps it tested. Windows are written one at a time, in order, so the
+  // file is the serial writer's, byte for byte. On one thread (--threads 1) no second thread is started.
   const bool overlap = tbb::this_task_arena::max_concurrency() > 1 && blocks > window;
   std::vector<TextBlock> text[2];
   text[0].resize(std::min(window, blocks));
