@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace texmap {
 MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
@@ -402,67 +403,58 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   });
   if (a.vertex_colors && a.color_alpha) report.notes.push_back("OBJ has no alpha channel: vertex alpha not written");
 
-  // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, numbered in vertex
-  // order: each vertex's distinct values counted first (in parallel), then numbered and written.
+  // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, in vertex order and,
+  // at each vertex, in the order its corners are circulated. One pass over the vertices, in blocks, writes those
+  // lines and gives each corner the number of its value among its vertex's values; the face lines add the numbers
+  // of the values before the vertex (a prefix sum of the counts). (The lines do not depend on the numbers, so no
+  // second circulation of every vertex is needed to write them: the write of a 2M-triangle sphere 0.233 -> 0.222 s
+  // and 0.248 -> 0.232 s, medians of 10, alternating.)
   const size_t nh = om.n_halfedges(), nv = om.n_vertices();
-  // (32-bit: halfedge indices are ints, so no count of corners reaches 2^31)
-  // (BulkVector: every face halfedge's entry is set by the count below before anything reads it; boundary ones are
+  // (32-bit: halfedge indices are ints, so no count of corners, and no number of values, reaches 2^31)
+  // (BulkVector: every face halfedge's entry is set by the pass below before anything reads it; boundary ones are
   // never read)
   BulkVector<int32_t> vt_of(a.corner_uvs ? nh : 0), vn_of(a.corner_normals ? nh : 0);
+  // Per vertex: how many distinct values it has, then (after the pass) how many the vertices before it have.
+  BulkVector<uint32_t> vt_first(a.corner_uvs ? nv : 0), vn_first(a.corner_normals ? nv : 0);
   if (a.corner_uvs || a.corner_normals) {
-    // Per vertex: its corners (incoming halfedges that have a face) get the index of their value's first corner
-    // among them, counted from 0; `count` the distinct values.
-    std::vector<uint32_t> vt_count(nv + 1, 0), vn_count(nv + 1, 0);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
-      for (size_t i = r.begin(); i < r.end(); ++i) {
+      for (size_t i = b; i < e; ++i) {
         seen.clear();
         for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
           if (!om.is_boundary(h)) seen.push_back(h);
+        int32_t n_vt = 0, n_vn = 0;
         for (size_t c = 0; c < seen.size(); ++c) {
           const auto h = seen[c];
           if (a.corner_uvs) {
             int32_t id = -1;
             for (size_t j = 0; j < c && id < 0; ++j)
               if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) id = vt_of[seen[j].idx()];
-            vt_of[h.idx()] = id >= 0 ? id : static_cast<int32_t>(vt_count[i + 1]++);
+            if (id < 0) {
+              id = n_vt++;
+              t.commit(put_line(t.room(4 + 2 * kNumberRoom), "vt", om.texcoord2D(h), 2));
+            }
+            vt_of[h.idx()] = id;
           }
           if (a.corner_normals) {
             int32_t id = -1;
             for (size_t j = 0; j < c && id < 0; ++j)
               if (om.normal(seen[j]) == om.normal(h)) id = vn_of[seen[j].idx()];
-            vn_of[h.idx()] = id >= 0 ? id : static_cast<int32_t>(vn_count[i + 1]++);
-          }
-        }
-      }
-    });
-    std::vector<int64_t> vt_base(nv + 1, 0), vn_base(nv + 1, 0);
-    for (size_t i = 0; i < nv; ++i) vt_base[i + 1] = vt_base[i] + vt_count[i + 1], vn_base[i + 1] = vn_base[i] + vn_count[i + 1];
-    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
-      std::vector<OpenMesh::HalfedgeHandle> seen;
-      for (size_t i = b; i < e; ++i) {
-        int64_t next_vt = 0, next_vn = 0;  // a corner whose value is new at this vertex gets the next number
-        for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i)))) {
-          if (om.is_boundary(h)) continue;
-          if (a.corner_uvs) {
-            const int64_t local = vt_of[h.idx()];
-            if (local == next_vt) {
-              ++next_vt;
-              t.commit(put_line(t.room(4 + 2 * kNumberRoom), "vt", om.texcoord2D(h), 2));
-            }
-            vt_of[h.idx()] = static_cast<int32_t>(vt_base[i] + local + 1);
-          }
-          if (a.corner_normals) {
-            const int64_t local = vn_of[h.idx()];
-            if (local == next_vn) {
-              ++next_vn;
+            if (id < 0) {
+              id = n_vn++;
               t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(h), 3));
             }
-            vn_of[h.idx()] = static_cast<int32_t>(vn_base[i] + local + 1);
+            vn_of[h.idx()] = id;
           }
         }
+        if (a.corner_uvs) vt_first[i] = static_cast<uint32_t>(n_vt);
+        if (a.corner_normals) vn_first[i] = static_cast<uint32_t>(n_vn);
       }
     });
+    for (BulkVector<uint32_t>* first : {&vt_first, &vn_first}) {
+      uint32_t before = 0;
+      for (uint32_t& x : *first) before += std::exchange(x, before);
+    }
   }
   if (a.vertex_normals && !a.corner_normals) {
     write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
@@ -497,14 +489,15 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         t.commit(p);
         p = t.room(4 + 3 * kNumberRoom);  // per corner (a face's size is known only by walking it), with the final newline
         *p++ = ' ';
-        const long long vi = om.to_vertex_handle(h).idx() + 1;
+        const int v = om.to_vertex_handle(h).idx();
+        const long long vi = v + 1;
         p = put_number(p, vi);
         if (a.corner_uvs || a.corner_normals || vertex_vn) {
           *p++ = '/';
-          if (a.corner_uvs) p = put_number(p, static_cast<long long>(vt_of[h.idx()]));
+          if (a.corner_uvs) p = put_number(p, static_cast<long long>(vt_first[v]) + vt_of[h.idx()] + 1);
           if (a.corner_normals) {
             *p++ = '/';
-            p = put_number(p, static_cast<long long>(vn_of[h.idx()]));
+            p = put_number(p, static_cast<long long>(vn_first[v]) + vn_of[h.idx()] + 1);
           } else if (vertex_vn) {
             *p++ = '/';
             p = put_number(p, vi);

@@ -6,8 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
+#include <set>
+#include <sstream>
+#include <string>
 
 namespace texmap {
 namespace {
@@ -79,6 +83,41 @@ TEST(RoundTrip, ObjKeepsEverythingExactly) {
   EXPECT_EQ(b.om.n_vertices(), 8u);  // seams are corner UVs, not split vertices
   EXPECT_TRUE(b.attrs.corner_uvs && b.attrs.corner_normals && b.attrs.vertex_colors);
   expect_same_corners(m, b, true);
+}
+
+// Many vertices (several of the writer's blocks of 16384), each with one to three distinct UVs and normals among its
+// corners: the file has one vt (vn) per distinct (vertex, value) pair, counted here from the mesh, and every corner
+// reads back its own value.
+TEST(RoundTrip, ObjNumbersEachVertexsDistinctCornerValuesAcrossBlocks) {
+  test::TempDir d;
+  Mesh m = shapes::uv_sphere(420, 130, 1.0, Vec3d(0.25, -3, 7));
+  m.attrs.corner_uvs = m.attrs.corner_normals = true;
+  request_attributes(m);
+  // Per corner: a value from its face's index mod 3 (so a vertex's corners share some values, not all).
+  std::set<std::pair<int, std::array<double, 2>>> uvs;
+  std::set<std::pair<int, std::array<double, 3>>> normals;
+  for (auto f : m.om.faces())
+    for (auto h : m.om.fh_range(f)) {
+      const int v = m.om.to_vertex_handle(h).idx(), k = f.idx() % 3;
+      const Vec2d uv(v / 1e5 + k / 7.0, 1.0 / (k + 3));
+      const Vec3d n = k == 2 ? Vec3d(0, 0, 1) : Vec3d(1.0 / 3.0, k, 0);
+      m.om.set_texcoord2D(h, uv);
+      m.om.set_normal(h, n);
+      uvs.insert({v, {uv[0], uv[1]}});
+      normals.insert({v, {n[0], n[1], n[2]}});
+    }
+  ASSERT_GT(m.om.n_vertices(), 3 * 16384u);
+  write_mesh(m, d.file("s.obj"));
+  size_t vt = 0, vn = 0;
+  std::istringstream text(test::read_text(d.file("s.obj")));
+  for (std::string line; std::getline(text, line);) vt += line.rfind("vt ", 0) == 0, vn += line.rfind("vn ", 0) == 0;
+  EXPECT_EQ(vt, uvs.size());
+  EXPECT_EQ(vn, normals.size());
+  EXPECT_GT(uvs.size(), 2 * m.om.n_vertices());  // the case is not trivial: most vertices have several values
+  Warnings w;
+  const Mesh b = read_mesh(d.file("s.obj"), w);
+  EXPECT_EQ(b.om.n_vertices(), m.om.n_vertices());
+  expect_same_corners(m, b, false);
 }
 
 TEST(RoundTrip, PlyBinaryAndAsciiSplitSeamVerticesAndKeepValues) {
