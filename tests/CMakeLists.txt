@@ -45,6 +45,9 @@ find_package(tinyobjloader CONFIG REQUIRED)
 target_link_libraries(texmap_bench_io PRIVATE texmap_testsupport texmap_mesh tinyobjloader::tinyobjloader)
 add_test(NAME bench_io_smoke COMMAND texmap_bench_io --triangles 20000 --dir ${CMAKE_CURRENT_BINARY_DIR})
 
+add_executable(texmap_bench_first_touch bench/bench_first_touch.cpp)
+add_test(NAME bench_first_touch_smoke COMMAND texmap_bench_first_touch --mb 8 --rounds 1)
+
 add_executable(texmap_bench_project bench/bench_project.cpp)
 target_link_libraries(texmap_bench_project PRIVATE texmap_testsupport texmap_mapping TBB::tbb)
 add_test(NAME bench_project_smoke COMMAND texmap_bench_project --triangles 20000)
@@ -91,7 +94,7 @@ set_tests_properties(gltf_validator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME blender_gltf_interchange COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_gltf_interchange.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(blender_gltf_interchange PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-texmap_own_code(texmap_testsupport texmap_cgalref texmap_tangent_frames texmap_normal_map_error texmap_make_samples
+texmap_own_code(texmap_testsupport texmap_cgalref texmap_tangent_frames texmap_normal_map_error texmap_make_samples texmap_bench_first_touch
                 texmap_tests texmap_bench_io texmap_bench_project texmap_bench_texture texmap_bench_bump texmap_bench_envmap
                 texmap_bench_displace texmap_bench_noise texmap_bench_patch texmap_bench_ray)
 

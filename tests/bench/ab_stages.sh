@@ -6,6 +6,10 @@
 # e.g. tests/bench/ab_stages.sh /tmp/texmap_old build/cli/texmap /tmp/in.obj 8 --onto sphere --via normal
 # (INPUT: e.g. `build/tests/texmap_make_samples --sphere 2000000 /tmp/in.obj`). Also checks the outputs are identical.
 # REPLACE=1: each run writes over the previous run's output (as a re-run job does) instead of a removed one.
+# PAUSE=S: sleep S seconds before each run. On these VMs memory freed by a process goes back to the host within a few
+# seconds (virtio_balloon's free page reporting, 2 s in Linux), and a page touched first after that costs about twice:
+# PAUSE=3 measures each run as a fresh farm job on an idle machine sees it (cold), PAUSE unset right after the
+# previous run (warm, as in bench_vs_blender.sh, where texmap starts as Blender's 2 GB are freed).
 set -euo pipefail
 [ $# -ge 4 ] || { sed -n 2,8p "$0" >&2; exit 2; }
 A=$1 B=$2 IN=$3 RUNS=$4
@@ -18,6 +22,7 @@ for ((i = 0; i < RUNS; ++i)); do
     [ $side = B ] && bin=$B
     [ "${REPLACE:-0}" = 1 ] || rm -f "$W/$side.obj"
     rm -f "$W/$side.json"
+    [ -z "${PAUSE:-}" ] || sleep "$PAUSE"
     s=$(date +%s.%N)
     "$bin" -q project "$IN" -o "$W/$side.obj" --report "$W/$side.json" "$@"
     e=$(date +%s.%N)

@@ -2,6 +2,9 @@
 # Whole job side by side, in one run: read a ~2M-triangle sphere OBJ, sphere-project it, write OBJ;
 # texmap project against Blender 3.4 headless (Debian's blender package). Prints wall time, peak memory and ratios.
 # Usage: tests/bench/bench_vs_blender.sh [BUILD_DIR] [TRIANGLES] [RUNS]
+# PAUSE=S: sleep S seconds before each program's run, so each starts on memory the VM has handed back to its host
+# (cold, as a job on an idle machine; see tests/bench/ab_stages.sh). Unset: each starts as the other's memory is
+# freed (warm).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -19,7 +22,9 @@ measure() {  # prints "seconds peak_mb"
 }
 printf '| run | texmap s | texmap peak MB | Blender s | Blender peak MB | time ratio | memory ratio |\n|---|---|---|---|---|---|---|\n'
 for r in $(seq 1 "$runs"); do
+  [ -z "${PAUSE:-}" ] || sleep "$PAUSE"
   read -r ts tm < <(measure "$build/cli/texmap" -q project "$work/in.obj" -o "$work/t.obj" --onto sphere)
+  [ -z "${PAUSE:-}" ] || sleep "$PAUSE"
   read -r bs bm < <(measure blender -b --factory-startup -noaudio --python "$here/blender_sphere_project.py" -- "$work/in.obj" "$work/b.obj")
   printf '| %d | %s | %s | %s | %s | %.3f | %.3f |\n' "$r" "$ts" "$tm" "$bs" "$bm" "$(echo "$ts / $bs" | bc -l)" "$(echo "$tm / $bm" | bc -l)"
 done

@@ -1,0 +1,46 @@
+// What touching memory costs on this machine: MB of fresh anonymous memory mapped and written one byte a page,
+// ROUNDS times in one process (each round unmaps its block, so the next gets pages the guest kernel just freed),
+// with 4 KB pages and with transparent huge pages (madvise, as texmap's malloc gets them: cli/huge_pages.h).
+// On the project's virtual machines the first round after the machine sat idle pays for pages the guest handed back
+// to its host (the balloon's free page reporting): run it after `sleep 3` to see that, right after another one to
+// see the warm case. The README's whole-job section quotes it.
+//   texmap_bench_first_touch [--mb 400] [--rounds 4]
+#include <sys/mman.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+int main(int argc, char** argv) {
+  size_t mb = 400;
+  int rounds = 4;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--mb")) mb = std::strtoull(argv[i + 1], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
+  }
+  const size_t n = mb << 20;
+  std::printf("| pages | round | first touch s | MB/s | a page's fault us | rewrite s |\n|---|---|---|---|---|---|\n");
+  for (bool huge : {true, false}) {
+    for (int r = 0; r < rounds; ++r) {
+      void* m = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (m == MAP_FAILED) {
+        std::perror("mmap");
+        return 1;
+      }
+      char* p = static_cast<char*>(m);
+      if (huge) madvise(p, n, MADV_HUGEPAGE);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (size_t i = 0; i < n; i += 4096) p[i] = 1;
+      const auto t1 = std::chrono::steady_clock::now();
+      std::memset(p, 2, n);  // the same pages again: the cost of the memory itself, no faults
+      const auto t2 = std::chrono::steady_clock::now();
+      const double touch = std::chrono::duration<double>(t1 - t0).count(), again = std::chrono::duration<double>(t2 - t1).count();
+      const double pages = static_cast<double>(n) / (huge ? 2 << 20 : 4096);
+      std::printf("| %s | %d | %.3f | %.0f | %.2f | %.3f |\n", huge ? "2 MB (THP)" : "4 KB", r, touch, mb / touch, 1e6 * touch / pages, again);
+      munmap(p, n);
+    }
+  }
+  return 0;
+}
