@@ -140,6 +140,10 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
     if (open == 0) vertex_he[v] = c_he;
   });
   if (!manifold) return false;
+  // Released before OpenMesh's arrays are made (the largest, the halfedges, zero-touched serially): their pages can
+  // serve those arrays instead of fresh ones.
+  BulkVector<uint32_t>().swap(by_vertex);
+  std::vector<uint32_t>().swap(start);
 
   silence_openmesh();
   om.resize(nv, static_cast<size_t>(ne), nf);

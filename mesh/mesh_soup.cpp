@@ -276,13 +276,15 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
   };
   size_t zero_area = 0, first_zero_area = 0;
+  const std::vector<Vec3d>* positions = &s.positions;  // (the mesh's own points once the bulk path has taken them)
   auto zero_area_face = [&](size_t f) {
     const uint32_t b = offsets[f], e = offsets[f + 1];
+    const std::vector<Vec3d>& P = *positions;
     FanNormal fan;
     double scale = 0;
     for (uint32_t k = b; k < e; ++k) {
-      fan.add(s.positions[cv[k]]);
-      scale = std::max(scale, (s.positions[cv[k]] - s.positions[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
+      fan.add(P[cv[k]]);
+      scale = std::max(scale, (P[cv[k]] - P[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
     }
     const double len = fan.normal().norm();
     return !(len > 1e-300) || len <= 1e-15 * scale;
@@ -296,11 +298,14 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)
-    parallel_each(nv, [&](size_t i) {
-      const OpenMesh::VertexHandle vh(static_cast<int>(i));
-      om.set_point(vh, s.positions[i]);
-      vertex_attributes(vh, static_cast<int64_t>(i));
-    });
+    // The soup's positions become the mesh's points, one vector of the same type for another: no copy, and 24 MB of
+    // a 2M-triangle read not touched a second time. (s.positions holds the mesh's untouched one after; only its size
+    // is read below.)
+    std::vector<Vec3d>& points = om.property(om.points_pph()).data_vector();
+    points.swap(s.positions);
+    positions = &points;
+    if (a.vertex_colors || a.vertex_normals)
+      parallel_each(nv, [&](size_t i) { vertex_attributes(OpenMesh::VertexHandle(static_cast<int>(i)), static_cast<int64_t>(i)); });
     std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
     parallel_each(offsets.size() - 1, [&](size_t f) {
       if (!zero_area_face(f)) return;
