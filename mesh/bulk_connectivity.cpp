@@ -4,6 +4,7 @@
 #include "silence_openmesh.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -93,60 +94,64 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   });
   for (size_t b = 0; b < blocks; ++b) first_edge[b + 1] += first_edge[b];
   const int ne = first_edge[blocks];
-  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
-    int e = first_edge[b];
-    for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k)
-      if (makes_edge(k)) he[k] = 2 * e++;
-  });
-  parallel_each(nc, [&](size_t k) {
-    if (!makes_edge(k)) he[k] = he[static_cast<size_t>(twin[k])] ^ 1;
-  });
-  // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
-  // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
-  // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
+  // OpenMesh's arrays are made by one serial resize, which default-constructs the halfedges and so touches their
+  // pages first on one thread (96 MB on 2M triangles: 0.10-0.15 s when the machine's memory is cold, the other
+  // core idle). It runs beside the rest of the connectivity (the halfedge numbers, the fans), which touches no mesh;
+  // should the fans show a non-manifold vertex, the arrays are cleared again.
   std::vector<int> vertex_he(nv, -1);
-  parallel_each(nv, [&](size_t v) {
-    const uint32_t b = start[v], e = start[v + 1];
-    if (b == e) return;  // isolated
-    uint32_t first = by_vertex[b];
-    int open = 0;
-    for (uint32_t i = b; i < e; ++i)
-      if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
-    if (open > 1) {  // two gaps: faces meeting only at this vertex
-      manifold = false;
-      return;
-    }
-    uint32_t c = first, steps = 0, last_face = 0;
-    int c_he = -1;
-    while (true) {
-      ++steps;
-      if (layout.face(c) >= last_face) last_face = layout.face(c), c_he = he[c];
-      const int t = twin[prev(c)];
-      if (t < 0) {
-        if (open == 0) {  // cannot happen in a closed fan
-          manifold = false;
-          return;
-        }
-        vertex_he[v] = he[prev(c)] ^ 1;
-        break;
+  auto number_and_walk = [&] {
+    tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+      int e = first_edge[b];
+      for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k)
+        if (makes_edge(k)) he[k] = 2 * e++;
+    });
+    parallel_each(nc, [&](size_t k) {
+      if (!makes_edge(k)) he[k] = he[static_cast<size_t>(twin[k])] ^ 1;
+    });
+    // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
+    // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
+    // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
+    parallel_each(nv, [&](size_t v) {
+      const uint32_t b = start[v], e = start[v + 1];
+      if (b == e) return;  // isolated
+      uint32_t first = by_vertex[b];
+      int open = 0;
+      for (uint32_t i = b; i < e; ++i)
+        if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
+      if (open > 1) {  // two gaps: faces meeting only at this vertex
+        manifold = false;
+        return;
       }
-      c = static_cast<uint32_t>(t);
-      if (c == first || steps > e - b) break;
-    }
-    if (steps != e - b) {  // more than one fan around the vertex
-      manifold = false;
-      return;
-    }
-    if (open == 0) vertex_he[v] = c_he;
-  });
-  if (!manifold) return false;
-  // Released before OpenMesh's arrays are made (the largest, the halfedges, zero-touched serially): their pages can
-  // serve those arrays instead of fresh ones.
-  BulkVector<uint32_t>().swap(by_vertex);
-  std::vector<uint32_t>().swap(start);
-
+      uint32_t c = first, steps = 0, last_face = 0;
+      int c_he = -1;
+      while (true) {
+        ++steps;
+        if (layout.face(c) >= last_face) last_face = layout.face(c), c_he = he[c];
+        const int t = twin[prev(c)];
+        if (t < 0) {
+          if (open == 0) {  // cannot happen in a closed fan
+            manifold = false;
+            return;
+          }
+          vertex_he[v] = he[prev(c)] ^ 1;
+          break;
+        }
+        c = static_cast<uint32_t>(t);
+        if (c == first || steps > e - b) break;
+      }
+      if (steps != e - b) {  // more than one fan around the vertex
+        manifold = false;
+        return;
+      }
+      if (open == 0) vertex_he[v] = c_he;
+    });
+  };
   silence_openmesh();
-  om.resize(nv, static_cast<size_t>(ne), nf);
+  tbb::parallel_invoke([&] { om.resize(nv, static_cast<size_t>(ne), nf); }, number_and_walk);
+  if (!manifold) {
+    om.clear();
+    return false;
+  }
   parallel_each(nc, [&](size_t kk) {
     const uint32_t k = static_cast<uint32_t>(kk);
     const HalfedgeHandle h(he[k]);

@@ -100,7 +100,9 @@ bool check(const Faces& F) {
   BulkVector<int> corner_he;
   const bool ok = build_connectivity(bulk, F.nv, F.cv, F.offs, corner_he);
   if (!ok) {
-    EXPECT_EQ(bulk.n_vertices(), 0u);
+    EXPECT_EQ(bulk.n_vertices(), 0u);  // left as it was (the caller then builds face by face)
+    EXPECT_EQ(bulk.n_edges(), 0u);
+    EXPECT_EQ(bulk.n_faces(), 0u);
     EXPECT_TRUE(!ref_ok || !manifold(ref)) << "refused a manifold mesh add_face builds";
     return false;
   }
