@@ -7,6 +7,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -275,27 +276,37 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     }
     if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
   };
+  // Faces of zero area, counted in parallel; beside the bulk connectivity's serial counting sort, which leaves the
+  // other threads idle.
   size_t zero_area = 0, first_zero_area = 0;
-  const std::vector<Vec3d>* positions = &s.positions;  // (the mesh's own points once the bulk path has taken them)
-  auto zero_area_face = [&](size_t f) {
-    const uint32_t b = offsets[f], e = offsets[f + 1];
-    const std::vector<Vec3d>& P = *positions;
-    FanNormal fan;
-    double scale = 0;
-    for (uint32_t k = b; k < e; ++k) {
-      fan.add(P[cv[k]]);
-      scale = std::max(scale, (P[cv[k]] - P[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
-    }
-    const double len = fan.normal().norm();
-    return !(len > 1e-300) || len <= 1e-15 * scale;
-  };
-  auto check_area = [&](size_t f) {
-    if (zero_area_face(f) && zero_area++ == 0) first_zero_area = source_face(f);
+  auto find_zero_area = [&] {
+    std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
+    parallel_each(offsets.size() - 1, [&](size_t f) {
+      const uint32_t b = offsets[f], e = offsets[f + 1];
+      FanNormal fan;
+      double scale = 0;
+      for (uint32_t k = b; k < e; ++k) {
+        fan.add(s.positions[cv[k]]);
+        scale = std::max(scale, (s.positions[cv[k]] - s.positions[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
+      }
+      const double len = fan.normal().norm();
+      if (len > 1e-300 && !(len <= 1e-15 * scale)) return;
+      ++zero;
+      for (size_t cur = first_zero.load(); f < cur && !first_zero.compare_exchange_weak(cur, f);) {
+      }
+    });
+    zero_area = zero;
+    if (zero_area) first_zero_area = source_face(first_zero);
   };
 
   size_t nonmanifold = 0, first_nonmanifold = 0;
   BulkVector<int> corner_he;
-  if (repeating.empty() && build_connectivity(om, nv, cv, offsets, corner_he)) {
+  bool bulk = false;
+  if (repeating.empty())
+    tbb::parallel_invoke([&] { bulk = build_connectivity(om, nv, cv, offsets, corner_he); }, find_zero_area);
+  else
+    find_zero_area();
+  if (bulk) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)
     // The soup's positions become the mesh's points, one vector of the same type for another: no copy, and 24 MB of
@@ -303,18 +314,8 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     // is read below.)
     std::vector<Vec3d>& points = om.property(om.points_pph()).data_vector();
     points.swap(s.positions);
-    positions = &points;
     if (a.vertex_colors || a.vertex_normals)
       parallel_each(nv, [&](size_t i) { vertex_attributes(OpenMesh::VertexHandle(static_cast<int>(i)), static_cast<int64_t>(i)); });
-    std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
-    parallel_each(offsets.size() - 1, [&](size_t f) {
-      if (!zero_area_face(f)) return;
-      ++zero;
-      for (size_t cur = first_zero.load(); f < cur && !first_zero.compare_exchange_weak(cur, f);) {
-      }
-    });
-    zero_area = zero;
-    if (zero_area) first_zero_area = source_face(first_zero);
     if (a.corner_uvs || a.corner_normals)
       parallel_each(cv.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
   } else {
@@ -333,7 +334,6 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
         for (auto& h : vh)
           if (!seen.insert(h.idx()).second) h = add_vertex(source_vertex[h.idx()]);
       }
-      check_area(f);
       auto fh = om.add_face(vh);
       if (!fh.is_valid()) {
         // Non-manifold edge or vertex: OpenMesh's halfedge structure cannot hold it. Keep the face with its own

@@ -115,26 +115,32 @@ TEST(ObjReader, NonManifoldEdgeKeptWithWarning) {
 
 // A closed octahedron (manifold: built in bulk) whose +x vertex sits on the midpoint of +y and +z: one face, the
 // fourth line of faces, is a segment. The warning names it by its index and line, and every point is the file's.
-TEST(ObjReader, ZeroAreaFaceOfAManifoldMeshIsNamedAndPointsKept) {
-  const std::vector<Vec3d> p = {{0, 0.5, 0.5}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  // +x = 1, -x = 2, +y = 3, -y = 4, +z = 5, -z = 6; outward windings.
-  const char* faces = "f 1 6 3\nf 1 4 6\nf 2 3 6\nf 1 3 5\nf 2 6 4\nf 1 5 4\nf 2 5 3\nf 2 4 5\n";
-  std::string text;
-  for (const Vec3d& q : p) text += "v " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + "\n";
-  text += faces;
-  Warnings w;
-  const Mesh m = read_text_obj(text, &w);
-  ASSERT_EQ(m.om.n_faces(), 8u);
-  ASSERT_EQ(m.om.n_vertices(), 6u);
-  for (size_t v = 0; v < p.size(); ++v) EXPECT_EQ(m.om.point(OpenMesh::VertexHandle(static_cast<int>(v))), p[v]) << v;
-  size_t found = 0;
-  for (const Diagnostic& d : w.items)
-    if (d.message.find("zero area") != std::string::npos) {
+// Again with a fin on the edge +x +y (three faces on it: built face by face), the same warning.
+TEST(ObjReader, ZeroAreaFaceIsNamedAndPointsKeptInBulkAndFaceByFace) {
+  for (bool fin : {false, true}) {
+    std::vector<Vec3d> p = {{0, 0.5, 0.5}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    if (fin) p.push_back(Vec3d(2, 2, -1));
+    // +x = 1, -x = 2, +y = 3, -y = 4, +z = 5, -z = 6; outward windings.
+    std::string text;
+    for (const Vec3d& q : p) text += "v " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + "\n";
+    text += "f 1 6 3\nf 1 4 6\nf 2 3 6\nf 1 3 5\nf 2 6 4\nf 1 5 4\nf 2 5 3\nf 2 4 5\n";
+    if (fin) text += "f 1 3 7\n";
+    Warnings w;
+    const Mesh m = read_text_obj(text, &w);
+    ASSERT_EQ(m.om.n_faces(), fin ? 9u : 8u);
+    ASSERT_GE(m.om.n_vertices(), p.size());
+    for (size_t v = 0; v < p.size(); ++v) EXPECT_EQ(m.om.point(OpenMesh::VertexHandle(static_cast<int>(v))), p[v]) << v;
+    size_t found = 0, nonmanifold = 0;
+    for (const Diagnostic& d : w.items) {
+      nonmanifold += d.message.find("non-manifold") != std::string::npos;
+      if (d.message.find("zero area") == std::string::npos) continue;
       ++found;
       EXPECT_NE(d.message.find("1 face(s) have zero area (first: face 3)"), std::string::npos) << d.str();
-      EXPECT_EQ(d.line, 10);  // 6 vertex lines, then the fourth face
+      EXPECT_EQ(d.line, static_cast<long>(p.size()) + 4);  // the vertex lines, then the fourth face
     }
-  EXPECT_EQ(found, 1u);
+    EXPECT_EQ(found, 1u) << fin;
+    EXPECT_EQ(nonmanifold, fin ? 1u : 0u);
+  }
 }
 
 }  // namespace
