@@ -7,7 +7,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -276,8 +276,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     }
     if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
   };
-  // Faces of zero area, counted in parallel; beside the bulk connectivity's serial counting sort, which leaves the
-  // other threads idle.
+  // Faces of zero area, counted in parallel beside the bulk connectivity, whose counting sort is serial.
   size_t zero_area = 0, first_zero_area = 0;
   auto find_zero_area = [&] {
     std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
@@ -302,10 +301,14 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   size_t nonmanifold = 0, first_nonmanifold = 0;
   BulkVector<int> corner_he;
   bool bulk = false;
-  if (repeating.empty())
-    tbb::parallel_invoke([&] { bulk = build_connectivity(om, nv, cv, offsets, corner_he); }, find_zero_area);
-  else
-    find_zero_area();
+  {
+    // The count on TBB's threads, the connectivity on this one: its arrays then come from this thread's malloc arena,
+    // as the rest of the job's do (built on a worker thread, they left 30 MB more resident at the job's peak).
+    tbb::task_group other;
+    other.run(find_zero_area);
+    if (repeating.empty()) bulk = build_connectivity(om, nv, cv, offsets, corner_he);
+    other.wait();
+  }
   if (bulk) {
     // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)
