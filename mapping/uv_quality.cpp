@@ -1,5 +1,6 @@
 #include "uv_quality.h"
 
+#include "mesh/bulk_vector.h"
 #include "mesh/parallel_each.h"
 
 #include <tbb/blocked_range.h>
@@ -42,34 +43,35 @@ double angle_difference(double s1, double c1, double s2, double c2) {
 // pivot's equals, O(n) expected (sorting 2M triangles was a tenth of a report's analysis; std::nth_element selects
 // by rank, not by a running sum of weights, so it does not serve). Deterministic: the pivot is
 // the median of the range's first, middle and last values, so any thread count gives the same bits.
-double area_weighted_quantile(std::vector<StretchSample>& v, double p, double total) {
+double area_weighted_quantile(StretchSample* v, size_t n, double p, double total) {
   const double target = p * total;
-  size_t lo = 0, hi = v.size();
+  size_t lo = 0, hi = n;
   double before = 0;  // the areas of everything left of lo (all below the quantile)
   auto by_stretch = [](const StretchSample& x, const StretchSample& y) { return x.l2 < y.l2; };
   while (hi - lo > 32) {
     const double a = v[lo].l2, b = v[lo + (hi - lo) / 2].l2, c = v[hi - 1].l2;
     const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));
-    const auto first = v.begin() + static_cast<std::ptrdiff_t>(lo), last = v.begin() + static_cast<std::ptrdiff_t>(hi);
+    StretchSample* const first = v + lo;
+    StretchSample* const last = v + hi;
     const auto less_end = std::partition(first, last, [&](const StretchSample& t) { return t.l2 < pivot; });
     const auto equal_end = std::partition(less_end, last, [&](const StretchSample& t) { return t.l2 == pivot; });
     double less = 0, equal = 0;
     for (auto it = first; it != less_end; ++it) less += it->a3;
     for (auto it = less_end; it != equal_end; ++it) equal += it->a3;
     if (less_end != first && before + less >= target) {  // (the running sum crosses inside the part below)
-      hi = static_cast<size_t>(less_end - v.begin());
+      hi = static_cast<size_t>(less_end - v);
     } else if (before + less + equal >= target) {
       return pivot;
     } else {
       before += less + equal;
-      lo = static_cast<size_t>(equal_end - v.begin());
+      lo = static_cast<size_t>(equal_end - v);
     }
   }
-  std::sort(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(hi), by_stretch);
+  std::sort(v + lo, v + hi, by_stretch);
   for (size_t i = lo; i < hi; ++i)
     if ((before += v[i].a3) >= target) return v[i].l2;
-  if (v.empty()) return 0;
-  return std::max_element(v.begin(), v.end(), by_stretch)->l2;
+  if (n == 0) return 0;
+  return std::max_element(v, v + n, by_stretch)->l2;
 }
 
 UVQuality measure_uv_quality(const Mesh& mesh) {
@@ -82,19 +84,20 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
   constexpr int kRes = 512;
   std::unique_ptr<std::atomic<unsigned char>[]> covered(new std::atomic<unsigned char>[kRes * kRes]);
   for (int i = 0; i < kRes * kRes; ++i) covered[i].store(0, std::memory_order_relaxed);
-  struct Tri {
-    double a3, auv, l2;  // 3-D area, UV area, own L2 stretch (unnormalized); a3 < 0: no stretch (no UV or 3-D area)
-  };
-  // Fan triangle slots: face f's are [first[f], first[f + 1]).
+  // Fan triangle slots: face f's are [first[f], first[f + 1]) (32-bit: fewer fan triangles than halfedges, whose
+  // indices are ints).
   const size_t nf = om.n_faces();
   // (each face's count in parallel, as from_mesh takes its offsets, then the running sum)
-  std::vector<size_t> first(nf + 1, 0);
+  std::vector<uint32_t> first(nf + 1, 0);
   parallel_each(nf, [&](size_t f) {
     const size_t n = om.valence(OpenMesh::FaceHandle(static_cast<int>(f)));
-    first[f + 1] = n >= 2 ? n - 2 : 0;
+    first[f + 1] = static_cast<uint32_t>(n >= 2 ? n - 2 : 0);
   });
   for (size_t f = 0; f < nf; ++f) first[f + 1] += first[f];
-  std::vector<Tri> tris(first[nf]);
+  // Per fan triangle: its 3-D area and own L2 stretch (unnormalized; a3 < 0: no stretch, no UV or 3-D area), the
+  // quantiles' samples in place, and apart its UV area. (BulkVector: every slot is written by the loop below.)
+  BulkVector<StretchSample> stretch(first[nf]);
+  BulkVector<double> tri_uv(first[nf]);
   struct Sums {
     double sum3 = 0, sumuv = 0, l2acc = 0, gmax = 0, angle_sum = 0;
     size_t angle_n = 0, zero_area = 0, flipped = 0;
@@ -112,8 +115,9 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
           for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(fi)))) hs.push_back(h);
           double face_uv_area = 0;
           for (size_t k = 1; k + 1 < hs.size(); ++k) {
-            Tri& slot = tris[first[fi] + k - 1];
-            slot = Tri{-1, 0, 0};
+            const size_t slot = first[fi] + k - 1;
+            stretch[slot] = StretchSample{-1, 0};
+            tri_uv[slot] = 0;
             const Vec3d p1 = om.point(om.to_vertex_handle(hs[0])), p2 = om.point(om.to_vertex_handle(hs[k])),
                         p3 = om.point(om.to_vertex_handle(hs[k + 1]));
             const Vec2d t1 = om.texcoord2D(hs[0]), t2 = om.texcoord2D(hs[k]), t3 = om.texcoord2D(hs[k + 1]);
@@ -145,7 +149,8 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
             acc.gmax = std::max(acc.gmax, G);
             acc.sum3 += a3;
             acc.sumuv += 0.5 * std::abs(auv2);
-            slot = Tri{a3, 0.5 * std::abs(auv2), std::sqrt(0.5 * (a + c))};
+            stretch[slot] = StretchSample{a3, std::sqrt(0.5 * (a + c))};
+            tri_uv[slot] = 0.5 * std::abs(auv2);
             // The third angle from the other two (a triangle's angles sum to pi, in 3-D and in UV alike, flipped or not),
             // and each change of angle by one arctangent: two a triangle instead of six.
             const Vec2d u1 = t2 - t1, u2 = t3 - t1, u3 = t3 - t2;
@@ -171,22 +176,23 @@ UVQuality measure_uv_quality(const Mesh& mesh) {
     q.l2_stretch = std::sqrt(sums.l2acc / sum3) * norm;
     q.linf_stretch = sums.gmax * norm;
     q.area_distortion = tbb::parallel_deterministic_reduce(
-                            tbb::blocked_range<size_t>(0, tris.size(), 65536), 0.0,
+                            tbb::blocked_range<size_t>(0, stretch.size(), 65536), 0.0,
                             [&](const tbb::blocked_range<size_t>& r, double ad) {
-                              for (size_t i = r.begin(); i < r.end(); ++i)
-                                if (tris[i].a3 >= 0) ad += tris[i].a3 * std::abs(std::log((tris[i].auv / sumuv) / (tris[i].a3 / sum3)));
+                              for (size_t i = r.begin(); i < r.end(); ++i) {
+                                const double a3 = stretch[i].a3;
+                                if (a3 >= 0) ad += a3 * std::abs(std::log((tri_uv[i] / sumuv) / (a3 / sum3)));
+                              }
                               return ad;
                             },
                             std::plus<double>()) /
                         sum3;
-    // Area-weighted quantiles of the per-triangle stretch (NaN stretches, which have no order, left out).
-    std::vector<StretchSample> samples;
-    samples.reserve(tris.size());
-    for (const Tri& t : tris)
-      if (t.a3 >= 0 && !std::isnan(t.l2)) samples.push_back(StretchSample{t.a3, t.l2});
-    tris = {};
-    q.l2_stretch_median = area_weighted_quantile(samples, 0.5, sum3) * norm;
-    q.l2_stretch_p95 = area_weighted_quantile(samples, 0.95, sum3) * norm;
+    // Area-weighted quantiles of the per-triangle stretch (NaN stretches, which have no order, left out): the
+    // samples with a stretch moved to the front in their order, in place (no copy of 2M of them).
+    tri_uv = {};
+    stretch.erase(std::remove_if(stretch.begin(), stretch.end(), [](const StretchSample& t) { return !(t.a3 >= 0) || std::isnan(t.l2); }),
+                  stretch.end());
+    q.l2_stretch_median = area_weighted_quantile(stretch.data(), stretch.size(), 0.5, sum3) * norm;
+    q.l2_stretch_p95 = area_weighted_quantile(stretch.data(), stretch.size(), 0.95, sum3) * norm;
   }
   if (sums.angle_n) q.mean_angle_distortion_deg = sums.angle_sum / sums.angle_n * 180.0 / M_PI;
   q.seam_length = tbb::parallel_deterministic_reduce(

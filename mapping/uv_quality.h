@@ -35,8 +35,8 @@ std::vector<double> face_l2_stretch(const Mesh& mesh);
 struct StretchSample {
   double a3, l2;
 };
-// The area-weighted p-quantile of the stretch over `v` (reordered): the stretch of the first sample, in order of
+// The area-weighted p-quantile of the stretch over v[0, n) (reordered): the stretch of the first sample, in order of
 // stretch, at which the running sum of areas reaches p * total; the largest stretch if it never does; 0 when empty.
-double area_weighted_quantile(std::vector<StretchSample>& v, double p, double total);
+double area_weighted_quantile(StretchSample* v, size_t n, double p, double total);
 
 }  // namespace texmap

@@ -188,11 +188,11 @@ TEST(UVQuality, AreaWeightedQuantileBySelectionIsTheSortedDefinition) {
           break;
         }
       std::vector<StretchSample> w = v;
-      EXPECT_EQ(area_weighted_quantile(w, p, total), expected) << n << " p " << p;
+      EXPECT_EQ(area_weighted_quantile(w.data(), w.size(), p, total), expected) << n << " p " << p;
     }
   }
   std::vector<StretchSample> none;
-  EXPECT_EQ(area_weighted_quantile(none, 0.5, 0), 0);
+  EXPECT_EQ(area_weighted_quantile(none.data(), none.size(), 0.5, 0), 0);
 }
 
 }  // namespace
