@@ -4,24 +4,29 @@
 // On the project's virtual machines the first round after the machine sat idle pays for pages the guest handed back
 // to its host (the balloon's free page reporting): run it after `sleep 3` to see that, right after another one to
 // see the warm case. The README's whole-job section quotes it.
-//   texmap_bench_first_touch [--mb 400] [--rounds 4]
+// --threads N: the block touched by N threads at once, a slice each (does first touch scale with cores here?).
+//   texmap_bench_first_touch [--mb 400] [--rounds 4] [--threads 1]
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 int main(int argc, char** argv) {
   size_t mb = 400;
-  int rounds = 4;
+  int rounds = 4, threads = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--mb")) mb = std::strtoull(argv[i + 1], nullptr, 10);
     else if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::max(1, std::atoi(argv[i + 1]));
   }
   const size_t n = mb << 20;
-  std::printf("| pages | round | first touch s | MB/s | a page's fault us | rewrite s |\n|---|---|---|---|---|---|\n");
+  std::printf("%d thread(s)\n| pages | round | first touch s | MB/s | a page's fault us | rewrite s |\n|---|---|---|---|---|---|\n", threads);
   for (bool huge : {true, false}) {
     for (int r = 0; r < rounds; ++r) {
       void* m = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -32,7 +37,15 @@ int main(int argc, char** argv) {
       char* p = static_cast<char*>(m);
       if (huge) madvise(p, n, MADV_HUGEPAGE);
       const auto t0 = std::chrono::steady_clock::now();
-      for (size_t i = 0; i < n; i += 4096) p[i] = 1;
+      {
+        std::vector<std::thread> pool;
+        const size_t pages = n / 4096;
+        for (int t = 0; t < threads; ++t)
+          pool.emplace_back([=] {
+            for (size_t i = pages * t / threads; i < pages * (t + 1) / threads; ++i) p[i * 4096] = 1;
+          });
+        for (auto& th : pool) th.join();
+      }
       const auto t1 = std::chrono::steady_clock::now();
       std::memset(p, 2, n);  // the same pages again: the cost of the memory itself, no faults
       const auto t2 = std::chrono::steady_clock::now();
