@@ -30,7 +30,7 @@ struct Sample {
   bool missed = false;     // the asked-for O-mapping missed (whatever happened next)
 };
 
-// What assign keeps of a sample, per vertex (or corner) of the soup: 40 bytes, not the 150 of a Sample with its
+// What assign keeps of a sample, per vertex (or corner) of the soup: 32 bytes, not the 150 of a Sample with its
 // gradients and landing point (the projection is memory-bound: a 2M-triangle mesh has 1M of these). The landing
 // points are kept apart, and only for surfaces with charts (a mesh target needs them per face).
 // (No default member values: the samples array is a BulkVector, sized without a pass over it; `of` sets every field.)
