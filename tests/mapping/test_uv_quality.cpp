@@ -160,11 +160,6 @@ TEST(UVQuality, MirroredFacesCountAsFlippedAndTheirBorderAsASeam) {
   EXPECT_NEAR(q.seam_length, 0.0 + n, 1e-12);
 }
 
-}  // namespace
-}  // namespace texmap
-
-namespace texmap {
-namespace {
 
 // The quantile by selection against its definition computed the plain way: sort by stretch, run the areas up, take the
 // first stretch where the running sum reaches p * total. Many ties (stretches on a coarse grid), areas that vary
@@ -195,11 +190,29 @@ TEST(UVQuality, AreaWeightedQuantileBySelectionIsTheSortedDefinition) {
   EXPECT_EQ(area_weighted_quantile(none.data(), none.size(), 0.5, 0), 0);
 }
 
-}  // namespace
-}  // namespace texmap
 
-namespace texmap {
-namespace {
+// Triangles without a stretch (UVs collapsed to a point) are left out of the quantiles, however much 3-D area they
+// have. Five unit right triangles with UVs scaled by s = 1..5 (own L2 stretch 1/s, UV area s^2/2) and fifty
+// collapsed ones: the areas 1/2 each run up over 1/5, 1/4, 1/3 to the median 1/3 and to 1 at the 95th percentile,
+// times Sander's normalization sqrt(sum UV area / sum 3-D area) = sqrt(27.5 / 2.5) = sqrt(11).
+TEST(UVQuality, TrianglesWithoutAStretchAreLeftOutOfTheQuantiles) {
+  MeshSoup s;
+  s.file = "pieces";
+  auto tri = [&](double x, double uv_scale, bool collapsed) {
+    const int a = static_cast<int>(s.positions.size());
+    s.positions.insert(s.positions.end(), {Vec3d(x, 0, 0), Vec3d(x + 1, 0, 0), Vec3d(x, 1, 0)});
+    for (const Vec2d& t : {Vec2d(0, 0), Vec2d(uv_scale, 0), Vec2d(0, uv_scale)}) s.uv_pool.push_back(collapsed ? Vec2d(0.5, 0.5) : t);
+    for (int k = 0; k < 3; ++k) s.corner_vertex.push_back(a + k), s.corner_uv.push_back(a + k);
+    s.face_offsets.push_back(static_cast<uint32_t>(s.corner_vertex.size()));
+  };
+  for (int i = 0; i < 50; ++i) tri(2.0 * i, 1, true);
+  for (int k = 1; k <= 5; ++k) tri(200.0 + 2 * k, k, false);
+  Warnings w;
+  const UVQuality q = measure_uv_quality(build_mesh(std::move(s), w));
+  EXPECT_EQ(q.zero_area_faces, 50u);
+  EXPECT_NEAR(q.l2_stretch_median, std::sqrt(11.0) / 3, 1e-12);
+  EXPECT_NEAR(q.l2_stretch_p95, std::sqrt(11.0), 1e-12);
+}
 
 // The angle change of each corner does not depend on the sizes: the scalene case above with its triangle and its UVs
 // each 1e-60 or 1e+60 times the size (a 3-D side's and a UV side's products are multiplied together) gives the same
