@@ -15,14 +15,12 @@ Centroid mesh_centroid(const PolyMesh& om) {
   if (om.n_vertices() == 0) return c;
   const auto [lo, hi] = parallel_bounds(om.n_vertices(), [&](size_t i) { return om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
   const Vec3d o = 0.5 * (lo + hi);
-  const bool closed = om.n_faces() > 0 && !parallel_any(om.n_halfedges(), [&](size_t i) {
-    return om.is_boundary(OpenMesh::HalfedgeHandle(static_cast<int>(i)));
-  });
   // Fan triangles of each face, relative to o; summed in parallel in a fixed tree of blocks (parallel_deterministic_
   // reduce with a fixed grain): the same sums, bit for bit, whatever the number of threads.
   struct Sums {
     double vol6 = 0, area2 = 0;
     Vec3d vsum{0, 0, 0}, asum{0, 0, 0};
+    size_t corners = 0;  // halfedges on the faces' loops
   };
   const Sums sums = tbb::parallel_deterministic_reduce(
       tbb::blocked_range<size_t>(0, om.n_faces(), 65536), Sums{},
@@ -32,7 +30,9 @@ Centroid mesh_centroid(const PolyMesh& om) {
           const Vec3d a = om.point(om.to_vertex_handle(h0)) - o;
           auto h = om.next_halfedge_handle(h0);
           Vec3d b = om.point(om.to_vertex_handle(h)) - o;
+          acc.corners += 2;
           for (h = om.next_halfedge_handle(h); h != h0; h = om.next_halfedge_handle(h)) {
+            ++acc.corners;
             const Vec3d cpt = om.point(om.to_vertex_handle(h)) - o;
             const double v6 = dot(a, cross(b, cpt));  // six times the signed volume of tetrahedron (o, a, b, c)
             acc.vol6 += v6;
@@ -46,9 +46,12 @@ Centroid mesh_centroid(const PolyMesh& om) {
         return acc;
       },
       [](Sums x, const Sums& y) {
-        x.vol6 += y.vol6, x.area2 += y.area2, x.vsum += y.vsum, x.asum += y.asum;
+        x.vol6 += y.vol6, x.area2 += y.area2, x.vsum += y.vsum, x.asum += y.asum, x.corners += y.corners;
         return x;
       });
+  // Closed: no boundary halfedge. Every halfedge with a face lies on that face's loop, once, so that is every
+  // halfedge lying on a loop (a count, instead of a pass over the halfedges).
+  const bool closed = om.n_faces() > 0 && sums.corners == om.n_halfedges();
   const double vol6 = sums.vol6, area2 = sums.area2;
   const Vec3d vsum = sums.vsum, asum = sums.asum;
   const double size = (hi - lo).norm();

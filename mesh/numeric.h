@@ -31,4 +31,15 @@ inline double angle_between(const Vec3d& a, const Vec3d& b) {
   return angle_between_unit(a / la, b / lb);
 }
 
+// sqrt(x^2 + y^2), without libm's hypot call where it needs none (about 20 ns a call here; a sphere's S-mapping makes
+// two for every point): the plain formula while the larger magnitude lies in 2^-500..2^500, where no square
+// overflows and a square that underflows is below the other's last bit; hypot itself outside that range, and for
+// infinities and NaN. The formula's three roundings stay within 1.5 ulp (1.15 measured by the test against long
+// double, where glibc's hypot gives 0.75): a relative 3e-16 on a radius or an angle's sine.
+inline double hypot_fast(double x, double y) {
+  const double m = std::max(std::abs(x), std::abs(y));
+  if (m < 0x1p500 && m > 0x1p-500) return std::sqrt(x * x + y * y);
+  return std::hypot(x, y);
+}
+
 }  // namespace texmap

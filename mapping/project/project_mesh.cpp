@@ -118,6 +118,25 @@ Sample sample_point(const Context<S>& cx, const Vec3d& p, const Vec3d& n, const 
   return s;
 }
 
+// Samples [b, e) of assign (per vertex, or per corner when per_corner) into cx.vertex_samples (and cx.landed).
+// Flattened: with the surface's map inlined here, the gradients it also computes (read by no caller of assign) are
+// seen to die with the Sample and are not computed (on a 2M-triangle sphere this pass is a third of the projection).
+template <class S>
+[[gnu::flatten]] void map_samples(Context<S>& cx, const Polygons& g, const std::vector<uint32_t>& face_of_corner, bool per_corner,
+                                  size_t b, size_t e) {
+  for (size_t i = b; i < e; ++i) {
+    Sample smp;
+    if (per_corner) {
+      const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
+      smp = sample_point(cx, g.P[g.cv[i]], n, S::face_dependent ? cx.face_ctx[face_of_corner[i]] : FaceContext{}, i, true);
+    } else {
+      smp = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], FaceContext{}, i, false);
+    }
+    cx.vertex_samples[i] = Stored::of(smp);
+    if (S::has_charts) cx.landed[i] = smp.q;
+  }
+}
+
 constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
 
 // Where assign writes corner UVs: `uv` in corner order, or (direct) straight into the mesh's halfedge texcoords,
@@ -159,17 +178,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) face_of_corner[k] = static_cast<uint32_t>(f);
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(known, samples.size(), 1024), [&](const auto& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) {
-      Sample smp;
-      if (per_corner) {
-        const Vec3d n = !g.CN.empty() ? g.CN[i] : g.N.empty() ? Vec3d(0, 0, 0) : g.N[g.cv[i]];
-        smp = sample_point(cx, g.P[g.cv[i]], n, S::face_dependent ? cx.face_ctx[face_of_corner[i]] : FaceContext{}, i, true);
-      } else {
-        smp = sample_point(cx, g.P[i], g.N.empty() ? Vec3d(0, 0, 0) : g.N[i], FaceContext{}, i, false);
-      }
-      samples[i] = Stored::of(smp);
-      if (S::has_charts) cx.landed[i] = smp.q;
-    }
+    map_samples(cx, g, face_of_corner, per_corner, r.begin(), r.end());
   });
   for (const auto& s : samples) {
     st.misses += s.missed, st.fallbacks += s.fell_back, st.kept += s.miss;
@@ -221,8 +230,10 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       big.resize(n);
       return big.data();
     };
-    for (size_t f = range.begin(); f < range.end(); ++f) {
-      const uint32_t b = g.offs[f], e = g.offs[f + 1], n = e - b;
+    // One face of n corners: n is the constant 3 for a triangle (most faces of most meshes; the loops over its corners
+    // unrolled) or the count itself. The same code either way.
+    auto face = [&](size_t f, uint32_t b, auto n) {
+      const uint32_t e = b + n;
       auto at = [&](uint32_t k) -> size_t { return per_corner ? k : static_cast<size_t>(g.cv[k]); };
       CornerUV* cu = scratch(cu_small, cu_big, n);
       char* skip = scratch(skip_small, skip_big, n);
@@ -319,6 +330,11 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
                 written[k][1] > (row + 1) / 2.0 + tol;
         local.outside_cell += out;
       }
+    };
+    for (size_t f = range.begin(); f < range.end(); ++f) {
+      const uint32_t b = g.offs[f], n = g.offs[f + 1] - b;
+      if (n == 3) face(f, b, std::integral_constant<uint32_t, 3>{});
+      else face(f, b, n);
     }
   });
   part.combine_each([&](const AssignStats& p) {

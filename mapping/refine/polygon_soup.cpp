@@ -19,7 +19,8 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   Polygons g;
   g.P = om.points();
   g.nv = nv;
-  g.offs.assign(nf + 1, 0);
+  g.offs.resize(nf + 1);  // (every entry written below: uninitialized, no serial memset of 8 MB on 2M faces)
+  g.offs[0] = 0;
   parallel_each(nf, [&](size_t f) { g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f))); });
   for (size_t f = 0; f < nf; ++f) g.offs[f + 1] += g.offs[f];
   const size_t nc = g.offs[nf];
@@ -390,7 +391,7 @@ Mesh to_mesh(const Mesh& in, const Polygons& g, const std::vector<Vec2d>& uv, Wa
   s.colors = g.color;
   s.color_alpha = in.attrs.color_alpha;
   s.vertex_normals = g.attr_vn;
-  s.face_offsets = g.offs;
+  s.face_offsets.assign(g.offs.begin(), g.offs.end());
   s.corner_vertex.assign(g.cv.begin(), g.cv.end());
   if (!in.groups.empty()) {  // each face keeps its input face's object, group, material and smoothing group
     std::vector<uint32_t> origin(g.faces());

@@ -18,8 +18,8 @@ struct Polygons {
   size_t nv = 0;
   std::vector<Vec3d> P_own;
   std::vector<Vec3d> N;           // per-vertex sample normals (when not per corner), or empty
-  std::vector<uint32_t> offs{0};  // face f: corners [offs[f], offs[f+1])
-  std::vector<int> cv;            // corner -> vertex
+  BulkVector<uint32_t> offs{0};   // face f: corners [offs[f], offs[f+1])
+  BulkVector<int> cv;             // corner -> vertex
   std::vector<Vec3d> CN;          // per-corner sample normals, or empty
   // Attributes carried to the output (interpolated for new vertices and corners)
   std::vector<Vec4uc> color;      // per vertex, or empty

@@ -5,6 +5,7 @@
 
 #include "mapping/project/fit_input.h"
 #include "mapping/project/project_options.h"
+#include "mesh/numeric.h"
 
 #include <cmath>
 
@@ -46,7 +47,7 @@ struct CylinderSurface {
     double rmax = 0;
     for (auto v : in.om.vertices()) {
       const Vec3d l = frame.local(in.om.point(v));
-      rmax = std::max(rmax, std::hypot(l[0], l[1]));
+      rmax = std::max(rmax, hypot_fast(l[0], l[1]));
     }
     s.R = opt.radius.value_or(rmax > 0 ? rmax : in.size);
     s.axis_eps = in.pole_eps;
@@ -60,7 +61,7 @@ struct CylinderSurface {
 
   // True when the local point is on the axis to within rounding: it has no angle.
   bool on_axis(const Vec3d& l) const {
-    return !(std::hypot(l[0], l[1]) > std::max(axis_eps, 1e-14 * std::max(R, std::abs(l[2]))));
+    return !(hypot_fast(l[0], l[1]) > std::max(axis_eps, 1e-14 * std::max(R, std::abs(l[2]))));
   }
 
   SurfaceUV map(const SurfacePoint& p, const FaceContext& = {}) const {
@@ -92,7 +93,7 @@ struct CylinderSurface {
   }
   // Radially, perpendicular to the axis. A point on the axis stays there (its theta is undefined).
   bool foot(const Vec3d& l, const FaceContext&, SurfacePoint& q) const {
-    const double rho = std::hypot(l[0], l[1]);
+    const double rho = hypot_fast(l[0], l[1]);
     q = SurfacePoint(on_axis(l) ? l : Vec3d(R * l[0] / rho, R * l[1] / rho, l[2]));
     return true;
   }

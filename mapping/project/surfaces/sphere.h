@@ -9,6 +9,7 @@
 #include "mapping/project/fit_input.h"
 #include "mapping/project/project_options.h"
 #include "mesh/diagnostics.h"
+#include "mesh/numeric.h"
 #include "mesh/parallel_each.h"
 
 #include <cmath>
@@ -56,14 +57,14 @@ struct SphereSurface {
   FaceContext face_context(const Vec3d&) const { return {}; }
 
   // On the axis (a pole direction) or at the centre, to within rounding.
-  bool on_axis(const Vec3d& l) const { return on_axis_at(std::hypot(l[0], l[1]), l[2]); }
-  bool on_axis_at(double rho, double z) const { return !(rho > std::max(axis_eps, 1e-14 * std::hypot(rho, z))); }
+  bool on_axis(const Vec3d& l) const { return on_axis_at(hypot_fast(l[0], l[1]), l[2]); }
+  bool on_axis_at(double rho, double z) const { return !(rho > std::max(axis_eps, 1e-14 * hypot_fast(rho, z))); }
   bool at_centre(const Vec3d& l) const { return !(l.norm() > axis_eps); }
 
   SurfaceUV map(const SurfacePoint& p, const FaceContext& = {}) const {
     const Vec3d& l = p.q;
     SurfaceUV s;
-    const double rho = std::hypot(l[0], l[1]);
+    const double rho = hypot_fast(l[0], l[1]);
     s.v_defined = !at_centre(l);
     s.u_defined = !on_axis_at(rho, l[2]);
     // phi from atan2 is accurate everywhere, unlike acos(z / len) near the poles.

@@ -7,6 +7,7 @@
 
 #include "mapping/project/fit_input.h"
 #include "mapping/project/project_options.h"
+#include "mesh/numeric.h"
 
 #include <cmath>
 
@@ -38,7 +39,7 @@ struct TorusSurface {
     double lo = std::numeric_limits<double>::infinity(), hi = 0;
     for (auto v : in.om.vertices()) {
       const Vec3d l = t.frame.local(in.om.point(v));
-      const double rho = std::hypot(l[0], l[1]);
+      const double rho = hypot_fast(l[0], l[1]);
       lo = std::min(lo, rho), hi = std::max(hi, rho);
     }
     // The core circle midway between the mesh's nearest and farthest distances from the axis; the tube just
@@ -48,7 +49,7 @@ struct TorusSurface {
     double tube = 0;
     for (auto v : in.om.vertices()) {
       const Vec3d l = t.frame.local(in.om.point(v));
-      tube = std::max(tube, std::hypot(std::hypot(l[0], l[1]) - t.R, l[2]));
+      tube = std::max(tube, hypot_fast(hypot_fast(l[0], l[1]) - t.R, l[2]));
     }
     t.r = opt.tube.value_or(tube > 0 ? tube : 0.25 * t.R);
     check_positive(t.r, "ProjectOptions::tube");
@@ -59,8 +60,8 @@ struct TorusSurface {
   SurfaceUV map(const SurfacePoint& p, const FaceContext& = {}) const {
     const Vec3d& l = p.q;
     SurfaceUV s;
-    const double rho = std::hypot(l[0], l[1]);
-    const double w = rho - R, tube = std::hypot(w, l[2]);
+    const double rho = hypot_fast(l[0], l[1]);
+    const double w = rho - R, tube = hypot_fast(w, l[2]);
     s.u_defined = rho > std::max(eps, 1e-14 * R);
     s.v_defined = tube > std::max(eps, 1e-14 * R);
     if (s.u_defined) {
@@ -105,7 +106,7 @@ struct TorusSurface {
   // The nearest point of the torus: toward the nearest point of the core circle. On the axis every point of the
   // core circle is nearest (u undefined; the reference direction is taken); on the core circle v is undefined.
   bool foot(const Vec3d& l, const FaceContext&, SurfacePoint& q) const {
-    const double rho = std::hypot(l[0], l[1]);
+    const double rho = hypot_fast(l[0], l[1]);
     const Vec3d core = rho > 0 ? Vec3d(R * l[0] / rho, R * l[1] / rho, 0) : Vec3d(R, 0, 0);
     const Vec3d off = l - core;
     const double len = off.norm();
