@@ -111,6 +111,16 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
     while (q < le && !obj_is_space(*q)) ++q;
     const size_t kwlen = q - kw;
     auto fail = [&](const std::string& msg) { throw MeshError(path, line, msg); };
+    // A comment after a statement's numbers ("v 1 2 3 # top", "f 1 2 3#quad", as CGAL's and other exporters' files
+    // have): the numbers end at the '#'. Names (usemtl, mtllib, o, g) may hold a '#' and are left whole. (The parallel
+    // reader sees such a line as unusual and hands the file to this one.)
+    const bool numbers_only = (kwlen == 1 && (kw[0] == 'v' || kw[0] == 'f' || kw[0] == 'l' || kw[0] == 'p')) ||
+                              (kwlen == 2 && kw[0] == 'v' && (kw[1] == 't' || kw[1] == 'n' || kw[1] == 'p'));
+    if (numbers_only)
+      if (const char* hash = static_cast<const char*>(memchr(q, '#', static_cast<size_t>(le - q)))) {
+        le = hash;
+        while (le > q && obj_is_space(le[-1])) --le;
+      }
 
     if (kwlen == 1 && kw[0] == 'v') {
       double x[7];

@@ -35,7 +35,7 @@ Tokens tokenize(std::string_view data) {
     if (c == ' ' || c == '\t' || c == '\r') { ++p; continue; }
     if (c == '#') { while (p < end && *p != '\n') ++p; continue; }
     const char* b = p;
-    while (p < end && !(*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
+    while (p < end && !(*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == '#')) ++p;  // "0#red": a number, then a comment
     t.tok.emplace_back(b, p);
     t.line.push_back(ln);
   }
@@ -91,7 +91,7 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
   if (nv < 0 || nf < 0) throw MeshError(path, line_at(i - 1), "negative element count");
   const size_t remaining = t.tok.size() - i;
   // Divided rather than multiplied: counts near the integer limit must not wrap around the check.
-  const size_t per_vertex = 3 + (has_n ? 3 : 0) + (has_c ? 4 : 0);
+  const size_t per_vertex = 3 + (has_n ? 3 : 0) + (has_c ? 3 : 0);  // (a colour is RGB or RGBA: at least 3)
   if (static_cast<unsigned long long>(nv) > remaining / per_vertex ||
       static_cast<unsigned long long>(nf) > (remaining - static_cast<size_t>(nv) * per_vertex) / 4)
     throw MeshError(path, line_at(i - 1), "header says " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
@@ -107,14 +107,25 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
       s.vertex_normals.emplace_back(a, b, c);
     }
     if (has_c) {
+      // COFF colours: r g b a (Geomview), or r g b (CGAL's and MeshLab's files), as 0..1 floats or 0..255 integers.
+      // Which one is told by the values left on the vertex's line: 4 or 3 (taking 4 from an RGB file would read the
+      // next vertex's x as this one's alpha, and every vertex after it shifted). A colour on a line of its own after
+      // the position is read as RGBA.
+      const long at = t.line[i - 1];  // the line of the vertex's last number
+      size_t left = 0;
+      while (i + left < t.tok.size() && t.line[i + left] == at) ++left;
+      if (left != 0 && left != 3 && left != 4)
+        throw MeshError(path, at, "a COFF vertex needs 3 (RGB) or 4 (RGBA) colour values after its position; this line has " +
+                                      std::to_string(left));
+      const int nc = left == 3 ? 3 : 4;
       double c[4] = {0, 0, 0, 1};
-      // COFF colours: r g b a, as 0..1 floats or 0..255 integers.
-      for (int k = 0; k < 4; ++k) c[k] = real("a colour");
-      const bool bytes = c[0] > 1 || c[1] > 1 || c[2] > 1 || c[3] > 1;
+      for (int k = 0; k < nc; ++k) c[k] = real("a colour");
+      const bool bytes = c[0] > 1 || c[1] > 1 || c[2] > 1 || (nc == 4 && c[3] > 1);
+      if (nc == 3 && bytes) c[3] = 255;
       Vec4uc col;
       for (int k = 0; k < 4; ++k) col[k] = static_cast<unsigned char>(std::lround(std::clamp(bytes ? c[k] : c[k] * 255, 0.0, 255.0)));
       s.colors.push_back(col);
-      s.color_alpha = true;
+      if (nc == 4) s.color_alpha = true;
     }
   }
   for (long long f = 0; f < nf; ++f) {

@@ -75,6 +75,56 @@ TEST(ObjReader, VertexColoursAndWhitespaceVariants) {
   EXPECT_EQ(m.om.color(OpenMesh::VertexHandle(2)), Vec4uc(0, 0, 255, 255));
 }
 
+// A comment after a statement's numbers ("v 1 2 3 # top", "f 1 2 3#quad") ends them: the file reads as the same file
+// without the comments, small (the serial reader) and past the parallel reader's size (which hands such a file to
+// the serial one). A '#' in a name is part of it.
+TEST(ObjReader, CommentsAfterNumbersEndThem) {
+  for (int n : {3, 420}) {  // 420 x 420 vertices with UVs: over 4 MB of text
+    std::string plain, commented;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::string v = "v " + std::to_string(i * 0.25) + " " + std::to_string(j * 0.5) + " 0";
+        plain += v + "\n";
+        commented += v + ((i + j) % 2 ? " # vertex\n" : "#v\n");
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::string vt = "vt " + std::to_string(i / double(n)) + " " + std::to_string(j / double(n));
+        plain += vt + "\n";
+        commented += vt + " #uv\n";
+      }
+    plain += "usemtl m#1\n";
+    commented += "usemtl m#1\n";
+    for (int j = 0; j + 1 < n; ++j)
+      for (int i = 0; i + 1 < n; ++i) {
+        const int a = j * n + i + 1, b = a + 1, c = a + n + 1, d = a + n;
+        auto corner = [](int k) { return std::to_string(k) + "/" + std::to_string(k); };
+        const std::string f1 = "f " + corner(a) + " " + corner(b) + " " + corner(c), f2 = "f " + corner(a) + " " + corner(c) + " " + corner(d);
+        plain += f1 + "\n" + f2 + "\n";
+        commented += f1 + "#lower\n" + f2 + "\t# upper\n";
+      }
+    if (n > 3) {
+      ASSERT_GT(commented.size(), size_t(4) << 20);
+    }
+    const Mesh a = read_text_obj(plain), b = read_text_obj(commented);
+    ASSERT_EQ(a.om.n_vertices(), size_t(n) * n);
+    ASSERT_EQ(b.om.n_vertices(), a.om.n_vertices());
+    ASSERT_EQ(b.om.n_faces(), a.om.n_faces());
+    ASSERT_TRUE(b.attrs.corner_uvs);
+    for (auto v : a.om.vertices()) ASSERT_EQ(b.om.point(v), a.om.point(v)) << v.idx();
+    for (auto f : a.om.faces()) {
+      auto hb = b.om.fh_range(f).begin();
+      for (auto h : a.om.fh_range(f)) {
+        ASSERT_EQ(b.om.to_vertex_handle(*hb), a.om.to_vertex_handle(h)) << f.idx();
+        ASSERT_EQ(b.om.texcoord2D(*hb), a.om.texcoord2D(h)) << f.idx();
+        ++hb;
+      }
+    }
+    ASSERT_EQ(b.groups.names[FaceGroups::Material].size(), 1u);
+    EXPECT_EQ(b.groups.names[FaceGroups::Material][0], "m#1");
+  }
+}
+
 TEST(ObjReader, RandomDoublesRoundTripExactly) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
