@@ -538,6 +538,9 @@ void write_drc(const Mesh& mesh, const std::string& path, const WriteOptions& op
   check_bits(opt.draco_normal_bits, "normal");
   if (opt.draco_speed < 0 || opt.draco_speed > 10) throw UsageError(field("WriteOptions::draco_speed") + " must be 0..10");
   const PolyMesh& om = mesh.om;
+  // (Draco's own words for this were "All triangles are degenerate", after the encoding was tried.)
+  if (om.n_faces() == 0)
+    throw MeshError(path, "the mesh has no faces, and Draco's mesh encoding needs them (a point cloud: write .ply or .obj)");
   check_float_range(mesh, path, opt);
   size_t extra = 0;
   const auto tris = fan_triangles(om, extra);

@@ -233,5 +233,25 @@ TEST(RoundTrip, FailedWriteLeavesNoFileAndKeepsOldOne) {
   EXPECT_THROW(write_mesh(m, d.file("nofolder/x.obj")), MeshError);
 }
 
+// A point cloud (CGAL's points_3/*.ply) to Draco: refused before encoding, saying why, and nothing written; PLY
+// keeps its points.
+TEST(RoundTrip, PointCloudToDracoIsRefusedByName) {
+  test::TempDir d;
+  Mesh m;
+  for (int i = 0; i < 5; ++i) m.om.add_vertex(Vec3d(i, i * i, 0.5));
+  try {
+    write_mesh(m, d.file("c.drc"));
+    ADD_FAILURE() << "written";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("no faces"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(test::file_exists(d.file("c.drc")));
+  write_mesh(m, d.file("c.ply"));
+  Warnings w;
+  const Mesh back = read_mesh(d.file("c.ply"), w);
+  ASSERT_EQ(back.om.n_vertices(), 5u);
+  EXPECT_EQ(back.om.point(OpenMesh::VertexHandle(3)), Vec3d(3, 9, 0.5));
+}
+
 }  // namespace
 }  // namespace texmap
