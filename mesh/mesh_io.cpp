@@ -31,6 +31,10 @@ const char* format_name(MeshFormat f) {
 
 MeshSoup read_soup(const std::string& path, Warnings& warnings) {
   const MeshFormat f = format_of(path);
+  // An empty file says so in every format (each reader's own words were about a missing header or a header too short).
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw MeshError(path, "the file is empty (0 bytes)");
   MeshSoup soup;
   switch (f) {
     case MeshFormat::OBJ: soup = read_obj_soup(path, warnings); break;
