@@ -11,7 +11,8 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(cmake g++ make ccache pkg-config
   libopenmesh-dev libcgal-dev libosd-dev libopenimageio-dev openimageio-tools libdraco-dev draco
   libtbb-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev
-  libembree-dev libfmt-dev gnuplot-nox clang libclang-rt-14-dev snakemake parallel nodejs blender)
+  libembree-dev libfmt-dev gnuplot-nox clang libclang-rt-14-dev snakemake parallel nodejs blender
+  libcgal-demo openscad-testing-data)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

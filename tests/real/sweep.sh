@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Real public meshes through the CLI: every mesh, point cloud and polygon soup of Debian's libcgal-demo data (154
+# files: scans, CAD parts, files with comments and colours) and OpenSCAD's STL test files, through info, five
+# projections, refinement, displace, bump, envmap, solid, preview and conversion to PLY, Draco, GLB and OBJ.
+# Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
+# exit code, a silent failure or a half-written output fails the sweep. Prints the count of each exit code and every
+# distinct error message; exits 1 on any failure.
+#   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo and openscad-testing-data)
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-build}
+T=$(cd "$build" && pwd)/cli/texmap
+H=$here/../../data/height.png
+cgal=/usr/share/doc/libcgal-demo/data.tar.gz
+scad=/usr/share/openscad/testdata/stl
+[ -f "$cgal" ] || { echo "sweep: install Debian's libcgal-demo first" >&2; exit 1; }
+[ -d "$scad" ] || { echo "sweep: install Debian's openscad-testing-data first" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+tar xzf "$cgal" -C "$work"
+mkdir -p "$work/out"
+failures=0
+: > "$work/codes"
+: > "$work/errors"
+# run NAME OUTPUT COMMAND...: OUTPUT is the file the command would write ('-' for none).
+run() {
+  local name=$1 output=$2
+  shift 2
+  [ "$output" = - ] || rm -f "$output"
+  timeout 300 "$@" > "$work/stdout" 2> "$work/stderr"
+  local rc=$?
+  echo "$rc" >> "$work/codes"
+  if [ "$rc" -gt 2 ]; then
+    echo "FAIL (exit $rc) $name: $*"; tail -3 "$work/stderr"; failures=$((failures + 1))
+  elif [ "$rc" -ne 0 ]; then
+    if ! grep -q "^texmap: error: " "$work/stderr"; then
+      echo "FAIL (exit $rc without a message) $name: $*"; failures=$((failures + 1))
+    fi
+    if [ "$output" != - ] && [ -e "$output" ]; then
+      echo "FAIL (exit $rc left $output) $name: $*"; failures=$((failures + 1))
+    fi
+    grep -m1 "^texmap: error: " "$work/stderr" | sed "s|$work/||; s|/usr/share/openscad/testdata/||" >> "$work/errors"
+  fi
+}
+o=$work/out
+files=$(find "$work/data" "$scad" -type f \( -name "*.off" -o -name "*.obj" -o -name "*.ply" -o -name "*.stl" \) | sort)
+for f in $files; do
+  b=$(basename "$f")
+  run "$b info" - "$T" info "$f"
+  for s in sphere cylinder box plane torus; do run "$b $s" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto $s; done
+  run "$b via normal" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --via normal
+  run "$b via centroid" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto cylinder --via centroid --axis auto
+  run "$b refine" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --max-uv-error 1e-3 --max-faces 400000
+  for e in ply drc glb obj; do run "$b to $e" "$o/c.$e" "$T" -q convert "$f" "$o/c.$e"; done
+  # The heavier commands on the files up to 1.5 MB (all but the largest scans).
+  if [ "$(stat -c %s "$f")" -le 1500000 ]; then
+    run "$b displace" "$o/d.obj" "$T" -q displace "$f" -o "$o/d.obj" --map "$H" --scale 0.01 --onto sphere --max-faces 300000
+    run "$b bump" "$o/b.obj" "$T" -q bump "$f" -o "$o/b.obj" --map "$H" --onto cylinder
+    run "$b envmap" "$o/e.obj" "$T" -q envmap "$f" -o "$o/e.obj" --map "$H" --layout latlong --eye 10,10,10
+    run "$b solid" "$o/s.ply" "$T" -q solid "$f" -o "$o/s.ply"
+    run "$b preview" "$o/v.png" "$T" -q preview "$f" -o "$o/v.png"
+  fi
+done
+echo "files: $(echo "$files" | wc -l); runs by exit code:"
+sort "$work/codes" | uniq -c
+echo "errors (each distinct message once, numbers as N):"
+sed 's/[0-9]\+/N/g' "$work/errors" | sort | uniq -c | sort -rn
+[ "$failures" -eq 0 ] || { echo "sweep: $failures failures" >&2; exit 1; }
