@@ -468,6 +468,10 @@ MeshSoup read_gltf_soup(const std::string& path, Warnings& warnings) {
 }
 
 void write_gltf(const Mesh& mesh, const std::string& path, const WriteOptions& opt, WriteReport& report) {
+  // texmap's glTF is triangle primitives (as its reader reads them): a mesh of points alone would be a scene with
+  // no meshes (the Khronos validator's EMPTY_ENTITY) and the points lost.
+  if (mesh.om.n_faces() == 0)
+    throw MeshError(path, "the mesh has no faces, and glTF triangle primitives need them (a point cloud: write .ply or .obj)");
   const std::string name = std::filesystem::path(mesh.source.empty() ? path : mesh.source).stem().string();
   // The scene lives only for this write: it refers to the mesh instead of copying it.
   const WriteReport r = GltfScene::single(std::shared_ptr<const Mesh>(&mesh, [](const Mesh*) {}), name).write(path, opt);

@@ -233,19 +233,23 @@ TEST(RoundTrip, FailedWriteLeavesNoFileAndKeepsOldOne) {
   EXPECT_THROW(write_mesh(m, d.file("nofolder/x.obj")), MeshError);
 }
 
-// A point cloud (CGAL's points_3/*.ply) to Draco: refused before encoding, saying why, and nothing written; PLY
-// keeps its points.
-TEST(RoundTrip, PointCloudToDracoIsRefusedByName) {
+// A point cloud (CGAL's points_3/*.ply) to Draco or glTF: refused before writing, saying why, and nothing written
+// (glTF used to get a scene without meshes, which the Khronos validator rejects, and the points were lost); PLY keeps
+// its points.
+TEST(RoundTrip, PointCloudToDracoOrGltfIsRefusedByName) {
   test::TempDir d;
   Mesh m;
   for (int i = 0; i < 5; ++i) m.om.add_vertex(Vec3d(i, i * i, 0.5));
-  try {
-    write_mesh(m, d.file("c.drc"));
-    ADD_FAILURE() << "written";
-  } catch (const MeshError& e) {
-    EXPECT_NE(std::string(e.what()).find("no faces"), std::string::npos) << e.what();
+  for (const char* name : {"c.drc", "c.glb", "c.gltf"}) {
+    try {
+      write_mesh(m, d.file(name));
+      ADD_FAILURE() << name << " written";
+    } catch (const MeshError& e) {
+      EXPECT_NE(std::string(e.what()).find("no faces"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(test::file_exists(d.file(name))) << name;
   }
-  EXPECT_FALSE(test::file_exists(d.file("c.drc")));
+  EXPECT_FALSE(test::file_exists(d.file("c.bin")));
   write_mesh(m, d.file("c.ply"));
   Warnings w;
   const Mesh back = read_mesh(d.file("c.ply"), w);

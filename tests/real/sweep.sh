@@ -3,8 +3,9 @@
 # files: scans, CAD parts, files with comments and colours) and OpenSCAD's STL test files, through info, five
 # projections, refinement, displace, bump, envmap, solid, preview and conversion to PLY, Draco, GLB and OBJ.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
-# exit code, a silent failure or a half-written output fails the sweep. Prints the count of each exit code and every
-# distinct error message; exits 1 on any failure.
+# exit code, a silent failure or a half-written output fails the sweep, and so does any GLB it wrote that the Khronos
+# glTF Validator finds an error or a warning in. Prints the count of each exit code and every distinct error message;
+# exits 1 on any failure.
 #   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo and openscad-testing-data)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,8 +19,9 @@ scad=/usr/share/openscad/testdata/stl
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
-mkdir -p "$work/out"
+mkdir -p "$work/out" "$work/glb"
 failures=0
+nglb=0
 : > "$work/codes"
 : > "$work/errors"
 # run NAME OUTPUT COMMAND...: OUTPUT is the file the command would write ('-' for none).
@@ -52,6 +54,7 @@ for f in $files; do
   run "$b via centroid" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto cylinder --via centroid --axis auto
   run "$b refine" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --max-uv-error 1e-3 --max-faces 400000
   for e in ply drc glb obj; do run "$b to $e" "$o/c.$e" "$T" -q convert "$f" "$o/c.$e"; done
+  [ -f "$o/c.glb" ] && mv "$o/c.glb" "$work/glb/$(printf '%04d' "$((++nglb))")_${b//[^A-Za-z0-9._-]/_}.glb"
   # The heavier commands on the files up to 1.5 MB (all but the largest scans).
   if [ "$(stat -c %s "$f")" -le 1500000 ]; then
     run "$b displace" "$o/d.obj" "$T" -q displace "$f" -o "$o/d.obj" --map "$H" --scale 0.01 --onto sphere --max-faces 300000
@@ -65,4 +68,18 @@ echo "files: $(echo "$files" | wc -l); runs by exit code:"
 sort "$work/codes" | uniq -c
 echo "errors (each distinct message once, numbers as N):"
 sed 's/[0-9]\+/N/g' "$work/errors" | sort | uniq -c | sort -rn
+# Every GLB written above through the Khronos glTF Validator (npm gltf-validator under node, as
+# tests/tools/gltf_validator.sh): any error or warning fails the sweep. Skipped, saying so, without node or the registry.
+if command -v node >/dev/null && command -v npm >/dev/null &&
+  (cd "$work" && npm install --silent --no-audit --no-fund gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1); then
+  cp "$here/../tools/gltf_validate.js" "$work/"
+  if (cd "$work" && node gltf_validate.js glb/*.glb > validator.log 2>&1); then
+    echo "glTF validator: $(ls "$work"/glb/*.glb | wc -l) GLB files, no errors or warnings"
+  else
+    grep -v ": 0 errors, 0 warnings" "$work/validator.log" | head -40
+    failures=$((failures + 1))
+  fi
+else
+  echo "glTF validator: no node/npm or registry: not run"
+fi
 [ "$failures" -eq 0 ] || { echo "sweep: $failures failures" >&2; exit 1; }
