@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Real public meshes through the CLI: every mesh, point cloud and polygon soup of Debian's libcgal-demo data (154
 # files: scans, CAD parts, files with comments and colours) and OpenSCAD's STL test files, through info, five
-# projections, refinement, displace, bump, envmap, solid, preview and conversion to PLY, Draco, GLB and OBJ.
+# projections, refinement, displace, bump, envmap, solid, preview, patch, bake and conversion to PLY, Draco, GLB and
+# OBJ.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
 # exit code, a silent failure or a half-written output fails the sweep, and so does any GLB it wrote that the Khronos
 # glTF Validator finds an error or a warning in. Prints the count of each exit code and every distinct error message;
@@ -62,6 +63,11 @@ for f in $files; do
     run "$b envmap" "$o/e.obj" "$T" -q envmap "$f" -o "$o/e.obj" --map "$H" --layout latlong --eye 10,10,10
     run "$b solid" "$o/s.ply" "$T" -q solid "$f" -o "$o/s.ply"
     run "$b preview" "$o/v.png" "$T" -q preview "$f" -o "$o/v.png"
+    run "$b patch" "$o/t.obj" "$T" -q patch "$f" -o "$o/t.obj"
+    # Bake from the mesh itself onto its own sphere projection (a low mesh with UVs and the high one in place).
+    rm -f "$o"/bk_*
+    run "$b bake low" "$o/lo.obj" "$T" -q project "$f" -o "$o/lo.obj" --onto sphere
+    [ -f "$o/lo.obj" ] && run "$b bake" "$o/bk_normal.png" "$T" -q bake "$o/lo.obj" --high "$f" -o "$o/bk" --size 64 --maps normal,height,ao
   fi
 done
 echo "files: $(echo "$files" | wc -l); runs by exit code:"
