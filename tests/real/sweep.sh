@@ -50,11 +50,21 @@ files=$(find "$work/data" "$scad" -type f \( -name "*.off" -o -name "*.obj" -o -
 for f in $files; do
   b=$(basename "$f")
   run "$b info" - "$T" info "$f"
+  grep -E "^(vertices|faces) " "$work/stdout" > "$work/counts0"
   for s in sphere cylinder box plane torus; do run "$b $s" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto $s; done
   run "$b via normal" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --via normal
   run "$b via centroid" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto cylinder --via centroid --axis auto
   run "$b refine" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --max-uv-error 1e-3 --max-faces 400000
   for e in ply drc glb obj; do run "$b to $e" "$o/c.$e" "$T" -q convert "$f" "$o/c.$e"; done
+  # What PLY and OBJ wrote reads back with the input's vertex and face counts (no element lost or added on the way).
+  for e in ply obj; do
+    [ -f "$o/c.$e" ] || continue
+    "$T" info "$o/c.$e" 2>/dev/null | grep -E "^(vertices|faces) " > "$work/counts1"
+    if ! cmp -s "$work/counts0" "$work/counts1"; then
+      echo "FAIL ($e reads back other counts) $b: $(tr '\n' ' ' < "$work/counts0") against $(tr '\n' ' ' < "$work/counts1")"
+      failures=$((failures + 1))
+    fi
+  done
   [ -f "$o/c.glb" ] && mv "$o/c.glb" "$work/glb/$(printf '%04d' "$((++nglb))")_${b//[^A-Za-z0-9._-]/_}.glb"
   # The heavier commands on the files up to 1.5 MB (all but the largest scans).
   if [ "$(stat -c %s "$f")" -le 1500000 ]; then
