@@ -49,8 +49,9 @@ Centroid mesh_centroid(const PolyMesh& om) {
         x.vol6 += y.vol6, x.area2 += y.area2, x.vsum += y.vsum, x.asum += y.asum, x.corners += y.corners;
         return x;
       });
-  // Closed: no boundary halfedge. Every halfedge with a face lies on that face's loop, once, so that is every
-  // halfedge lying on a loop (a count, instead of a pass over the halfedges).
+  // Closed: no boundary halfedge, i.e. every halfedge has a face. A halfedge with a face lies on that face's loop and
+  // on no other, so the loops' lengths sum to n_halfedges exactly when the mesh is closed (a count, instead of a pass
+  // over the halfedges).
   const bool closed = om.n_faces() > 0 && sums.corners == om.n_halfedges();
   const double vol6 = sums.vol6, area2 = sums.area2;
   const Vec3d vsum = sums.vsum, asum = sums.asum;

@@ -86,9 +86,7 @@ echo "errors (each distinct message once, numbers as N):"
 sed 's/[0-9]\+/N/g' "$work/errors" | sort | uniq -c | sort -rn
 # Every GLB written above through the Khronos glTF Validator (npm gltf-validator under node, as
 # tests/tools/gltf_validator.sh): any error or warning fails the sweep. Skipped, saying so, without node or the registry.
-if command -v node >/dev/null && command -v npm >/dev/null &&
-  (cd "$work" && npm install --silent --no-audit --no-fund gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1); then
-  cp "$here/../tools/gltf_validate.js" "$work/"
+if "$here/../tools/gltf_validator_setup.sh" "$work" 2>/dev/null; then
   if (cd "$work" && node gltf_validate.js glb/*.glb > validator.log 2>&1); then
     echo "glTF validator: $(ls "$work"/glb/*.glb | wc -l) GLB files, no errors or warnings"
   else

@@ -10,8 +10,7 @@ build=$(cd "${1:-build}" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-command -v node >/dev/null && command -v npm >/dev/null || { echo "gltf_validator: no node/npm: skipped"; exit 77; }
-npm install --silent --no-audit --no-fund gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1 || { echo "gltf_validator: npm install failed: skipped"; exit 77; }
+"$here/gltf_validator_setup.sh" "$work" 2>"$work/why" || { echo "gltf_validator: $(cat "$work/why"): skipped"; exit 77; }
 t="$build/cli/texmap"
 scene="$root/tests/fuzz/corpus/gltf/blender_scene_draco.glb"
 "$t" -q convert "$root/data/sphere.obj" sphere.gltf
@@ -28,6 +27,5 @@ oiiotool --pattern checker:width=8:height=8 64x64 1 -o height.png >/dev/null 2>&
 "$t" -q convert "$root/tests/fuzz/corpus/gltf/triangle_data_uri.gltf" triangle.glb
 printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\no Left\nusemtl Wood\nf 1 2 3 4\no Right\nusemtl Stone\nf 2 5 6 3\n' > groups.obj
 "$t" -q convert groups.obj groups.gltf
-cp "$here/gltf_validate.js" .
 node gltf_validate.js sphere.gltf sphere.glb sphere_draco.glb cylinder_rgb.glb projected.gltf scene_box.glb scene_sphere.gltf \
   scene_draco.glb scene_bumped.glb scene_plain.gltf triangle.glb groups.gltf
