@@ -22,7 +22,7 @@ namespace texmap::cli {
 namespace {
 
 struct BakeCli {
-  std::string low, high, cage, high_map, preview, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report;
+  std::string low, high, cage, high_map, preview, prefix, maps = "normal,height", size = "1024", space = "tangent", green = "up", report, wrap;
   int bits = 8;
   // --max-front, --max-rear, --cage-offset, --samples, --gutter, --ao-rays, --ao-distance and --seed, bound to the
   // library's options (and their defaults); the runner fills the maps, the size, the frames and the meshes.
@@ -94,7 +94,8 @@ Runner add_bake_command(CLI::App& app) {
       "mesh within --ao-distance); color = the high mesh's vertex colours at the hit, or its --high-map texture at\n"
       "the hit's UV. Charts are dilated by --gutter\n"
       "texels. UDIM: UVs beyond 0..1 in whole tiles give one image per tile, PREFIX_MAP.TILE.ext with TILE = 1001 +\n"
-      "u_tile + 10 v_tile.");
+      "u_tile + 10 v_tile. Seams: UVs from texmap project --onto sphere, cylinder or torus repeat along u (torus: and v); bake\n"
+      "them with --wrap periodic,clamp (torus: periodic) so the faces across the seam fill both edges of the map.");
   sub->add_option("low", c->low, "The simple mesh, with UVs")->required();
   sub->add_option("--high", c->high, "The detailed mesh (a sculpt, a scan)")->required();
   sub->add_option("-o,--output", c->prefix, "Prefix of the maps written: PREFIX_height.exr, PREFIX_normal.png, ...")->required();
@@ -116,6 +117,15 @@ Runner add_bake_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"up", "down"}));
   sub->add_option("--samples", c->opt.samples, "N x N rays per texel, averaged")->capture_default_str()->check(CLI::Range(1, 16));
   sub->add_option("--gutter", c->opt.gutter, "Texels of dilation around every chart")->capture_default_str()->check(CLI::Range(0, 1024));
+  sub->add_option("--wrap", c->wrap,
+                 "periodic | clamp, or U_MODE,V_MODE: periodic = LOW's UVs repeat along that axis (as texmap project --onto sphere or "
+                 "cylinder makes u, torus u and v: a face across the seam reaches past 0 or 1), so such faces bake on both edges "
+                 "of the map, the gutter wraps and there are no UDIM tiles along it; clamp (default) = UVs beyond 0..1 are UDIM tiles")
+      ->check([](const std::string& s) {
+        for (const std::string& m : {s.substr(0, s.find(',')), s.find(',') == std::string::npos ? s : s.substr(s.find(',') + 1)})
+          if (m != "periodic" && m != "clamp") return std::string("each of U_MODE,V_MODE is periodic or clamp");
+        return std::string();
+      });
   sub->add_option("--bits", c->bits, "8 or 16-bit PNG for normal, ao and color; 32 = float EXR for every map")
       ->capture_default_str()->check(CLI::IsMember({8, 16, 32}));
   sub->add_option("--ao-rays", c->opt.ao_rays, "Rays per sample for ao")->capture_default_str()->check(CLI::Range(1, 65536));
@@ -133,6 +143,10 @@ Runner add_bake_command(CLI::App& app) {
     if (!c->cage.empty() && c->opt.cage_offset >= 0) throw UsageError("--cage and --cage-offset: give one");
     o.tangent_space = c->space == "tangent";
     o.green_up = c->green == "up";
+    TextureCli wrap_text;
+    wrap_text.wrap = c->wrap;
+    const WrapMode wrap = parse_wrap(wrap_text, WrapMode{});
+    o.wrap = UvWrap{wrap.u == Wrap::Periodic, wrap.v == Wrap::Periodic};
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};
     IoPlan plan;
@@ -157,7 +171,7 @@ Runner add_bake_command(CLI::App& app) {
       o.high_map = high_map.get();
     }
     // UDIM: the tiles the UVs reach name the files; every one is checked against the inputs before the bake.
-    const std::vector<int> tiles = udim_tiles(low);
+    const std::vector<int> tiles = udim_tiles(low, o.wrap);
     if (!(tiles.size() == 1 && tiles[0] == 1001)) {
       IoPlan tiled;
       tiled.read("low", c->low).read("--high", c->high).read("--cage", c->cage).read("--high-map", c->high_map).write_json("--report", c->report).write_image("--preview", c->preview);
@@ -191,7 +205,8 @@ Runner add_bake_command(CLI::App& app) {
                  std::to_string(rep.overlapping_faces) + " triangles overlap): each keeps the later triangle's sample");
     if (rep.uv_outside)
       print_info("warning: " + std::to_string(rep.uv_outside) + " low triangle(s) reach out of their UDIM tile (baked clipped to the tile of "
-                 "their UV centroid) or lie in none (u below 0 or beyond 10, v below 0)");
+                 "their UV centroid) or lie in none (u below 0 or beyond 10, v below 0)" +
+                 std::string(o.wrap.u ? "" : "; UVs that repeat across a seam (texmap project --onto sphere, cylinder, torus) bake whole with --wrap periodic,clamp"));
     if (rep.tiles.size() > 1 || (rep.tiles.size() == 1 && rep.tiles[0] != 1001)) {
       std::string list;
       for (int t : rep.tiles) list += (list.empty() ? "" : ", ") + std::to_string(t);
@@ -216,6 +231,7 @@ Runner add_bake_command(CLI::App& app) {
             }
       PreviewCli p;
       if (!worn.empty()) p.texture = worn;
+      if (!c->wrap.empty()) p.tex.wrap = c->wrap;
       write_preview(low, c->preview, p);
     }
     const auto t3 = std::chrono::steady_clock::now();
@@ -230,12 +246,14 @@ Runner add_bake_command(CLI::App& app) {
                    {"max_rear", rep.max_rear}, {"cage_offset", rep.cage_offset}, {"texels_covered", rep.texels_covered},
                    {"hits", rep.hits}, {"misses", rep.misses}, {"texels_dilated", rep.texels_dilated}, {"gutter", o.gutter},
                    {"uv_outside_faces", rep.uv_outside}, {"mirrored_faces", rep.mirrored_faces}, {"overlapping_texels", rep.overlapping_texels},
-                   {"overlapping_faces", rep.overlapping_faces}, {"space", c->space}};
+                   {"overlapping_faces", rep.overlapping_faces}, {"space", c->space},
+                   {"wrap", {o.wrap.u ? "periodic" : "clamp", o.wrap.v ? "periodic" : "clamp"}}};
       if (o.tangent_space) j["bake"]["green"] = c->green;
       if (o.maps & BakeAO) j["bake"]["ao"] = {{"rays", o.ao_rays}, {"distance", rep.ao_distance}, {"seed", o.seed}};
       if (o.maps & BakeHeight) {
         j["bake"]["height_range"] = {rep.height_min, rep.height_max};
-        j["bake"]["rebuild"] = "texmap displace " + c->low + " --map " + map_path(c->prefix, "height", c->bits) + " --scale 1 --midlevel 0";
+        j["bake"]["rebuild"] = "texmap displace " + c->low + " --map " + map_path(c->prefix, "height", c->bits) + " --scale 1 --midlevel 0" +
+                                (c->wrap.empty() ? std::string() : " --wrap " + c->wrap);
       }
       j["seconds"] = {{"read", sec(t0, t1)}, {"bake", sec(t1, t2)}, {"write", sec(t2, t3)}};
       write_report(j, c->report);

@@ -5,13 +5,13 @@
 
 namespace texmap {
 
-int udim_tile(double u, double v) {
-  const double tu = std::floor(u), tv = std::floor(v);
+int udim_tile(double u, double v, UvWrap wrap) {
+  const double tu = wrap.u ? (std::isfinite(u) ? 0.0 : NAN) : std::floor(u), tv = wrap.v ? (std::isfinite(v) ? 0.0 : NAN) : std::floor(v);
   if (!(tu >= 0 && tu <= 9 && tv >= 0 && tv < 1000)) return -1;
   return 1001 + static_cast<int>(tu) + 10 * static_cast<int>(tv);
 }
 
-std::vector<int> udim_tiles(const Mesh& mesh) {
+std::vector<int> udim_tiles(const Mesh& mesh, UvWrap wrap) {
   std::vector<int> tiles;
   if (!mesh.attrs.corner_uvs) return {1001};
   std::vector<Vec2d> uv;
@@ -20,7 +20,7 @@ std::vector<int> udim_tiles(const Mesh& mesh) {
     for (auto h : mesh.om.fh_range(f)) uv.push_back(mesh.om.texcoord2D(h));
     for (size_t k = 1; k + 1 < uv.size(); ++k) {
       const Vec2d c = (uv[0] + uv[k] + uv[k + 1]) / 3.0;
-      const int t = udim_tile(c[0], c[1]);
+      const int t = udim_tile(c[0], c[1], wrap);
       if (t > 0) tiles.push_back(t);
     }
   }

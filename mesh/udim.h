@@ -9,10 +9,17 @@
 
 namespace texmap {
 
+// UVs periodic along u and/or v (as a sphere, cylinder or torus projection makes them: a face across the seam reaches
+// past 0 or 1 and means the same texels one period over). A periodic axis has no tiles: its coordinate is taken
+// modulo 1.
+struct UvWrap {
+  bool u = false, v = false;
+};
+
 // The tile holding (u, v), with (u, v) inside it in [0, 1); -1 when u is outside 0..10 or v below 0 (no tile).
-int udim_tile(double u, double v);
+int udim_tile(double u, double v, UvWrap wrap = {});
 // The tiles a mesh's faces use, each triangle (fan) by its UV centroid, ascending; {1001} when it has none.
-std::vector<int> udim_tiles(const Mesh& mesh);
+std::vector<int> udim_tiles(const Mesh& mesh, UvWrap wrap = {});
 // A file name pattern with <UDIM>, <UVTILE> (u<U>_v<V>, 1-based) or <u>_<v> (0-based) replaced for `tile`;
 // the pattern itself when it holds none of them.
 std::string udim_file(const std::string& pattern, int tile);

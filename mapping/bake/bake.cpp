@@ -158,39 +158,62 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
 
   // ---- UDIM tiles: a triangle belongs to the tile of its UV centroid, 1001 + u_tile + 10 v_tile (u_tile 0..9,
   // v_tile >= 0); one set of images per tile. Triangles reaching out of their tile, or into no tile, are counted.
-  std::map<int, std::vector<size_t>> tiles;
+  // Along a wrapped axis there is one tile: a triangle is moved by whole periods to put its centroid in 0..1 and is
+  // rasterized there and at every period over that reaches the map (a face across the seam: both edges of the map).
+  struct Placed {
+    size_t t;
+    double du, dv;             // subtracted from its UVs: the tile's corner, or the whole periods of a wrapped axis
+    int ku0, ku1, kv0, kv1;    // the periods it is rasterized at (0, 0 along an axis that does not wrap)
+  };
+  std::map<int, std::vector<Placed>> tiles;
   for (size_t t = 0; t < lo.tris.size(); ++t) {
     const Vec2d c = (lo.uvs[t][0] + lo.uvs[t][1] + lo.uvs[t][2]) / 3.0;
-    const double tu = std::floor(c[0]), tv = std::floor(c[1]);
-    if (!(tu >= 0 && tu <= 9 && tv >= 0 && tv < 1000)) {
+    const int tile = udim_tile(c[0], c[1], opt.wrap);
+    if (tile < 0) {
       ++rep.uv_outside;
       continue;
     }
-    bool out_of_tile = false;
+    Placed pl{t, std::floor(c[0]), std::floor(c[1]), 0, 0, 0, 0};
+    bool outside = false;
+    // The periods k with the triangle's extent [lo + k, hi + k] meeting 0..1 (at most 5 of them; more is counted).
+    auto periods = [&](int axis, double d, int& k0, int& k1) {
+      double a = std::numeric_limits<double>::infinity(), b = -a;
+      for (int i = 0; i < 3; ++i) a = std::min(a, lo.uvs[t][i][axis] - d), b = std::max(b, lo.uvs[t][i][axis] - d);
+      const double f0 = std::ceil(-b - 1e-12), f1 = std::floor(1 - a + 1e-12);
+      k0 = static_cast<int>(std::max(-2.0, f0)), k1 = static_cast<int>(std::min(2.0, f1));
+      outside |= f0 < -2 || f1 > 2;
+    };
+    if (opt.wrap.u) periods(0, pl.du, pl.ku0, pl.ku1);
+    if (opt.wrap.v) periods(1, pl.dv, pl.kv0, pl.kv1);
     for (int i = 0; i < 3; ++i)
-      out_of_tile |= lo.uvs[t][i][0] < tu - 1e-9 || lo.uvs[t][i][0] > tu + 1 + 1e-9 || lo.uvs[t][i][1] < tv - 1e-9 ||
-                     lo.uvs[t][i][1] > tv + 1 + 1e-9;
-    rep.uv_outside += out_of_tile;
-    tiles[1001 + static_cast<int>(tu) + 10 * static_cast<int>(tv)].push_back(t);
+      outside |= (!opt.wrap.u && (lo.uvs[t][i][0] < pl.du - 1e-9 || lo.uvs[t][i][0] > pl.du + 1 + 1e-9)) ||
+                 (!opt.wrap.v && (lo.uvs[t][i][1] < pl.dv - 1e-9 || lo.uvs[t][i][1] > pl.dv + 1 + 1e-9));
+    rep.uv_outside += outside;
+    tiles[tile].push_back(pl);
   }
   if (tiles.empty()) tiles[1001];  // nothing to bake: the maps of the first tile, all background
   const bool single = tiles.size() == 1 && tiles.begin()->first == 1001;
   std::map<std::string, Image> all;
   double all_hmin = std::numeric_limits<double>::infinity(), all_hmax = -all_hmin;
-  for (const auto& [tile, tri_ids] : tiles) {
+  for (const auto& [tile, placed] : tiles) {
     rep.tiles.push_back(tile);
-    const double tile_u = (tile - 1001) % 10, tile_v = (tile - 1001) / 10;
     // ---- The UV layout, rasterized at texel centres: the triangle owning each texel (the last one wins where UVs
-    // overlap, as in any renderer's bake) and its affine map from texel position to barycentrics.
+    // overlap, as in any renderer's bake), the period it was rasterized at, and the triangle's affine map from texel
+    // position (at period 0) to barycentrics.
     struct Raster {
       double ax, bx, cx, ay, by, cy;  // b1 = ax x + bx y + cx, b2 = ay x + by y + cy (pixel units)
     };
-    std::vector<int> owner(nt, -1);
+    struct Owner {
+      int t = -1;
+      int8_t ku = 0, kv = 0;  // the texel is the triangle's at (x - ku W, y - kv H)
+    };
+    std::vector<Owner> owner(nt);
     std::vector<Raster> raster(lo.tris.size());
     std::vector<char> overlapping(lo.tris.size(), 0);
-    for (size_t t : tri_ids) {
+    for (const Placed& pl : placed) {
+      const size_t t = pl.t;
       double sx[3], sy[3];
-      for (int i = 0; i < 3; ++i) sx[i] = (lo.uvs[t][i][0] - tile_u) * W, sy[i] = (lo.uvs[t][i][1] - tile_v) * H;
+      for (int i = 0; i < 3; ++i) sx[i] = (lo.uvs[t][i][0] - pl.du) * W, sy[i] = (lo.uvs[t][i][1] - pl.dv) * H;
       const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
       if (area == 0 || !std::isfinite(area)) continue;
       rep.mirrored_faces += area < 0;
@@ -199,27 +222,32 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
       Raster& r = raster[t];
       r.ax = e2y / area, r.bx = -e2x / area, r.cx = -(r.ax * sx[0] + r.bx * sy[0]);
       r.ay = -e1y / area, r.by = e1x / area, r.cy = -(r.ay * sx[0] + r.by * sy[0]);
-      const int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}))));
-      const int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
-      const int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}))));
-      const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const double px = x + 0.5, py = y + 0.5;
-          const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
-          if (b0 < -1e-12 || b1 < -1e-12 || b2 < -1e-12) continue;
-          int& own = owner[static_cast<size_t>(y) * W + x];
-          if (own >= 0 && b0 > 1e-9 && b1 > 1e-9 && b2 > 1e-9) {
-            // Overlapping UVs: the texel is inside both triangles (not on an edge they share). The later one wins;
-            // both are counted.
-            const Raster& q = raster[static_cast<size_t>(own)];
-            const double c1 = q.ax * px + q.bx * py + q.cx, c2 = q.ay * px + q.by * py + q.cy;
-            if (c1 > 1e-9 && c2 > 1e-9 && 1 - c1 - c2 > 1e-9) {
-              ++rep.overlapping_texels;
-              overlapping[static_cast<size_t>(own)] = overlapping[t] = 1;
+      for (int kv = pl.kv0; kv <= pl.kv1; ++kv)
+        for (int ku = pl.ku0; ku <= pl.ku1; ++ku) {
+          const double ox = static_cast<double>(ku) * W, oy = static_cast<double>(kv) * H;
+          const int x0 = std::max(0, static_cast<int>(std::floor(std::min({sx[0], sx[1], sx[2]}) + ox)));
+          const int x1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({sx[0], sx[1], sx[2]}) + ox)));
+          const int y0 = std::max(0, static_cast<int>(std::floor(std::min({sy[0], sy[1], sy[2]}) + oy)));
+          const int y1 = std::min(H - 1, static_cast<int>(std::ceil(std::max({sy[0], sy[1], sy[2]}) + oy)));
+          for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+              const double px = x + 0.5 - ox, py = y + 0.5 - oy;
+              const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
+              if (b0 < -1e-12 || b1 < -1e-12 || b2 < -1e-12) continue;
+              Owner& own = owner[static_cast<size_t>(y) * W + x];
+              if (own.t >= 0 && b0 > 1e-9 && b1 > 1e-9 && b2 > 1e-9) {
+                // Overlapping UVs: the texel is inside both triangles (not on an edge they share). The later one
+                // wins; both are counted.
+                const Raster& q = raster[static_cast<size_t>(own.t)];
+                const double qx = x + 0.5 - static_cast<double>(own.ku) * W, qy = y + 0.5 - static_cast<double>(own.kv) * H;
+                const double c1 = q.ax * qx + q.bx * qy + q.cx, c2 = q.ay * qx + q.by * qy + q.cy;
+                if (c1 > 1e-9 && c2 > 1e-9 && 1 - c1 - c2 > 1e-9) {
+                  ++rep.overlapping_texels;
+                  overlapping[static_cast<size_t>(own.t)] = overlapping[t] = 1;
+                }
+              }
+              own = Owner{static_cast<int>(t), static_cast<int8_t>(ku), static_cast<int8_t>(kv)};
             }
-          }
-          own = static_cast<int>(t);
         }
     }
 
@@ -251,13 +279,14 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
       for (int y = rows.begin(); y < rows.end(); ++y) {
         for (int x = 0; x < W; ++x) {
           const size_t idx = static_cast<size_t>(y) * W + x;
-          const int t = owner[idx];
+          const int t = owner[idx].t;
           if (t < 0) continue;
+          const double ox = static_cast<double>(owner[idx].ku) * W, oy = static_cast<double>(owner[idx].kv) * H;
           const Raster& r = raster[static_cast<size_t>(t)];
           Accum a;
           for (int sy = 0; sy < N; ++sy)
             for (int sx = 0; sx < N; ++sx) {
-              const double px = x + (sx + 0.5) / N, py = y + (sy + 0.5) / N;
+              const double px = x + (sx + 0.5) / N - ox, py = y + (sy + 0.5) / N - oy;
               const double b1 = r.ax * px + r.bx * py + r.cx, b2 = r.ay * px + r.by * py + r.cy, b0 = 1 - b1 - b2;
               const auto& tri = lo.tris[static_cast<size_t>(t)];
               const auto& tn = lo.normals[static_cast<size_t>(t)];
@@ -414,7 +443,12 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
     });
     all_hmin = std::min(all_hmin, hmin), all_hmax = std::max(all_hmax, hmax);
     // Gutter: each pass fills empty texels next to filled ones with the mean of their filled neighbours (normals
-    // renormalized after decoding).
+    // renormalized after decoding); across the map's edge along a wrapped axis.
+    const auto neighbour = [&](int xx, int yy) -> long {
+      if (opt.wrap.u) xx = (xx + W) % W;
+      if (opt.wrap.v) yy = (yy + H) % H;
+      return xx < 0 || yy < 0 || xx >= W || yy >= H ? -1 : static_cast<long>(yy) * W + xx;
+    };
     for (int pass = 0; pass < opt.gutter; ++pass) {
       std::vector<size_t> add;
       for (int y = 0; y < H; ++y)
@@ -424,8 +458,8 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
           bool any = false;
           for (int dy = -1; dy <= 1 && !any; ++dy)
             for (int dx = -1; dx <= 1 && !any; ++dx) {
-              const int xx = x + dx, yy = y + dy;
-              any = xx >= 0 && yy >= 0 && xx < W && yy < H && filled[static_cast<size_t>(yy) * W + xx];
+              const long j = neighbour(x + dx, y + dy);
+              any = j >= 0 && filled[static_cast<size_t>(j)];
             }
           if (any) add.push_back(idx);
         }
@@ -438,10 +472,9 @@ std::map<std::string, Image> bake_maps(const Mesh& low, const Mesh& high, const 
           int n = 0;
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
-              const int xx = x + dx, yy = y + dy;
-              if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
-              const size_t j = static_cast<size_t>(yy) * W + xx;
-              if (!filled[j]) continue;
+              const long jj = neighbour(x + dx, y + dy);
+              if (jj < 0 || !filled[static_cast<size_t>(jj)]) continue;
+              const size_t j = static_cast<size_t>(jj);
               for (int c = 0; c < C; ++c) vals[a * C + c] += im.texels[j * C + c];
               ++n;
             }

@@ -30,6 +30,7 @@ struct BakeOptions {
   Filter high_map_filter = Filter::EWA;  // over the footprint of one low texel mapped onto the high mesh's UVs
   int samples = 1;                     // N x N rays per texel, averaged
   int gutter = 4;                      // texels of dilation around every chart
+  UvWrap wrap;                         // periodic UVs: triangles across the map's edge bake on both sides, the gutter wraps
   int ao_rays = 64;
   double ao_distance = 0;              // 0: a tenth of the high mesh's bounding-box diagonal
   unsigned seed = 1;
@@ -43,6 +44,7 @@ struct BakeReport {
   size_t hits = 0, misses = 0;
   size_t texels_dilated = 0;  // filled by the gutter
   size_t uv_outside = 0;      // low triangles reaching out of their UDIM tile (baked clipped to it), or in none
+                              // (along a wrapped axis: only those spanning more than 5 periods, baked at 5)
   std::vector<int> tiles;     // the UDIM tiles baked (1001 + u_tile + 10 v_tile)
   size_t mirrored_faces = 0;  // low triangles whose UV orientation is reversed (baked per face all the same)
   size_t overlapping_texels = 0;  // texels inside two low triangles' UVs (the later triangle's sample is kept)
@@ -51,8 +53,8 @@ struct BakeReport {
   double height_min = 0, height_max = 0;
 };
 
-// The images bake_maps names follow udim_tiles(low) (mesh/udim.h), so a caller can check every output path before
-// baking.
+// The images bake_maps names follow udim_tiles(low, opt.wrap) (mesh/udim.h), so a caller can check every output path
+// before baking.
 
 
 // Throws MeshError naming low.source when the low mesh has no UVs, UsageError for bad options. Returns one image per

@@ -56,6 +56,52 @@ TEST(CliBake, UdimTilesGetOneImageEach) {
   EXPECT_FALSE(test::file_exists(d.file("t_height.exr")));
 }
 
+// A torus projection's UVs repeat along u and v; with the frame turned off the mesh's rings (--ref, --center moved
+// along the axis) faces cross both seams. --wrap periodic bakes every texel of the 64 x 64 map (the torus covers its
+// whole periodic square) in one tile; clamped, the texels past the faces' tile edges stay empty and the faces are
+// counted. The rebuild command carries the wrap and runs.
+TEST(CliBake, WrapPeriodicBakesAcrossBothSeamsOfATorus) {
+  test::TempDir d;
+  const std::string low = d.file("low.obj");
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + kData + "/torus.off -o " + low +
+                                         " --onto torus --center 0,0,0.05 --axis 0,0,1 --ref 0.96,0.28,0 --radius 1 --tube 0.35")
+                .exit_code,
+            0);
+  const std::string common = " --high " + kData + "/torus.off --maps height,position --size 64 --gutter 0 --max-front 0.1 --max-rear 0.1 --report -";
+  auto rc = test::run(TEXMAP_BINARY, "bake " + low + " -o " + d.file("c") + common + " --wrap clamp");
+  ASSERT_EQ(rc.exit_code, 0) << rc.err;
+  auto rw = test::run(TEXMAP_BINARY, "bake " + low + " -o " + d.file("w") + common + " --wrap periodic");
+  ASSERT_EQ(rw.exit_code, 0) << rw.err;
+  const auto jc = nlohmann::json::parse(rc.out), jw = nlohmann::json::parse(rw.out);
+  EXPECT_GT(jc["bake"]["uv_outside_faces"].get<int>(), 0);
+  EXPECT_LT(jc["bake"]["texels_covered"].get<int>(), 64 * 64);
+  EXPECT_NE(rc.err.find("--wrap periodic"), std::string::npos) << rc.err;  // the warning says what to do
+  EXPECT_EQ(jw["bake"]["uv_outside_faces"], 0);
+  EXPECT_EQ(jw["bake"]["texels_covered"], 64 * 64);
+  EXPECT_EQ(jw["bake"]["misses"], 0);
+  EXPECT_EQ(jw["tiles"], nlohmann::json({1001}));
+  EXPECT_EQ(jw["bake"]["wrap"], nlohmann::json({"periodic", "periodic"}));
+  // Every texel a point of the torus mesh: within its faceting (24 x 12 quads: sagittas 0.35 (1 - cos 15 deg) and
+  // 1.35 (1 - cos 7.5 deg)) of the torus (sqrt(x^2 + y^2) - 1)^2 + z^2 = 0.35^2.
+  const Image p = read_image(d.file("w_position.exr"));
+  double worst = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double rx = p.at(x, y, 0), ry = p.at(x, y, 1), rz = p.at(x, y, 2);
+      worst = std::max(worst, std::abs(std::hypot(std::hypot(rx, ry) - 1, rz) - 0.35));
+    }
+  EXPECT_LT(worst, 0.35 * (1 - std::cos(M_PI / 12)) + 1.35 * (1 - std::cos(M_PI / 24)) + 1e-6);
+  const std::string rebuild = jw["bake"]["rebuild"].get<std::string>();
+  EXPECT_NE(rebuild.find("--wrap periodic"), std::string::npos) << rebuild;
+  ASSERT_EQ(rebuild.rfind("texmap ", 0), 0u);
+  const auto rb = test::run(TEXMAP_BINARY, rebuild.substr(7) + " -o " + d.file("rebuilt.obj"));
+  EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  // A layout cannot be mirrored or black.
+  auto bad = test::run(TEXMAP_BINARY, "bake " + low + " -o " + d.file("m") + common + " --wrap periodic,mirror");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("periodic or clamp"), std::string::npos) << bad.err;
+}
+
 TEST(CliBake, Refusals) {
   test::TempDir d;
   const std::string low = d.file("low.obj");

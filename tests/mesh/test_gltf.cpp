@@ -302,6 +302,14 @@ TEST(Udim, TilesAndFileNames) {
   EXPECT_EQ(udim_tile(10.0, 0.5), -1);
   EXPECT_EQ(udim_tile(-0.001, 0.5), -1);
   EXPECT_EQ(udim_tile(0.5, -0.001), -1);
+  // A periodic axis has no tiles: u (or v) modulo 1, any finite value.
+  EXPECT_EQ(udim_tile(-0.25, 2.5, UvWrap{true, false}), 1021);
+  EXPECT_EQ(udim_tile(17.5, 0.5, UvWrap{true, false}), 1001);
+  EXPECT_EQ(udim_tile(3.5, -7.25, UvWrap{false, true}), 1004);
+  EXPECT_EQ(udim_tile(-3.5, -7.25, UvWrap{true, true}), 1001);
+  EXPECT_EQ(udim_tile(-0.25, 0.5, UvWrap{false, true}), -1);
+  EXPECT_EQ(udim_tile(std::nan(""), 0.5, UvWrap{true, false}), -1);
+  EXPECT_EQ(udim_tile(INFINITY, 0.5, UvWrap{true, true}), -1);
   EXPECT_EQ(udim_file("tex.<UDIM>.exr", 1024), "tex.1024.exr");
   EXPECT_EQ(udim_file("tex_<UVTILE>.png", 1024), "tex_u4_v3.png");  // 1-based
   EXPECT_EQ(udim_file("tex_<u>_<v>.png", 1024), "tex_3_2.png");     // 0-based

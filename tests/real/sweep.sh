@@ -74,10 +74,10 @@ for f in $files; do
     run "$b solid" "$o/s.ply" "$T" -q solid "$f" -o "$o/s.ply"
     run "$b preview" "$o/v.png" "$T" -q preview "$f" -o "$o/v.png"
     run "$b patch" "$o/t.obj" "$T" -q patch "$f" -o "$o/t.obj"
-    # Bake from the mesh itself onto its own sphere projection (a low mesh with UVs and the high one in place).
+    # Bake from the mesh itself onto its own sphere projection (a low mesh with UVs and the high one in place; u periodic).
     rm -f "$o"/bk_*
     run "$b bake low" "$o/lo.obj" "$T" -q project "$f" -o "$o/lo.obj" --onto sphere
-    [ -f "$o/lo.obj" ] && run "$b bake" "$o/bk_normal.png" "$T" -q bake "$o/lo.obj" --high "$f" -o "$o/bk" --size 64 --maps normal,height,ao
+    [ -f "$o/lo.obj" ] && run "$b bake" "$o/bk_normal.png" "$T" -q bake "$o/lo.obj" --high "$f" -o "$o/bk" --size 64 --maps normal,height,ao --wrap periodic,clamp
   fi
 done
 echo "files: $(echo "$files" | wc -l); runs by exit code:"

@@ -473,5 +473,80 @@ TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
   }
 }
 
+// A sphere projection's UVs repeat along u: the faces across the seam (here every face of one column, the sphere
+// turned by 0.4 of a segment against the projection's reference direction) reach past u = 0 or 1. With wrap.u every
+// texel of the rings between the poles is baked, each at the low surface's own point (the high mesh is the low one:
+// the hit is the point itself), found in the test by brute force at u and u +- 1; and moving every UV by half a
+// period moves the map by half its width, texel for texel. Clamped, the same bake leaves texels along both edges empty.
+TEST(Bake, PeriodicUvsBakeTheSeamOnBothEdgesAndMoveWithTheLayout) {
+  const int seg = 24, W = 64, H = 32;
+  Mesh low = shapes::uv_sphere(seg, seg / 2, 1.0, Vec3d(0, 0, 0), true);
+  const double turn = 0.4 * 2 * M_PI / seg;
+  for (auto v : low.om.vertices()) {
+    const Vec3d p = low.om.point(v);
+    low.om.set_point(v, Vec3d(std::cos(turn) * p[0] - std::sin(turn) * p[1], std::sin(turn) * p[0] + std::cos(turn) * p[1], p[2]));
+  }
+  const Mesh high = low;
+  ProjectOptions po;
+  po.onto = "sphere";
+  po.center = Vec3d(0, 0, 0);
+  project_mesh(low, po);
+  low.attrs.vertex_normals = true;  // radial (low_at reads them)
+  request_attributes(low);
+  for (auto v : low.om.vertices()) low.om.set_normal(v, low.om.point(v).normalized());
+  size_t across = 0;
+  for (auto h : low.om.halfedges())
+    if (!low.om.is_boundary(h)) across += low.om.texcoord2D(h)[0] < 0 || low.om.texcoord2D(h)[0] > 1;
+  ASSERT_GT(across, 0u);  // the layout does cross the seam
+
+  BakeOptions o;
+  o.width = W, o.height = H;
+  o.maps = BakePosition;
+  o.gutter = 0;
+  o.max_front = o.max_rear = 0.05;
+  BakeReport rc, rw;
+  const Image clamped = bake_maps(low, high, o, rc).at("position");
+  o.wrap.u = true;
+  const Image wrapped = bake_maps(low, high, o, rw).at("position");
+  EXPECT_EQ(rw.tiles, std::vector<int>{1001});
+  EXPECT_EQ(rw.uv_outside, 0u);
+  EXPECT_GT(rc.uv_outside, 0u);
+  EXPECT_EQ(rw.misses, 0u);
+
+  // Rows between the first and last ring (the pole fans cover only part of theirs).
+  const int y0 = H / (seg / 2) + 1, y1 = H - H / (seg / 2) - 2;
+  int empty_clamped = 0, checked = 0;
+  double worst = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = 0; x < W; ++x) {
+      const Vec3d baked(wrapped.at(x, y, 0), wrapped.at(x, y, 1), wrapped.at(x, y, 2));
+      const Vec3d clamp_p(clamped.at(x, y, 0), clamped.at(x, y, 1), clamped.at(x, y, 2));
+      empty_clamped += clamp_p.norm() == 0;
+      Vec3d P, N;
+      const double u = (x + 0.5) / W, v = (y + 0.5) / H;
+      ASSERT_TRUE(low_at(low, Vec2d(u, v), P, N) || low_at(low, Vec2d(u + 1, v), P, N) || low_at(low, Vec2d(u - 1, v), P, N))
+          << x << "," << y;
+      worst = std::max(worst, (baked - P).norm());
+      ++checked;
+    }
+  EXPECT_EQ(checked, (y1 - y0 + 1) * W);
+  EXPECT_LT(worst, 1e-6);  // float texels of points at distance 1
+  EXPECT_GT(empty_clamped, 0);
+  std::printf("wrap u: %d texels at the low surface within %.3g; clamped: %d of them empty\n", checked, worst, empty_clamped);
+
+  // Half a period over: the map rolled by W / 2.
+  Mesh moved = low;
+  for (auto h : moved.om.halfedges())
+    if (!moved.om.is_boundary(h)) moved.om.set_texcoord2D(h, moved.om.texcoord2D(h) + Vec2d(0.5, 0.0));
+  BakeReport rm;
+  const Image rolled = bake_maps(moved, high, o, rm).at("position");
+  double worst_roll = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = 0; x < W; ++x)
+      for (int c = 0; c < 3; ++c) worst_roll = std::max(worst_roll, double(std::abs(rolled.at((x + W / 2) % W, y, c) - wrapped.at(x, y, c))));
+  EXPECT_LT(worst_roll, 1e-6);
+  EXPECT_EQ(rm.texels_covered, rw.texels_covered);
+}
+
 }  // namespace
 }  // namespace texmap
