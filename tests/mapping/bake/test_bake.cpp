@@ -450,6 +450,33 @@ TEST(Bake, OverlappingUVsAreCounted) {
   EXPECT_EQ(rep.overlapping_texels, 0u);
 }
 
+// The gutter wraps along a periodic axis: a chart against the map's right edge (u 0.75..1) dilates into the columns
+// at its left edge too, with the chart's values; clamped, only into the columns beside it.
+TEST(Bake, TheGutterWrapsAlongAPeriodicAxis) {
+  Mesh low = shapes::grid(1, 1);
+  for (auto h : low.om.halfedges())
+    if (!low.om.is_boundary(h)) low.om.set_texcoord2D(h, Vec2d(0.75 + 0.25 * low.om.texcoord2D(h)[0], low.om.texcoord2D(h)[1]));
+  Mesh high = shapes::grid(1, 1);
+  for (auto v : high.om.vertices()) high.om.set_point(v, high.om.point(v) + Vec3d(0, 0, 0.01));
+  BakeOptions o;
+  o.width = o.height = 16;
+  o.maps = BakeHeight;
+  o.gutter = 2;
+  BakeReport rc, rw;
+  const Image clamped = bake_maps(low, high, o, rc).at("height");
+  o.wrap.u = true;
+  const Image wrapped = bake_maps(low, high, o, rw).at("height");
+  EXPECT_EQ(rc.texels_covered, 4u * 16u);
+  EXPECT_EQ(rw.texels_covered, 4u * 16u);
+  EXPECT_EQ(rc.texels_dilated, 2u * 16u);  // columns 10, 11
+  EXPECT_EQ(rw.texels_dilated, 4u * 16u);  // and 0, 1
+  for (int y = 0; y < 16; ++y)
+    for (int x : {0, 1, 10, 11}) {
+      EXPECT_NEAR(wrapped.at(x, y, 0), 0.01, 1e-7) << x << "," << y;
+      EXPECT_NEAR(clamped.at(x, y, 0), x < 10 ? 0.0 : 0.01, 1e-7) << x << "," << y;
+    }
+}
+
 TEST(Bake, MissesKeepTheLowValuesAndAreCounted) {
   const Mesh low = low_sphere(16);
   Mesh small = high_sphere(64, false);
