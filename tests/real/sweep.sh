@@ -5,8 +5,9 @@
 # OBJ.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
 # exit code, a silent failure or a half-written output fails the sweep, and so does any GLB it wrote that the Khronos
-# glTF Validator finds an error or a warning in. Prints the count of each exit code and every distinct error message;
-# exits 1 on any failure.
+# glTF Validator finds an error or a warning in, and so does an OBJ whose positions or face corners differ from the
+# OFF or OBJ it was converted from (tests/real/same_values.py), or a PLY that converts to another OBJ. Prints the
+# count of each exit code and every distinct error message; exits 1 on any failure.
 #   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo and openscad-testing-data)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,7 +23,7 @@ trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
 mkdir -p "$work/out" "$work/glb"
 failures=0
-nglb=0
+nglb=0 nvalues=0 nskipped=0 nply=0
 : > "$work/codes"
 : > "$work/errors"
 # run NAME OUTPUT COMMAND...: OUTPUT is the file the command would write ('-' for none).
@@ -65,6 +66,27 @@ for f in $files; do
       failures=$((failures + 1))
     fi
   done
+  # Values: the OBJ written from an OFF or OBJ file holds its positions bit for bit and each face's corners, read by
+  # a parser of the sweep's own (same_values.py); the PLY written from any file converts to that same OBJ, byte for byte.
+  if [ -f "$o/c.obj" ]; then
+    case "$f" in
+      *.off | *.obj)
+        python3 "$here/same_values.py" "$f" "$o/c.obj" > "$work/values"
+        case $? in
+          0) nvalues=$((nvalues + 1)) ;;
+          3) nskipped=$((nskipped + 1)) ;;
+          *) echo "FAIL (values) $(cat "$work/values")"; failures=$((failures + 1)) ;;
+        esac ;;
+    esac
+    if [ -f "$o/c.ply" ]; then
+      rm -f "$o/c_ply.obj"
+      if "$T" -q convert "$o/c.ply" "$o/c_ply.obj" 2> "$work/stderr" && cmp -s "$o/c.obj" "$o/c_ply.obj"; then
+        nply=$((nply + 1))
+      else
+        echo "FAIL (PLY round trip) $b: the OBJ of its PLY differs from its OBJ"; head -2 "$work/stderr"; failures=$((failures + 1))
+      fi
+    fi
+  fi
   [ -f "$o/c.glb" ] && mv "$o/c.glb" "$work/glb/$(printf '%04d' "$((++nglb))")_${b//[^A-Za-z0-9._-]/_}.glb"
   # The heavier commands on the files up to 1.5 MB (all but the largest scans).
   if [ "$(stat -c %s "$f")" -le 1500000 ]; then
@@ -80,7 +102,8 @@ for f in $files; do
     [ -f "$o/lo.obj" ] && run "$b bake" "$o/bk_normal.png" "$T" -q bake "$o/lo.obj" --high "$f" -o "$o/bk" --size 64 --maps normal,height,ao --wrap periodic,clamp
   fi
 done
-echo "files: $(echo "$files" | wc -l); runs by exit code:"
+echo "files: $(echo "$files" | wc -l); values bit for bit: $nvalues OFF/OBJ files ($nskipped variants skipped); PLY round trips identical: $nply"
+echo "runs by exit code:"
 sort "$work/codes" | uniq -c
 echo "errors (each distinct message once, numbers as N):"
 sed 's/[0-9]\+/N/g' "$work/errors" | sort | uniq -c | sort -rn
