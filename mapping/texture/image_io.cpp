@@ -169,8 +169,12 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path, uint64_t& 
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(path);  // chosen by the extension only
   if (!in) throw MeshError(path, "cannot read image: " + OIIO::geterror());
   if (!in->valid_file(path)) throw MeshError(path, std::string("not a valid ") + in->format_name() + " file (corrupt, or named with the wrong extension)");
-  OIIO::ImageSpec spec;
-  if (!in->open(path, spec)) throw MeshError(path, "cannot read image: " + in->geterror());
+  // Maps are data: the texels as the file stores them. OpenImageIO by default multiplies the colour of a file with
+  // unassociated alpha (PNG, TGA, most TIFF) by its alpha, in linear light for a gamma-tagged PNG, so an RGBA height or
+  // normal map would read darker wherever its alpha is below 1.
+  OIIO::ImageSpec spec, config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  if (!in->open(path, spec, config)) throw MeshError(path, "cannot read image: " + in->geterror());
   return in;
 }
 
@@ -254,6 +258,10 @@ void write_image_oiio(const Image& img, const std::string& path, bool bits16) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw MeshError(path, "cannot write image: " + OIIO::geterror());
   OIIO::ImageSpec spec(img.width, img.height, img.channels, type);
+  // The texels as they are: without this OpenImageIO takes the colour for premultiplied and divides it by alpha
+  // before writing a format that stores unassociated alpha (PNG, TIFF), so a baked colour of 0.5 with alpha 0.5
+  // was stored as 1.0.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!out->open(af.temp_path(), spec)) throw MeshError(path, "cannot write image: " + out->geterror());
   std::vector<float> top_down(img.texels.size());
   const size_t row = static_cast<size_t>(img.width) * img.channels;

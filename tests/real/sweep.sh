@@ -2,13 +2,14 @@
 # Real public meshes through the CLI: every mesh, point cloud and polygon soup of Debian's libcgal-demo data (154
 # files: scans, CAD parts, files with comments and colours) and OpenSCAD's STL test files, through info, five
 # projections, refinement, displace, bump, envmap, solid, preview, patch, bake and conversion to PLY, Draco, GLB and
-# OBJ.
+# OBJ; and Blender's studio-light and add-on images through lookup, envmap, displace, bump and preview.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
 # exit code, a silent failure or a half-written output fails the sweep, and so does any GLB it wrote that the Khronos
 # glTF Validator finds an error or a warning in, and so does an OBJ whose positions or face corners differ from the
-# OFF or OBJ it was converted from (tests/real/same_values.py), or a PLY that converts to another OBJ. Prints the
+# OFF or OBJ it was converted from (tests/real/same_values.py), a PLY that converts to another OBJ, or a map whose
+# texels texmap reads otherwise than the file stores them (tests/real/same_texels.py). Prints the
 # count of each exit code and every distinct error message; exits 1 on any failure.
-#   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo and openscad-testing-data)
+#   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo, openscad-testing-data and blender)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -18,6 +19,7 @@ cgal=/usr/share/doc/libcgal-demo/data.tar.gz
 scad=/usr/share/openscad/testdata/stl
 [ -f "$cgal" ] || { echo "sweep: install Debian's libcgal-demo first" >&2; exit 1; }
 [ -d "$scad" ] || { echo "sweep: install Debian's openscad-testing-data first" >&2; exit 1; }
+[ -d /usr/share/blender/datafiles/studiolights ] || { echo "sweep: install Debian's blender (its blender-data images) first" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
@@ -102,6 +104,23 @@ for f in $files; do
     [ -f "$o/lo.obj" ] && run "$b bake" "$o/bk_normal.png" "$T" -q bake "$o/lo.obj" --high "$f" -o "$o/bk" --size 64 --maps normal,height,ao --wrap periodic,clamp
   fi
 done
+# Real maps: Blender's studio lights (lat-long HDR worlds and matcaps, float EXR) and its add-ons' pictures (16-bit
+# RGBA PNGs with a data-window origin, partly transparent; an 8-bit colour PNG). Each one's texels as texmap reads
+# them against the file's own (same_texels.py: row order, origin, scaling, alpha left alone), and each through
+# envmap, displace, bump and preview on the sample sphere.
+maps=$(find /usr/share/blender -type f \( -iname "*.exr" -o -iname "*.png" \) 2>/dev/null | sort)
+S=$here/../../data/sphere.obj
+ntexels=0
+for m in $maps; do
+  b=$(basename "$m")
+  if python3 "$here/same_texels.py" "$T" "$m" > "$work/values" 2>&1; then ntexels=$((ntexels + 1))
+  else echo "FAIL (texels) $(head -3 "$work/values")"; failures=$((failures + 1)); fi
+  run "$b envmap" "$o/m.ply" "$T" -q envmap "$S" -o "$o/m.ply" --map "$m" --layout latlong --bake color --eye 0,-5,2
+  run "$b displace" "$o/m.obj" "$T" -q displace "$S" -o "$o/m.obj" --map "$m" --scale 0.05 --onto sphere --tolerance 1e-3 --max-faces 100000
+  run "$b bump" "$o/m.obj" "$T" -q bump "$S" -o "$o/m.obj" --map "$m" --onto sphere
+  run "$b preview" "$o/m.png" "$T" -q preview "$S" -o "$o/m.png" --texture "$m" --size 320x160
+done
+echo "maps: $(echo "$maps" | grep -c .); texels as the file stores them: $ntexels"
 echo "files: $(echo "$files" | wc -l); values bit for bit: $nvalues OFF/OBJ files ($nskipped variants skipped); PLY round trips identical: $nply"
 echo "runs by exit code:"
 sort "$work/codes" | uniq -c
