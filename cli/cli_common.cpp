@@ -126,7 +126,7 @@ void Stage::emit(double done, const nlohmann::json& extra, bool force) {
                                 {"seconds", std::round((t - start_) * 1e4) / 1e4}};
     if (extra.is_object())
       for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
-    const std::string line = j.dump() + "\n";
+    const std::string line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     std::fwrite(line.data(), 1, line.size(), stderr);
     std::fflush(stderr);
   } else if (bar_progress() && extra.is_object() && extra.contains("faces")) {
@@ -155,7 +155,9 @@ WriteReport write_mesh_staged(const Mesh& mesh, const std::string& path, const W
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {
-  const std::string text = j.dump(2) + "\n";
+  // A path or a name that is not UTF-8 (a file named in Latin-1) cannot be a JSON string: its bad bytes become
+  // U+FFFD instead of the report failing after the work is done.
+  const std::string text = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (path == "-") {
     std::fwrite(text.data(), 1, text.size(), stdout);
     std::fflush(stdout);

@@ -235,7 +235,7 @@ Runner add_batch_command(CLI::App& app) {
                                   {"report", j.report.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(j.report)},
                                   {"seconds", j.seconds},
                                   {"peak_memory_mb", j.peak_mb}};
-      return r.dump() + "\n";
+      return r.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";  // messages may quote a file's bytes
     };
     auto finished = [&](size_t i) {
       std::lock_guard<std::mutex> lock(mu);

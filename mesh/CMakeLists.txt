@@ -21,6 +21,7 @@ add_library(texmap_mesh STATIC
   mesh_soup.cpp
   mesh_stats.cpp
   udim.cpp
+  utf8.cpp
   obj_format.cpp
   off_stl_format.cpp
   ply_format.cpp

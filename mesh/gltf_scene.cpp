@@ -1,4 +1,5 @@
 #include "gltf_scene.h"
+#include "utf8.h"
 
 #include "atomic_file.h"
 #include "gltf_document.h"
@@ -365,7 +366,8 @@ GltfScene GltfScene::single(std::shared_ptr<const Mesh> shared, const std::strin
     if (std::find(objects.begin(), objects.end(), k.first) == objects.end()) objects.push_back(k.first);
   json nodes = json::array(), meshes = json::array(), roots = json::array(), materials = json::array();
   std::map<int, int> material_index;
-  auto object_name = [&](int o) { return o >= 0 ? fg.names[FaceGroups::Object][static_cast<size_t>(o)] : name; };
+  // glTF's strings are UTF-8; an OBJ's names are bytes (utf8.h).
+  auto object_name = [&](int o) { return utf8_from_latin1_bytes(o >= 0 ? fg.names[FaceGroups::Object][static_cast<size_t>(o)] : name); };
   for (size_t oi = 0; oi < objects.size(); ++oi) {
     const std::string oname = object_name(objects[oi]);
     json prims = json::array();
@@ -375,7 +377,7 @@ GltfScene GltfScene::single(std::shared_ptr<const Mesh> shared, const std::strin
       const int mat = keys[k].second;
       if (mat >= 0) {
         const auto [it, fresh] = material_index.emplace(mat, static_cast<int>(materials.size()));
-        if (fresh) materials.push_back({{"name", fg.names[FaceGroups::Material][static_cast<size_t>(mat)]}});
+        if (fresh) materials.push_back({{"name", utf8_from_latin1_bytes(fg.names[FaceGroups::Material][static_cast<size_t>(mat)])}});
         prim["material"] = it->second;
       }
       GltfPrimitive g;
@@ -427,6 +429,18 @@ WriteReport GltfScene::write(const std::string& path, const WriteOptions& opt) c
     rewrite[i] = {std::make_shared<const Mesh>(mesh(i, w)), {}};
   }
   for (const auto& d : w.items) report.notes.push_back(d.message);
+  // A primitive kept as the file had it is still decoded once: its accessors are checked (indices within the vertex
+  // count, finite positions, whole triangles) so a broken input is refused by name instead of copied into the output
+  // (assimp's AllIndicesOutOfRange.gltf went through convert into a GLB the Khronos validator rejects).
+  for (size_t i = 0; i < impl_->prims.size(); ++i) {
+    if (rewrite[i]) continue;
+    Warnings checked;  // what reading it says was said when it was read
+    try {
+      (void)gltf::primitive_soup(impl_->doc, impl_->prims[i], checked);
+    } catch (const gltf::json::exception& e) {
+      throw MeshError(impl_->doc.path, impl_->prims[i].label() + ": malformed glTF: " + e.what());
+    }
+  }
   gltf::Written out;
   try {
     out = gltf::assemble(impl_->doc, impl_->prims, rewrite, path, opt, report);
@@ -479,6 +493,14 @@ void write_gltf(const Mesh& mesh, const std::string& path, const WriteOptions& o
   report.faces_triangulated = r.faces_triangulated;
   report.max_position_error = r.max_position_error, report.max_uv_error = r.max_uv_error;
   report.notes.insert(report.notes.end(), r.notes.begin(), r.notes.end());
+  std::vector<std::string> latin1;
+  if (!is_utf8(name)) latin1.push_back(name);
+  for (int kind : {FaceGroups::Object, FaceGroups::Material})
+    for (const std::string& n : mesh.groups.names[kind])
+      if (!is_utf8(n)) latin1.push_back(n);
+  if (!latin1.empty())
+    report.notes.push_back(std::to_string(latin1.size()) + " name(s) are not UTF-8, which glTF requires (first: '" +
+                           utf8_from_latin1_bytes(latin1[0]) + "'): written reading their bytes as Latin-1");
 }
 
 }  // namespace texmap

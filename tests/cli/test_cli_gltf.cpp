@@ -231,5 +231,53 @@ TEST(CliGltf, PathsTheSceneBringsAreChecked) {
   EXPECT_NE(r.err.find("accessors"), std::string::npos) << r.err;
 }
 
+// An OBJ from 3ds Max names its material in Latin-1 ("Terraind\xE6k" in assimp's regr01.obj): glTF's JSON must be
+// UTF-8, so the name is written as U+00E6 and the report says so; the file parses with a strict JSON parser. A
+// report naming an input path that is not UTF-8 is written (its byte as U+FFFD) and the command succeeds.
+// glTF to glTF keeps a primitive's accessors as they were, but only after checking them: a scene whose second mesh
+// indexes a vertex it does not have (as assimp's IndexOutOfRange.gltf) is refused naming that primitive, and nothing
+// is written, whether the output is plain or Draco.
+TEST(CliGltf, ConvertRefusesAPrimitiveItWouldCopyWithIndicesOutOfRange) {
+  test::TempDir d;
+  GltfBuilder b;
+  const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+  b.mesh("Good", {{"POSITION", pos}}, b.indices16({0, 1, 2}));
+  b.mesh("Broken", {{"POSITION", pos}}, b.indices16({0, 1, 255}));
+  b.node({{"name", "G"}, {"mesh", 0}});
+  b.node({{"name", "B"}, {"mesh", 1}});
+  b.scene({0, 1});
+  b.write(d.file("in.gltf"));
+  for (const char* extra : {"", " --draco"}) {
+    auto r = test::run(TEXMAP_BINARY, "convert " + d.file("in.gltf") + " " + d.file("out.glb") + extra);
+    EXPECT_EQ(r.exit_code, 1) << extra << r.err;
+    EXPECT_NE(r.err.find("'Broken'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("index 255"), std::string::npos) << r.err;
+    EXPECT_FALSE(test::file_exists(d.file("out.glb"))) << extra;
+  }
+}
+
+TEST(CliGltf, NamesThatAreNotUtf8AreWrittenAsLatin1AndReportsStillWritten) {
+  test::TempDir d;
+  test::write_text(d.file("deck.obj"), "o Terraind\xE6k-01\nusemtl Terraind\xE6k\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const char* out : {"deck.gltf", "deck.glb"}) {
+    auto r = test::run(TEXMAP_BINARY, "convert " + d.file("deck.obj") + " " + d.file(out) + " --report -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rep = nlohmann::json::parse(r.out);
+    EXPECT_NE(rep.dump().find("not UTF-8"), std::string::npos) << r.out;
+    if (std::string(out) == "deck.gltf") {
+      const auto j = nlohmann::json::parse(test::read_text(d.file(out)));  // throws on invalid UTF-8
+      EXPECT_EQ(j["materials"][0]["name"], "Terraind\xC3\xA6k");
+      EXPECT_EQ(j["nodes"][0]["name"], "Terraind\xC3\xA6k-01");
+    }
+  }
+  const std::string latin1_path = d.file("k\xE6" "de.obj");
+  test::write_text(latin1_path, test::read_text(d.file("deck.obj")));
+  auto r = test::run(TEXMAP_BINARY, "project '" + latin1_path + "' -o " + d.file("p.obj") + " --onto plane --report " + d.file("r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::read_text(d.file("r.json")));
+  EXPECT_EQ(j["exit_code"], 0);
+  EXPECT_NE(j["input"].get<std::string>().find("k\xEF\xBF\xBD" "de.obj"), std::string::npos) << j["input"];
+}
+
 }  // namespace
 }  // namespace texmap
