@@ -144,6 +144,9 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
   Encoding enc = Encoding::Ascii;
   bool have_format = false, ended = false;
   std::vector<Element> elems;
+  size_t unknown_lines = 0;
+  long first_unknown = 0;
+  std::string first_unknown_text;
   while (next_line(l)) {
     std::vector<std::string> tok;
     {
@@ -191,9 +194,15 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
       }
       elems.back().props.push_back(p);
     } else {
-      throw MeshError(path, line, "unknown header line '" + excerpt(tok[0], 40) + "'");
+      // Not a PLY keyword: read as a comment, with a warning. Blender 2.47's exporter wrote its "Created by
+      // Blender3D 247 ..." line without the "comment" keyword (assimp's Wuson.ply); every other reader reads such
+      // files, and the header's element and property lines, which say what the body holds, are unaffected.
+      if (unknown_lines++ == 0) first_unknown = line, first_unknown_text = excerpt(l, 60);
     }
   }
+  if (unknown_lines)
+    warnings.add(path, first_unknown, std::to_string(unknown_lines) + " header line(s) that are no PLY keyword read as comments (first: '" +
+                                          first_unknown_text + "')");
   if (!ended) throw MeshError(path, "header has no 'end_header' (truncated?)");
   if (!have_format) throw MeshError(path, "header has no 'format' line");
 
