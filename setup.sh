@@ -12,7 +12,7 @@ PACKAGES=(cmake g++ make ccache pkg-config
   libopenmesh-dev libcgal-dev libosd-dev libopenimageio-dev openimageio-tools libdraco-dev draco
   libtbb-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libgtest-dev libtinyobjloader-dev
   libembree-dev libfmt-dev gnuplot-nox clang libclang-rt-14-dev snakemake parallel nodejs blender
-  libcgal-demo openscad-testing-data python3)
+  libcgal-demo openscad-testing-data assimp-testmodels python3)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

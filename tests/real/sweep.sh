@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Real public meshes through the CLI: every mesh, point cloud and polygon soup of Debian's libcgal-demo data (154
-# files: scans, CAD parts, files with comments and colours) and OpenSCAD's STL test files, through info, five
+# files: scans, CAD parts, files with comments and colours), OpenSCAD's STL test files and assimp's test models (OBJ,
+# OFF, PLY, STL, glTF and GLB from many exporters, valid and deliberately broken), through info, five
 # projections, refinement, displace, bump, envmap, solid, preview, patch, bake and conversion to PLY, Draco, GLB and
 # OBJ; and Blender's studio-light and add-on images through lookup, envmap, displace, bump and preview.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
@@ -9,7 +10,8 @@
 # OFF or OBJ it was converted from (tests/real/same_values.py), a PLY that converts to another OBJ, or a map whose
 # texels texmap reads otherwise than the file stores them (tests/real/same_texels.py). Prints the
 # count of each exit code and every distinct error message; exits 1 on any failure.
-#   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo, openscad-testing-data and blender)
+#   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo, openscad-testing-data, assimp-testmodels
+#                                         and blender; SWEEP_ONLY=REGEX keeps the mesh files whose path matches)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -19,13 +21,15 @@ cgal=/usr/share/doc/libcgal-demo/data.tar.gz
 scad=/usr/share/openscad/testdata/stl
 [ -f "$cgal" ] || { echo "sweep: install Debian's libcgal-demo first" >&2; exit 1; }
 [ -d "$scad" ] || { echo "sweep: install Debian's openscad-testing-data first" >&2; exit 1; }
+assimp=/usr/share/assimp/models
+[ -d "$assimp" ] || { echo "sweep: install Debian's assimp-testmodels first" >&2; exit 1; }
 [ -d /usr/share/blender/datafiles/studiolights ] || { echo "sweep: install Debian's blender (its blender-data images) first" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
 mkdir -p "$work/out" "$work/glb"
 failures=0
-nglb=0 nvalues=0 nskipped=0 nply=0
+nglb=0 nvalues=0 nskipped=0 nply=0 nply_split=0
 : > "$work/codes"
 : > "$work/errors"
 # run NAME OUTPUT COMMAND...: OUTPUT is the file the command would write ('-' for none).
@@ -49,7 +53,8 @@ run() {
   fi
 }
 o=$work/out
-files=$(find "$work/data" "$scad" -type f \( -name "*.off" -o -name "*.obj" -o -name "*.ply" -o -name "*.stl" \) | sort)
+files=$(find "$work/data" "$scad" "$assimp" -type f \( -iname "*.off" -o -iname "*.obj" -o -iname "*.ply" -o -iname "*.stl" \
+  -o -iname "*.gltf" -o -iname "*.glb" \) | sort | grep -E "${SWEEP_ONLY:-.}")
 for f in $files; do
   b=$(basename "$f")
   run "$b info" - "$T" info "$f"
@@ -59,21 +64,28 @@ for f in $files; do
   run "$b via centroid" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto cylinder --via centroid --axis auto
   run "$b refine" "$o/p.obj" "$T" -q project "$f" -o "$o/p.obj" --onto sphere --max-uv-error 1e-3 --max-faces 400000
   for e in ply drc glb obj; do run "$b to $e" "$o/c.$e" "$T" -q convert "$f" "$o/c.$e"; done
-  # What PLY and OBJ wrote reads back with the input's vertex and face counts (no element lost or added on the way).
+  # What OBJ wrote reads back with the input's vertex and face counts (no element lost or added on the way); PLY
+  # the same faces (its vertices split where corners differ in UV or normal, which the values below check).
   for e in ply obj; do
     [ -f "$o/c.$e" ] || continue
     "$T" info "$o/c.$e" 2>/dev/null | grep -E "^(vertices|faces) " > "$work/counts1"
-    if ! cmp -s "$work/counts0" "$work/counts1"; then
+    if [ $e = ply ]; then
+      grep -v "^vertices " "$work/counts0" > "$work/want"; sed -i '/^vertices /d' "$work/counts1"
+    else
+      cp "$work/counts0" "$work/want"
+    fi
+    if ! cmp -s "$work/want" "$work/counts1"; then
       echo "FAIL ($e reads back other counts) $b: $(tr '\n' ' ' < "$work/counts0") against $(tr '\n' ' ' < "$work/counts1")"
       failures=$((failures + 1))
     fi
   done
-  # Values: the OBJ written from an OFF or OBJ file holds its positions bit for bit and each face's corners, read by
-  # a parser of the sweep's own (same_values.py); the PLY written from any file converts to that same OBJ, byte for byte.
+  # Values: the OBJ written from an OFF or OBJ file holds its positions bit for bit and each face's corners (with
+  # their UVs and normals), read by a parser of the sweep's own (same_values.py); the PLY written from any file
+  # converts to an OBJ with those same values (byte for byte where nothing was split and there are no groups).
   if [ -f "$o/c.obj" ]; then
     case "$f" in
-      *.off | *.obj)
-        python3 "$here/same_values.py" "$f" "$o/c.obj" > "$work/values"
+      *.off | *.obj | *.OFF | *.OBJ)
+        python3 "$here/same_values.py" "$f" "$o/c.obj" > "$work/values" 2>&1
         case $? in
           0) nvalues=$((nvalues + 1)) ;;
           3) nskipped=$((nskipped + 1)) ;;
@@ -82,10 +94,17 @@ for f in $files; do
     esac
     if [ -f "$o/c.ply" ]; then
       rm -f "$o/c_ply.obj"
-      if "$T" -q convert "$o/c.ply" "$o/c_ply.obj" 2> "$work/stderr" && cmp -s "$o/c.obj" "$o/c_ply.obj"; then
+      if ! "$T" -q convert "$o/c.ply" "$o/c_ply.obj" 2> "$work/stderr"; then
+        echo "FAIL (PLY round trip) $b: its PLY does not read back"; head -2 "$work/stderr"; failures=$((failures + 1))
+      elif cmp -s "$o/c.obj" "$o/c_ply.obj"; then
         nply=$((nply + 1))
       else
-        echo "FAIL (PLY round trip) $b: the OBJ of its PLY differs from its OBJ"; head -2 "$work/stderr"; failures=$((failures + 1))
+        python3 "$here/same_values.py" "$o/c.obj" "$o/c_ply.obj" > "$work/values"
+        case $? in
+          0) nply=$((nply + 1)) nply_split=$((nply_split + 1)) ;;
+          3) ;;
+          *) echo "FAIL (PLY round trip) $(cat "$work/values")"; failures=$((failures + 1)) ;;
+        esac
       fi
     fi
   fi
@@ -121,7 +140,7 @@ for m in $maps; do
   run "$b preview" "$o/m.png" "$T" -q preview "$S" -o "$o/m.png" --texture "$m" --size 320x160
 done
 echo "maps: $(echo "$maps" | grep -c .); texels as the file stores them: $ntexels"
-echo "files: $(echo "$files" | wc -l); values bit for bit: $nvalues OFF/OBJ files ($nskipped variants skipped); PLY round trips identical: $nply"
+echo "files: $(echo "$files" | wc -l); values bit for bit: $nvalues OFF/OBJ files ($nskipped variants skipped); PLY round trips with the same values: $nply ($nply_split with vertices split or groups dropped)"
 echo "runs by exit code:"
 sort "$work/codes" | uniq -c
 echo "errors (each distinct message once, numbers as N):"
