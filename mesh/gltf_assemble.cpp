@@ -515,6 +515,21 @@ Written assemble(const Document& d, const std::vector<GltfPrimitive>& prims, con
       for (auto& p : m["primitives"])
         if (p.contains("extensions") && p["extensions"].contains("KHR_draco_mesh_compression"))
           remap_view(p["extensions"]["KHR_draco_mesh_compression"]);
+  // A GLB carries its images in its binary chunk: an image embedded as a data URI (a .gltf's) moves there as a buffer
+  // view with its media type (the validator's DATA_URI_GLB otherwise).
+  if (gltf_buffer_path(path).empty() && j.contains("images"))
+    for (auto& im : j["images"]) {
+      const std::string uri = get_string(im, "uri");
+      std::string bytes;
+      if (uri.rfind("data:", 0) != 0 || uri.find(';') == std::string::npos || !decode_data_uri(uri, bytes)) continue;
+      const std::string mime = uri.substr(5, uri.find(';') - 5);
+      if (mime.empty()) continue;
+      const size_t at = append(bytes);
+      im.erase("uri");
+      im["bufferView"] = views.size();
+      im["mimeType"] = mime;
+      views.push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", bytes.size()}});
+    }
   if (accessors.empty()) j.erase("accessors");
   else j["accessors"] = accessors;
   while (w.bin.size() % 4) w.bin.push_back('\0');

@@ -32,7 +32,8 @@ int base64_value(unsigned char c) {
   return -1;
 }
 
-// A data URI's payload ("data:...;base64,...").
+}  // namespace
+
 bool decode_data_uri(const std::string& uri, std::string& out) {
   const size_t comma = uri.find(',');
   if (comma == std::string::npos || comma < 7 || uri.compare(comma - 7, 7, ";base64") != 0) return false;
@@ -54,6 +55,8 @@ bool decode_data_uri(const std::string& uri, std::string& out) {
   }
   return true;
 }
+
+namespace {
 
 
 int component_bytes(long type) {

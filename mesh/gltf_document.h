@@ -52,6 +52,8 @@ long get_index(const Document& d, const json& o, const char* key, long fallback,
 double get_number(const Document& d, const json& o, const char* key, double fallback, const std::string& what);
 std::string get_string(const json& o, const char* key);
 
+// A base64 data URI's payload ("data:...;base64,..."); false when it is not one.
+bool decode_data_uri(const std::string& uri, std::string& out);
 std::string percent_decode(const std::string& uri);  // %XX escapes of a URI; a malformed escape stays as written
 std::string glb_container(const std::string& json_text, const std::string& bin);  // GLB 2.0: JSON chunk + BIN chunk
 

@@ -256,6 +256,34 @@ TEST(CliGltf, ConvertRefusesAPrimitiveItWouldCopyWithIndicesOutOfRange) {
   }
 }
 
+// A .gltf's image embedded as a data URI moves into the GLB's binary chunk as a buffer view with its media type (the
+// Khronos validator warns of DATA_URI_GLB otherwise; seen on assimp's BoxTextured-glTF-Embedded): the same bytes.
+TEST(CliGltf, AnEmbeddedImageMovesIntoTheGlbBinaryChunk) {
+  test::TempDir d;
+  GltfBuilder b;
+  b.mesh("Tri", {{"POSITION", b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true)}, {"TEXCOORD_0", b.floats({0, 0, 1, 0, 0, 1}, "VEC2")}},
+         b.indices16({0, 1, 2}), b.material("Painted"));
+  b.json()["images"] = {{{"uri", "data:image/png;base64,iVBORw0KGgogdGV4bWFwIGltYWdlIGJ5dGVz"}}};
+  b.json()["textures"] = {{{"source", 0}}};
+  b.json()["materials"][0]["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", 0}}}};
+  b.node({{"name", "T"}, {"mesh", 0}});
+  b.scene({0});
+  b.write(d.file("in.gltf"));
+  auto r = test::run(TEXMAP_BINARY, "convert " + d.file("in.gltf") + " " + d.file("out.glb"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = test::gltf_json(d.file("out.glb"));
+  const auto& im = j["images"][0];
+  EXPECT_FALSE(im.contains("uri")) << im;
+  EXPECT_EQ(im["mimeType"], "image/png");
+  ASSERT_TRUE(im.contains("bufferView")) << im;
+  EXPECT_EQ(test::raw_view(d.file("out.glb"), im["bufferView"].get<int>()), std::string("\x89PNG\r\n\x1a\n texmap image bytes"));
+  // Written as .gltf again, the image keeps its place: the buffer view, which a .gltf may hold too.
+  r = test::run(TEXMAP_BINARY, "convert " + d.file("out.glb") + " " + d.file("again.gltf"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j2 = test::gltf_json(d.file("again.gltf"));
+  EXPECT_EQ(test::raw_view(d.file("again.gltf"), j2["images"][0]["bufferView"].get<int>()), std::string("\x89PNG\r\n\x1a\n texmap image bytes"));
+}
+
 TEST(CliGltf, NamesThatAreNotUtf8AreWrittenAsLatin1AndReportsStillWritten) {
   test::TempDir d;
   test::write_text(d.file("deck.obj"), "o Terraind\xE6k-01\nusemtl Terraind\xE6k\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");

@@ -3,8 +3,8 @@
 # exits non-zero on any finding (crash, sanitizer report, timeout, out-of-memory) and keeps the input that caused it.
 #   tests/fuzz/run_fuzz.sh                  every target, FUZZ_SECONDS each (default 60), FUZZ_JOBS at a time (default 2)
 #   FUZZ_SECONDS=900 FUZZ_SEED=0 tests/fuzz/run_fuzz.sh obj ply      a longer campaign on some targets
-# The corpus grows in build-fuzz/corpus/TARGET (seeded from tests/fuzz/corpus/TARGET; the repository copy is never
-# changed). A finding is left in build-fuzz/findings/TARGET/: add it to tests/fuzz/regressions/TARGET/ with the fix.
+# The corpus grows in build-fuzz/corpus/TARGET (seeded from tests/fuzz/corpus/TARGET and the real files Debian ships
+# in that format, see real_seeds; the repository copy is never changed). A finding is left in build-fuzz/findings/TARGET/: add it to tests/fuzz/regressions/TARGET/ with the fix.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SECONDS_EACH=${FUZZ_SECONDS:-60}
@@ -23,9 +23,27 @@ cmake --build "$B" -j "$(nproc)" >/dev/null
 # A small quarantine: the image target (OpenImageIO under ASan) otherwise nears the 2 GB RSS limit within a minute.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:allocator_may_return_null=1:quarantine_size_mb=16}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Real files as further seeds where Debian has them (assimp's test models, CGAL's demo data, OpenSCAD's STLs,
+# Blender's icons): exporters' own quirks to mutate from. Up to 16 KB each, so the inputs stay short and fast.
+real_seeds() {
+  local t=$1 dir="$B/real-seeds/$t" pats=()
+  case $t in
+    obj) pats=(-iname "*.obj") ;; ply) pats=(-iname "*.ply") ;; off) pats=(-iname "*.off") ;; stl) pats=(-iname "*.stl") ;;
+    gltf) pats=(-iname "*.glb" -o -iname "*.gltf") ;; image) pats=(-iname "*.png" -o -iname "*.exr") ;; *) return ;;
+  esac
+  rm -rf "$dir" && mkdir -p "$dir"
+  find /usr/share/assimp/models /usr/share/openscad/testdata /usr/share/blender "$B/cgal-data" -type f \( "${pats[@]}" \) \
+    -size -16k 2>/dev/null | while read -r f; do cp "$f" "$dir/$(echo "$f" | md5sum | cut -c1-12)"; done
+  echo "$dir"
+}
+if [ -f /usr/share/doc/libcgal-demo/data.tar.gz ] && [ ! -d "$B/cgal-data" ]; then
+  mkdir -p "$B/cgal-data" && tar xzf /usr/share/doc/libcgal-demo/data.tar.gz -C "$B/cgal-data"
+fi
 run_one() {
   local t=$1
   mkdir -p "$B/corpus/$t" "$B/findings/$t" "$B/logs"
+  local seeds
+  seeds=$(real_seeds "$t")
   local log="$B/logs/$t.log"
   rm -f "$B/logs/$t.status"
   # The image target runs OpenImageIO's uninstrumented codecs under ASan, whose RSS spikes without a single large
@@ -41,7 +59,7 @@ run_one() {
   local timeout=10
   [ "$t" = drc ] && timeout=60
   if "$B/tests/fuzz/texmap_fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb="$rss" -malloc_limit_mb=2048 -timeout="$timeout" -seed="$SEED" \
-       -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
+       -print_final_stats=1 -artifact_prefix="$B/findings/$t/" "$B/corpus/$t" "tests/fuzz/corpus/$t" ${seeds:+"$seeds"} >"$log" 2>&1; then
     echo "ok" >"$B/logs/$t.status"
   else
     echo "FINDING" >"$B/logs/$t.status"

@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Real public meshes through the CLI: every mesh, point cloud and polygon soup of Debian's libcgal-demo data (154
 # files: scans, CAD parts, files with comments and colours), OpenSCAD's STL test files and assimp's test models (OBJ,
-# OFF, PLY, STL, glTF and GLB from many exporters, valid and deliberately broken), through info, five
-# projections, refinement, displace, bump, envmap, solid, preview, patch, bake and conversion to PLY, Draco, GLB and
-# OBJ; and Blender's studio-light and add-on images through lookup, envmap, displace, bump and preview.
+# OFF, PLY, STL, glTF and GLB from many exporters, valid and deliberately broken), through info, five projections,
+# refinement, displace, bump, envmap, solid, preview, patch, bake and conversion to PLY, Draco, GLB and OBJ; and
+# Blender's studio-light and add-on images through lookup, envmap, displace, bump and preview.
 # Each run must exit 0, or 1/2 with "texmap: error: " on stderr and no output file left behind; a signal, another
-# exit code, a silent failure or a half-written output fails the sweep, and so does any GLB it wrote that the Khronos
-# glTF Validator finds an error or a warning in, and so does an OBJ whose positions or face corners differ from the
-# OFF or OBJ it was converted from (tests/real/same_values.py), a PLY that converts to another OBJ, or a map whose
-# texels texmap reads otherwise than the file stores them (tests/real/same_texels.py). Prints the
-# count of each exit code and every distinct error message; exits 1 on any failure.
+# exit code, a silent failure or a half-written output fails the sweep. So does any GLB it wrote that the Khronos
+# glTF Validator finds an error or a warning in (from a glTF scene: one its input does not have), an OBJ whose
+# positions, face corners, UVs or normals differ from the OFF or OBJ it was converted from (tests/real/same_values.py),
+# a PLY that converts to an OBJ with other values, or a map whose texels texmap reads otherwise than the file stores
+# them (tests/real/same_texels.py). Prints the count of each exit code and every distinct error message; exits 1 on
+# any failure.
 #   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo, openscad-testing-data, assimp-testmodels
-#                                         and blender; SWEEP_ONLY=REGEX keeps the mesh files whose path matches)
+#                                         and blender; SWEEP_ONLY=REGEX keeps the files whose path matches)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -27,7 +28,8 @@ assimp=/usr/share/assimp/models
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
-mkdir -p "$work/out" "$work/glb"
+mkdir -p "$work/out" "$work/glb" "$work/glb_scene"
+: > "$work/scene_pairs"
 failures=0
 nglb=0 nvalues=0 nskipped=0 nply=0 nply_split=0
 : > "$work/codes"
@@ -108,7 +110,16 @@ for f in $files; do
       fi
     fi
   fi
-  [ -f "$o/c.glb" ] && mv "$o/c.glb" "$work/glb/$(printf '%04d' "$((++nglb))")_${b//[^A-Za-z0-9._-]/_}.glb"
+  # GLBs to the validator below: from a glTF scene (kept as it was: it may bring its own issues along) or not.
+  if [ -f "$o/c.glb" ]; then
+    nglb=$((nglb + 1))
+    case "$f" in
+      *.gltf | *.glb)
+        g="$work/glb_scene/$(printf '%04d' "$nglb")_${b//[^A-Za-z0-9._-]/_}.glb"
+        mv "$o/c.glb" "$g" && printf '%s\t%s\n' "$f" "$g" >> "$work/scene_pairs" ;;
+      *) mv "$o/c.glb" "$work/glb/$(printf '%04d' "$nglb")_${b//[^A-Za-z0-9._-]/_}.glb" ;;
+    esac
+  fi
   # The heavier commands on the files up to 1.5 MB (all but the largest scans).
   if [ "$(stat -c %s "$f")" -le 1500000 ]; then
     run "$b displace" "$o/d.obj" "$T" -q displace "$f" -o "$o/d.obj" --map "$H" --scale 0.01 --onto sphere --max-faces 300000
@@ -127,7 +138,7 @@ done
 # RGBA PNGs with a data-window origin, partly transparent; an 8-bit colour PNG). Each one's texels as texmap reads
 # them against the file's own (same_texels.py: row order, origin, scaling, alpha left alone), and each through
 # envmap, displace, bump and preview on the sample sphere.
-maps=$(find /usr/share/blender -type f \( -iname "*.exr" -o -iname "*.png" \) 2>/dev/null | sort)
+maps=$(find /usr/share/blender -type f \( -iname "*.exr" -o -iname "*.png" \) 2>/dev/null | sort | grep -E "${SWEEP_ONLY:-.}")
 S=$here/../../data/sphere.obj
 ntexels=0
 for m in $maps; do
@@ -146,12 +157,21 @@ sort "$work/codes" | uniq -c
 echo "errors (each distinct message once, numbers as N):"
 sed 's/[0-9]\+/N/g' "$work/errors" | sort | uniq -c | sort -rn
 # Every GLB written above through the Khronos glTF Validator (npm gltf-validator under node, as
-# tests/tools/gltf_validator.sh): any error or warning fails the sweep. Skipped, saying so, without node or the registry.
+# tests/tools/gltf_validator.sh): from a mesh file, any error or warning fails the sweep; from a glTF scene, any issue
+# its input did not have (no_new_issues.py). Skipped, saying so, without node or the registry.
 if "$here/../tools/gltf_validator_setup.sh" "$work" 2>/dev/null; then
-  if (cd "$work" && node gltf_validate.js glb/*.glb > validator.log 2>&1); then
+  if [ -z "$(ls "$work"/glb)" ]; then
+    echo "glTF validator: no GLB from a mesh file"
+  elif (cd "$work" && node gltf_validate.js glb/*.glb > validator.log 2>&1); then
     echo "glTF validator: $(ls "$work"/glb/*.glb | wc -l) GLB files, no errors or warnings"
   else
     grep -v ": 0 errors, 0 warnings" "$work/validator.log" | head -40
+    failures=$((failures + 1))
+  fi
+  if (cd "$work" && python3 "$here/no_new_issues.py" scene_pairs > scenes.log 2>&1); then
+    echo "glTF validator: $(grep -c . "$work/scene_pairs") GLB files from glTF scenes, none with an issue its input lacks"
+  else
+    head -40 "$work/scenes.log"
     failures=$((failures + 1))
   fi
 else

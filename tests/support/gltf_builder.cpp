@@ -133,6 +133,12 @@ std::pair<nlohmann::json, std::string> load(const std::string& path) {
 
 nlohmann::json gltf_json(const std::string& path) { return load(path).first; }
 
+std::string raw_view(const std::string& path, int view) {
+  const auto [j, bin] = load(path);
+  const auto& v = j["bufferViews"][static_cast<size_t>(view)];
+  return bin.substr(v.value("byteOffset", size_t(0)), v["byteLength"].get<size_t>());
+}
+
 std::vector<float> raw_floats(const std::string& path, int accessor) {
   const auto [j, bin] = load(path);
   const auto& a = j["accessors"][static_cast<size_t>(accessor)];

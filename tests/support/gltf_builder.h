@@ -37,5 +37,7 @@ class GltfBuilder {
 // as the file stores them, bit for bit.
 std::vector<float> raw_floats(const std::string& path, int accessor);
 nlohmann::json gltf_json(const std::string& path);
+// The bytes of a buffer view of a glTF file (.gltf + .bin or .glb), read with no help from texmap.
+std::string raw_view(const std::string& path, int view);
 
 }  // namespace texmap::test
