@@ -12,7 +12,8 @@
 # them (tests/real/same_texels.py). Prints the count of each exit code and every distinct error message; exits 1 on
 # any failure.
 #   tests/real/sweep.sh [BUILD_DIR]       (needs Debian's libcgal-demo, openscad-testing-data, assimp-testmodels
-#                                         and blender; SWEEP_ONLY=REGEX keeps the files whose path matches)
+#                                         and blender; SWEEP_ONLY=REGEX keeps the files whose path matches;
+#                                         two halves run at once, see SWEEP_PART)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -25,6 +26,25 @@ scad=/usr/share/openscad/testdata/stl
 assimp=/usr/share/assimp/models
 [ -d "$assimp" ] || { echo "sweep: install Debian's assimp-testmodels first" >&2; exit 1; }
 [ -d /usr/share/blender/datafiles/studiolights ] || { echo "sweep: install Debian's blender (its blender-data images) first" >&2; exit 1; }
+# Two halves of the files at once on a machine with two cores or more (each file's runs are short, mostly start-up):
+# SWEEP_PART=K/N runs the files (and maps) whose place in the sorted list is K modulo N; both halves' output is
+# printed, and the sweep fails when either does.
+if [ -z "${SWEEP_PART:-}" ] && [ "$(nproc)" -ge 2 ]; then
+  logs=$(mktemp -d)
+  SWEEP_PART=0/2 bash "$0" "$build" > "$logs/0" 2>&1 &
+  p0=$!
+  SWEEP_PART=1/2 bash "$0" "$build" > "$logs/1" 2>&1 &
+  p1=$!
+  wait $p0; r0=$?
+  wait $p1; r1=$?
+  echo "== part 1 of 2"; cat "$logs/0"; echo "== part 2 of 2"; cat "$logs/1"
+  rm -rf "$logs"
+  [ $r0 -eq 0 ] && [ $r1 -eq 0 ]
+  exit $?
+fi
+part=${SWEEP_PART:-0/1}
+# The items of a sorted list (stdin) that fall to this part.
+mine() { awk -v k="${part%/*}" -v n="${part#*/}" '(NR - 1) % n == k'; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 tar xzf "$cgal" -C "$work"
@@ -56,7 +76,7 @@ run() {
 }
 o=$work/out
 files=$(find "$work/data" "$scad" "$assimp" -type f \( -iname "*.off" -o -iname "*.obj" -o -iname "*.ply" -o -iname "*.stl" \
-  -o -iname "*.gltf" -o -iname "*.glb" \) | sort | grep -E "${SWEEP_ONLY:-.}")
+  -o -iname "*.gltf" -o -iname "*.glb" \) | sort | grep -E "${SWEEP_ONLY:-.}" | mine)
 for f in $files; do
   b=$(basename "$f")
   run "$b info" - "$T" info "$f"
@@ -138,7 +158,7 @@ done
 # RGBA PNGs with a data-window origin, partly transparent; an 8-bit colour PNG). Each one's texels as texmap reads
 # them against the file's own (same_texels.py: row order, origin, scaling, alpha left alone), and each through
 # envmap, displace, bump and preview on the sample sphere.
-maps=$(find /usr/share/blender -type f \( -iname "*.exr" -o -iname "*.png" \) 2>/dev/null | sort | grep -E "${SWEEP_ONLY:-.}")
+maps=$(find /usr/share/blender -type f \( -iname "*.exr" -o -iname "*.png" \) 2>/dev/null | sort | grep -E "${SWEEP_ONLY:-.}" | mine)
 S=$here/../../data/sphere.obj
 ntexels=0
 for m in $maps; do
