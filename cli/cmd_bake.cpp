@@ -120,12 +120,7 @@ Runner add_bake_command(CLI::App& app) {
   sub->add_option("--wrap", c->wrap,
                  "periodic | clamp, or U_MODE,V_MODE: periodic = LOW's UVs repeat along that axis (as texmap project --onto sphere or "
                  "cylinder makes u, torus u and v: a face across the seam reaches past 0 or 1), so such faces bake on both edges "
-                 "of the map, the gutter wraps and there are no UDIM tiles along it; clamp (default) = UVs beyond 0..1 are UDIM tiles")
-      ->check([](const std::string& s) {
-        for (const std::string& m : {s.substr(0, s.find(',')), s.find(',') == std::string::npos ? s : s.substr(s.find(',') + 1)})
-          if (m != "periodic" && m != "clamp") return std::string("each of U_MODE,V_MODE is periodic or clamp");
-        return std::string();
-      });
+                 "of the map, the gutter wraps and there are no UDIM tiles along it; clamp (default) = UVs beyond 0..1 are UDIM tiles");
   sub->add_option("--bits", c->bits, "8 or 16-bit PNG for normal, ao and color; 32 = float EXR for every map")
       ->capture_default_str()->check(CLI::IsMember({8, 16, 32}));
   sub->add_option("--ao-rays", c->opt.ao_rays, "Rays per sample for ao")->capture_default_str()->check(CLI::Range(1, 65536));
@@ -145,7 +140,9 @@ Runner add_bake_command(CLI::App& app) {
     o.green_up = c->green == "up";
     TextureCli wrap_text;
     wrap_text.wrap = c->wrap;
-    const WrapMode wrap = parse_wrap(wrap_text, WrapMode{});
+    const WrapMode wrap = parse_wrap(wrap_text, WrapMode{});  // the texture options' parser: one vocabulary
+    for (Wrap w : {wrap.u, wrap.v})
+      if (w != Wrap::Periodic && w != Wrap::Clamp) throw UsageError("--wrap '" + c->wrap + "': each of U_MODE,V_MODE is periodic or clamp for a UV layout");
     o.wrap = UvWrap{wrap.u == Wrap::Periodic, wrap.v == Wrap::Periodic};
     std::vector<std::pair<std::string, unsigned>> names = {{"height", BakeHeight}, {"normal", BakeNormal}, {"position", BakePosition},
                                                            {"ao", BakeAO}, {"color", BakeColor}};

@@ -58,7 +58,6 @@ bool decode_data_uri(const std::string& uri, std::string& out) {
 
 namespace {
 
-
 int component_bytes(long type) {
   switch (type) {
     case 5120: case 5121: return 1;  // BYTE, UNSIGNED_BYTE
