@@ -1,6 +1,6 @@
 // texmap: mesh texturing and UV parameterization from the command line.
 #include "cli_common.h"
-#include "huge_pages.h"
+#include "malloc_tunables.h"
 
 #include "mapping/texture/image.h"
 
@@ -131,6 +131,6 @@ int run_texmap(int argc, const char* const* argv) {
 }  // namespace texmap::cli
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   return texmap::cli::run_texmap(argc, argv);
 }

@@ -1,7 +1,7 @@
 // Bump benchmark: vertices per second for per-vertex bump normals and texels per second for a 2048 x 2048 normal
 // map, on a sphere of about 100 000 triangles with sphere UVs and a 2048 x 1024 noise height map, per filter.
 // Usage: texmap_bench_bump [--triangles N] [--size N]
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "mapping/bump/normal_map.h"
 #include "mapping/project/project_mesh.h"
 #include "tests/support/shapes.h"
@@ -15,7 +15,7 @@
 using namespace texmap;
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   long triangles = 100000;
   int size = 2048;
   for (int i = 1; i + 1 < argc; i += 2) {

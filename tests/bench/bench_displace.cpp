@@ -5,7 +5,7 @@
 // A sphere is not among the cases: new points lie on the input's facets, so against the displaced *sphere* the
 // input's own faceting (0.04 for a 16 x 8 sphere) would dominate every row.
 // Usage: texmap_bench_displace [--quick]
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "mapping/displace/displace.h"
 #include "tests/support/child_process.h"
 #include "tests/support/shapes.h"
@@ -90,7 +90,7 @@ Result run_case(int which, double tol, int level) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
   for (int c = 0; c < 2; ++c) {
     std::printf("\n## %s\n\n| mode | faces out | seconds | peak MB | largest error | RMS error |\n|---|---|---|---|---|---|\n",

@@ -3,7 +3,7 @@
 // error (units of the map's deviation) against a supersampled reference (the mean of bilinear lookups over the
 // footprint's disc of directions, 32 x 32 samples).
 // Usage: texmap_bench_envmap [--triangles N] [--lookups N]
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "mapping/envmap/envmap_bake.h"
 #include "tests/support/shapes.h"
 
@@ -21,7 +21,7 @@
 using namespace texmap;
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   long triangles = 200000;
   int lookups = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {

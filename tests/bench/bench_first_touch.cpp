@@ -1,6 +1,6 @@
 // What touching memory costs on this machine: MB of fresh anonymous memory mapped and written one byte a page,
 // ROUNDS times in one process (each round unmaps its block, so the next gets pages the guest kernel just freed),
-// with 4 KB pages and with transparent huge pages (madvise, as texmap's malloc gets them: cli/huge_pages.h).
+// with 4 KB pages and with transparent huge pages (madvise, as texmap's malloc gets them: cli/malloc_tunables.h).
 // On the project's virtual machines the first round after the machine sat idle pays for pages the guest handed back
 // to its host (the balloon's free page reporting): run it after `sleep 3` to see that, right after another one to
 // see the warm case. The README's whole-job section quotes it.

@@ -2,7 +2,7 @@
 // and Draco and prints MB/s, vertices/s and peak memory per step. Each step runs in its own child process so its
 // peak RSS is its own.  Usage: texmap_bench_io [--triangles N] [--dir DIR] [--csv FILE]
 #include "mesh/mesh_io.h"
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "tests/support/child_process.h"
 #include "tests/support/shapes.h"
 
@@ -43,7 +43,7 @@ Row in_child(F fn) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);  // as the texmap CLI does
+  texmap::reexec_with_malloc_tunables(argv);  // as the texmap CLI does
   long triangles = 2000000;
   std::string dir = std::filesystem::temp_directory_path().string();
   std::string csv;

@@ -4,7 +4,7 @@
 // (or 9 of every refined quad), the tessellation's point against the limit surface at the same parameter (an upper
 // bound of the distance to the surface), the limit evaluated by Bfr at approximation level 6.
 // Usage: texmap_bench_patch [--quick]
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "tests/support/far_reference.h"
 #include "mapping/patch/subdiv_patches.h"
 #include "mapping/patch/tessellate_patches.h"
@@ -64,7 +64,7 @@ double far_distance(const SubdivPatches& ref, const UniformRefinement& u) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const Mesh cage = rounded_cube_cage(quick ? 1 : 2);
   SubdivOptions o6;

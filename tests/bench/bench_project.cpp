@@ -4,7 +4,7 @@
 // Usage: texmap_bench_project [--triangles N] [--csv PREFIX]   (writes PREFIX_speed.csv and PREFIX_refine.csv)
 #include "mapping/project/project_mesh.h"
 #include "tests/support/map_point.h"
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "tests/support/shapes.h"
 
 #include <tbb/global_control.h>
@@ -69,7 +69,7 @@ double dense_error(const Mesh& m, const ProjectReport& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);  // as the texmap CLI does
+  texmap::reexec_with_malloc_tunables(argv);  // as the texmap CLI does
   long triangles = 2000000;
   std::string csv;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -4,7 +4,7 @@
 //   box   = the plain average over the footprint parallelogram (the "rectangle" reference),
 //   gauss = the elliptical Gaussian exp(-2 r^2) over the footprint ellipse (the "ellipse" reference).
 // Usage: texmap_bench_texture [--size N] [--lookups N] [--csv FILE]
-#include "cli/huge_pages.h"
+#include "cli/malloc_tunables.h"
 #include "mapping/texture/texture.h"
 
 #include <OpenImageIO/imagebuf.h>
@@ -84,7 +84,7 @@ void references(const Texture& t, const Lookup& l, double& box, double& gauss) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  texmap::reexec_with_huge_pages(argv);
+  texmap::reexec_with_malloc_tunables(argv);
   int n = 4096, base_lookups = 2000;
   std::string csv;
   for (int i = 1; i + 1 < argc; i += 2) {
