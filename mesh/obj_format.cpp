@@ -49,8 +49,6 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   std::array<int, 4> group_state{-1, -1, -1, -1};
   bool track_groups = false;
   std::unordered_map<std::string, int> group_index[4];
-  if (memchr(data.data(), '\0', data.size()) != nullptr)
-    throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
   // Lines are found again only when a message needs one.
   s.locate_line = [path](char kind, size_t index) -> long {
     try {
@@ -77,6 +75,10 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
     const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
     if (parse_obj_geometry_parallel(data, std::max<size_t>(size_t(1) << 20, data.size() / (8 * threads)), s)) return s;
   }
+  // (after the parallel parse, which looks for NUL bytes in each chunk beside its count and leaves such a file to
+  // this one: a serial scan of the whole file was 20-40 ms of a 107 MB read with the other core idle)
+  if (memchr(data.data(), '\0', data.size()) != nullptr)
+    throw MeshError(path, "not a text OBJ file (contains NUL bytes)");
   // Reserve from a quick count of statements (no reallocation while parsing a large file).
   {
     size_t nv = 0, nvt = 0, nvn = 0, nf = 0;

@@ -64,6 +64,7 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
   std::atomic<bool> simple{true};
   tbb::parallel_for(size_t(0), nc, [&](size_t c) {
     Counts k;
+    if (memchr(cut[c], '\0', static_cast<size_t>(cut[c + 1] - cut[c])) != nullptr) simple = false;  // not text
     for (const char* p = cut[c]; p < cut[c + 1] && simple.load(std::memory_order_relaxed);) {
       const char* eol = static_cast<const char*>(memchr(p, '\n', static_cast<size_t>(cut[c + 1] - p)));
       if (!eol) eol = cut[c + 1];

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Two texmap builds side by side on one input, alternating (A B A B ...), the output removed before each run: the
+# Two texmap builds side by side on one input, alternating (A B B A A B ...), the output removed before each run: the
 # medians of each stage's seconds from `--report` (read, project, write) and of the wall time. How the README's
 # "before -> after" stage figures are measured; the machines are noisy, so only runs of one invocation are compared.
 #   tests/bench/ab_stages.sh OLD_TEXMAP NEW_TEXMAP INPUT.obj RUNS [project options...]
@@ -17,7 +17,11 @@ shift 4
 W=$(mktemp -d)
 trap 'rm -rf "$W"' EXIT
 for ((i = 0; i < RUNS; ++i)); do
-  for side in A B; do
+  # A B, then B A: the second run of a pair was measured slower whichever build it was (0.10 s of the mesh build,
+  # medians of 10), so each build takes each place equally often.
+  order="A B"
+  ((i % 2 == 0)) || order="B A"
+  for side in $order; do
     bin=$A
     [ $side = B ] && bin=$B
     [ "${REPLACE:-0}" = 1 ] || rm -f "$W/$side.obj"

@@ -98,14 +98,17 @@ TEST(ObjParallelRead, SameSoupAsTheSerialReaderAtEveryChunkSize) {
 
 TEST(ObjParallelRead, LeavesToTheSerialReaderWhatItDoesNotRead) {
   const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
-  for (const std::string tail : {"o thing\nf 1 2 3\n", "g part\nf 1 2 3\n", "usemtl red\nf 1 2 3\n", "s 1\nf 1 2 3\n",
+  using namespace std::string_literals;
+  for (const std::string& tail : std::vector<std::string>{"o thing\nf 1 2 3\n", "g part\nf 1 2 3\n", "usemtl red\nf 1 2 3\n", "s 1\nf 1 2 3\n",
                                  "mtllib a.mtl\n", "t crease 2/1/0 0 1 2\n", "l 1 2\n", "p 1\n", "vp 0.5\n",
                                  "v 1 1 1 0.5 0.5 0.5\n", "v 1 1 1 2\n", "curv 0 1 1 2\n",
                                  // errors: the serial reader words them, with their lines
                                  "f 0 1 2\n", "f -4 1 2\n", "f 1/x 2 3\n", "f 1/-2 2 3\n", "v 1 2\n", "vt\n", "vn 1 2\n",
                                  "f 1 2 3junk\n",
                                  // one corner to the reader, two runs of characters: "2/ 2" is vertex 2 with UV 2
-                                 "f 1/1  2/ 1 3\n"}) {
+                                 "f 1/1  2/ 1 3\n",
+                                 // not text: a NUL byte, in a comment or in a number
+                                 "# a\0b\nf 1 2 3\n"s, "v 0 0\0 1\nf 1 2 3\n"s}) {
     for (size_t chunk : {size_t(1), size_t(8), size_t(1000)}) {
       MeshSoup out;
       out.file = "keep";
@@ -147,6 +150,30 @@ TEST(ObjParallelRead, ALargeFileReadsInParallelAndItsErrorsStillNameTheLine) {
     EXPECT_NE(msg.find("bad.obj"), std::string::npos) << msg;
     EXPECT_NE(msg.find(std::to_string(lines + 1)), std::string::npos) << msg;
     EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+  }
+}
+
+TEST(ObjParallelRead, ALargeFileWithANulByteIsNotText) {
+  // The NUL check runs inside the parallel parse's chunks; a NUL in any chunk (first byte, a comment mid-file, last
+  // byte) is still
+  // the serial reader's error, naming the file, and no mesh.
+  test::TempDir d;
+  std::string t;
+  while (t.size() <= kObjParallelMinBytes) t += "v 0.125 0.25 0.5\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n# a comment\n";
+  const size_t comment = t.find("# a comment", t.size() / 2) + 2;  // (a NUL there the parser would skip otherwise)
+  for (const size_t at : {size_t(0), comment, t.size() - 1}) {
+    std::string bad = t;
+    bad[at] = '\0';
+    test::write_text(d.file("nul.obj"), bad);
+    Warnings w;
+    try {
+      read_mesh(d.file("nul.obj"), w);
+      FAIL() << "read a file with a NUL byte at " << at;
+    } catch (const MeshError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("nul.obj"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("NUL bytes"), std::string::npos) << msg;
+    }
   }
 }
 
