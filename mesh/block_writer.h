@@ -10,8 +10,10 @@
 #include <cstddef>
 #include <cstring>
 #include <functional>
+#include <future>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 namespace texmap {
 
@@ -47,7 +49,31 @@ class TextBlock {
 // Appends items [begin, end) to `text`; called concurrently for disjoint ranges.
 using FormatBlock = std::function<void(size_t begin, size_t end, TextBlock& text)>;
 
-// Formats items [0, n) with `format`, `block` items per call, and writes the text to `out` in item order.
+// Formats runs of items in windows of blocks on TBB's threads and writes their text to `out` in order, from a thread
+// of its own, across calls: the last window of one run (a file's `v` lines) is written while the first of the next
+// (its `vt` lines) is formatted. (A writer per run waited for its last window, about 30 MB of text, with both
+// formatting threads idle, once per run: three times in an OBJ with UVs.) Anything else written to `out` goes after
+// finish(); the destructor waits for the thread, dropping its error (an exception is already on its way).
+class BlockWriter {
+ public:
+  explicit BlockWriter(OutFile& out);
+  BlockWriter(const BlockWriter&) = delete;
+  BlockWriter& operator=(const BlockWriter&) = delete;
+  ~BlockWriter();
+  // Formats items [0, n) with `format`, `block` items per call, and writes their text after what was written before.
+  void blocks(size_t n, const FormatBlock& format, size_t block = 16384);
+  // Waits until all text is written; rethrows the writing thread's error (disk full).
+  void finish();
+
+ private:
+  OutFile& out_;
+  bool overlap_;
+  std::vector<TextBlock> text_[2];  // two windows' buffers: one formatted while the other is written
+  size_t windows_ = 0;              // windows formatted so far (which buffers are free)
+  std::future<void> writing_;       // (declared after the buffers: destroyed, so joined, before them)
+};
+
+// One run of items written alone: BlockWriter's blocks() and finish().
 void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t block = 16384);
 
 }  // namespace texmap

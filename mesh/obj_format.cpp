@@ -399,7 +399,8 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   const FaceGroups& groups = mesh.groups;
   for (const std::string& lib : material_libraries(groups, path, opt, report)) buf += "mtllib " + lib + "\n";
   flush(true);
-  write_blocks(out, om.n_vertices(), [&](size_t b, size_t e, TextBlock& t) {
+  BlockWriter text(out);  // the v, vt and f lines: one writing thread for all three runs
+  text.blocks(om.n_vertices(), [&](size_t b, size_t e, TextBlock& t) {
     for (size_t i = b; i < e; ++i) {
       const OpenMesh::VertexHandle v(static_cast<int>(i));
       char* p = t.room(3 + 6 * kNumberRoom);
@@ -429,7 +430,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // Per vertex: how many distinct values it has, then (after the pass) how many the vertices before it have.
   BulkVector<uint32_t> vt_first(a.corner_uvs ? nv : 0), vn_first(a.corner_normals ? nv : 0);
   if (a.corner_uvs || a.corner_normals) {
-    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
+    text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
       for (size_t i = b; i < e; ++i) {
         seen.clear();
@@ -469,7 +470,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     }
   }
   if (a.vertex_normals && !a.corner_normals) {
-    write_blocks(out, nv, [&](size_t b, size_t e, TextBlock& t) {
+    text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       for (size_t i = b; i < e; ++i) {
         t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(OpenMesh::VertexHandle(static_cast<int>(i))), 3));
       }
@@ -479,7 +480,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // o / g / usemtl / s before the first face they apply to, and again wherever they change.
   const bool has_groups = !groups.face.empty() && groups.face.size() == om.n_faces();
   static const char* const kStatement[4] = {"o ", "g ", "usemtl ", "s "};
-  write_blocks(out, om.n_faces(), [&](size_t b, size_t e, TextBlock& t) {
+  text.blocks(om.n_faces(), [&](size_t b, size_t e, TextBlock& t) {
     // The statements in force before face b: those of face b - 1.
     std::array<int, 4> state{-1, -1, -1, -1};
     if (has_groups && b > 0) state = groups.face[b - 1];
@@ -520,6 +521,7 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
       t.commit(p);
     }
   });
+  text.finish();  // (before anything else is written)
   // Subdivision sharpness as OpenSubdiv's tags (0-based vertex indices).
   const SharpnessTags& sh = mesh.sharpness;
   for (size_t i = 0; i < sh.crease_edges.size(); ++i) {

@@ -1,4 +1,5 @@
-// write_blocks (block_writer.h) against a serial writer of the same text, on one thread (no writing thread) and on
+// write_blocks and BlockWriter (block_writer.h) against a serial writer of the same text (one run, and runs one
+// after another through one writer), on one thread (no writing thread) and on
 // several (windows written from a thread of their own while the next is formatted); a write error raised on that
 // thread reaches the caller naming the file; AtomicFile knows whether it replaces a file, and OutFile's write-behind
 // over an existing file leaves exactly the bytes written.
@@ -51,6 +52,36 @@ TEST(BlockWriter, SameBytesAsASerialWriterOnAnyThreadCount) {
       out.close();
     });
     EXPECT_EQ(read_all(p), "head\n" + expected + "tail\n") << threads << " threads";
+    fs::remove(p);
+  }
+}
+
+TEST(BlockWriter, RunsAfterOneAnotherKeepTheirOrderWhileTheWritingThreadCarriesOver) {
+  // Runs of 0, 1, 31, 32, 33 and 301 blocks, each run's items tagged with its run: one writer for all, so a run's
+  // first window is formatted while the last window of the run before is still being written, into the other
+  // window's buffers (a window reusing the buffers still being written would show as wrong or missing text).
+  const size_t block = 100;
+  const std::vector<size_t> runs{0, 100, 3100, 3200, 3300, 30100, 7};
+  std::string expected = "head\n";
+  for (size_t r = 0; r < runs.size(); ++r)
+    for (size_t i = 0; i < runs[r]; ++i) expected += std::to_string(r) + ":" + item(i);
+  expected += "tail\n";
+  for (int threads : {1, 2, 4}) {
+    const fs::path p = scratch("runs" + std::to_string(threads) + ".txt");
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      OutFile out(p.string(), p.string());
+      out.write("head\n", 5);
+      BlockWriter w(out);
+      for (size_t r = 0; r < runs.size(); ++r)
+        w.blocks(runs[r], [r](size_t b, size_t e, TextBlock& t) {
+          for (size_t i = b; i < e; ++i) t.append(std::to_string(r) + ":" + item(i));
+        }, block);
+      w.finish();
+      out.write("tail\n", 5);
+      out.close();
+    });
+    EXPECT_EQ(read_all(p), expected) << threads << " threads";
     fs::remove(p);
   }
 }
