@@ -9,11 +9,14 @@
 #include <limits>
 
 namespace texmap {
+namespace {
 
-Centroid mesh_centroid(const PolyMesh& om) {
+// walk(f, emit) calls emit(p) for the point of each corner of face f, in order.
+template <class Walk>
+Centroid centroid_of(const Vec3d* P, size_t nv, size_t nf, size_t n_halfedges, const Walk& walk) {
   Centroid c;
-  if (om.n_vertices() == 0) return c;
-  const auto [lo, hi] = parallel_bounds(om.n_vertices(), [&](size_t i) { return om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
+  if (nv == 0) return c;
+  const auto [lo, hi] = parallel_bounds(nv, [&](size_t i) { return P[i]; });
   const Vec3d o = 0.5 * (lo + hi);
   // Fan triangles of each face, relative to o; summed in parallel in a fixed tree of blocks (parallel_deterministic_
   // reduce with a fixed grain): the same sums, bit for bit, whatever the number of threads.
@@ -23,25 +26,27 @@ Centroid mesh_centroid(const PolyMesh& om) {
     size_t corners = 0;  // halfedges on the faces' loops
   };
   const Sums sums = tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<size_t>(0, om.n_faces(), 65536), Sums{},
+      tbb::blocked_range<size_t>(0, nf, 65536), Sums{},
       [&](const tbb::blocked_range<size_t>& r, Sums acc) {
         for (size_t fi = r.begin(); fi < r.end(); ++fi) {
-          auto h0 = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(fi)));
-          const Vec3d a = om.point(om.to_vertex_handle(h0)) - o;
-          auto h = om.next_halfedge_handle(h0);
-          Vec3d b = om.point(om.to_vertex_handle(h)) - o;
-          acc.corners += 2;
-          for (h = om.next_halfedge_handle(h); h != h0; h = om.next_halfedge_handle(h)) {
-            ++acc.corners;
-            const Vec3d cpt = om.point(om.to_vertex_handle(h)) - o;
-            const double v6 = dot(a, cross(b, cpt));  // six times the signed volume of tetrahedron (o, a, b, c)
-            acc.vol6 += v6;
-            acc.vsum += v6 * (a + b + cpt);             // centroid of the tetrahedron is (a + b + c) / 4 (o = 0)
-            const double ar2 = cross(b - a, cpt - a).norm();
-            acc.area2 += ar2;
-            acc.asum += ar2 * (a + b + cpt);            // centroid of the triangle is (a + b + c) / 3
-            b = cpt;
-          }
+          Vec3d a, b;
+          size_t i = 0;
+          walk(fi, [&](const Vec3d& q) {
+            const Vec3d cpt = q - o;
+            if (i == 0) {
+              a = cpt;
+            } else if (i >= 2) {
+              const double v6 = dot(a, cross(b, cpt));  // six times the signed volume of tetrahedron (o, a, b, c)
+              acc.vol6 += v6;
+              acc.vsum += v6 * (a + b + cpt);             // centroid of the tetrahedron is (a + b + c) / 4 (o = 0)
+              const double ar2 = cross(b - a, cpt - a).norm();
+              acc.area2 += ar2;
+              acc.asum += ar2 * (a + b + cpt);            // centroid of the triangle is (a + b + c) / 3
+            }
+            if (i >= 1) b = cpt;
+            ++i;
+          });
+          acc.corners += i;
         }
         return acc;
       },
@@ -52,7 +57,7 @@ Centroid mesh_centroid(const PolyMesh& om) {
   // Closed: no boundary halfedge, i.e. every halfedge has a face. A halfedge with a face lies on that face's loop and
   // on no other, so the loops' lengths sum to n_halfedges exactly when the mesh is closed (a count, instead of a pass
   // over the halfedges).
-  const bool closed = om.n_faces() > 0 && sums.corners == om.n_halfedges();
+  const bool closed = nf > 0 && sums.corners == n_halfedges;
   const double vol6 = sums.vol6, area2 = sums.area2;
   const Vec3d vsum = sums.vsum, asum = sums.asum;
   const double size = (hi - lo).norm();
@@ -63,10 +68,24 @@ Centroid mesh_centroid(const PolyMesh& om) {
     c.point = o + asum / (3 * area2);
   } else {
     Vec3d s(0, 0, 0);
-    for (auto v : om.vertices()) s += om.point(v) - o;
-    c.point = o + s / static_cast<double>(om.n_vertices());
+    for (size_t v = 0; v < nv; ++v) s += P[v] - o;
+    c.point = o + s / static_cast<double>(nv);
   }
   return c;
+}
+
+}  // namespace
+
+Centroid mesh_centroid(const PolyMesh& om) {
+  return centroid_of(om.points(), om.n_vertices(), om.n_faces(), om.n_halfedges(), [&](size_t f, const auto& emit) {
+    for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) emit(om.point(om.to_vertex_handle(h)));
+  });
+}
+
+Centroid faces_centroid(const Vec3d* points, size_t nv, const uint32_t* offs, size_t nf, const int* cv, size_t n_halfedges) {
+  return centroid_of(points, nv, nf, n_halfedges, [&](size_t f, const auto& emit) {
+    for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) emit(points[cv[k]]);
+  });
 }
 
 }  // namespace texmap

@@ -527,14 +527,14 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 }
 
 template <class S>
-void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width) {
+void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g,
+                  BulkVector<int> corner_he) {
   Context<S> cx;
   cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
   // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
   // writes them straight into the mesh's halfedge texcoords; a split at the axis (below) redoes them in corner order.
   const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
-  BulkVector<int> corner_he;
-  Polygons g = from_mesh(mesh, direct ? &corner_he : nullptr);
+  if (!direct) corner_he = BulkVector<int>();
   UVSink sink;
   if (direct) {
     mesh.om.request_halfedge_texcoords2D();  // (mesh.attrs says so once the UVs are final)
@@ -654,7 +654,11 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
 ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   if (mesh.om.n_faces() == 0) throw MeshError(mesh.source, "the mesh has no faces to map");
   ProjectReport rep;
-  const Centroid cen = mesh_centroid(mesh.om);
+  // The faces as flat corner lists, once, for the centroid and the mapping (with each corner's halfedge: where the
+  // UVs go when no later step reads them again; dropped in project_with otherwise).
+  BulkVector<int> corner_he;
+  Polygons g = from_mesh(mesh, &corner_he);
+  const Centroid cen = faces_centroid(g.P, g.nv, g.offs.data(), g.faces(), g.cv.data(), mesh.om.n_halfedges());
   rep.centroid = opt.centroid.value_or(cen.point);
   rep.centroid_is_volume = !opt.centroid && cen.volume;
   // The input's coordinate resolution, once: the fit's pole tolerance and --max-uv-error's narrowest tested face.
@@ -665,7 +669,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
     const auto [lo, hi] = parallel_bounds(mesh.om.n_vertices(), [&](size_t i) { return mesh.om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
     min_width = std::min(*resolution, 1e-6 * (hi - lo).norm());
   }
-  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width); }, rep.surface);
+  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width, std::move(g), std::move(corner_he)); }, rep.surface);
   return rep;
 }
 

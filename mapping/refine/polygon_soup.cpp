@@ -7,6 +7,7 @@
 #include "mesh/parallel_each.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace texmap {
@@ -21,23 +22,44 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   g.nv = nv;
   g.offs.resize(nf + 1);  // (every entry written below: uninitialized, no serial memset of 8 MB on 2M faces)
   g.offs[0] = 0;
-  parallel_each(nf, [&](size_t f) { g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f))); });
-  for (size_t f = 0; f < nf; ++f) g.offs[f + 1] += g.offs[f];
-  const size_t nc = g.offs[nf];
-  g.cv.resize(nc);
-  if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
-  if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
-  if (corner_he) corner_he->resize(nc);
-  parallel_each(nf, [&](size_t f) {
-    uint32_t k = g.offs[f];
-    for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
-      g.cv[k] = om.to_vertex_handle(h).idx();
-      if (corner_he) (*corner_he)[k] = h.idx();
-      if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
-      if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
-      ++k;
-    }
-  });
+  auto sized = [&](size_t nc) {
+    g.cv.resize(nc);
+    if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
+    if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
+    if (corner_he) corner_he->resize(nc);
+  };
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
+    g.cv[k] = om.to_vertex_handle(h).idx();
+    if (corner_he) (*corner_he)[k] = h.idx();
+    if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
+    if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
+  };
+  // Triangles first (most large meshes): each face's corners at 3 f, and whether it is one, in one walk of the
+  // halfedges (a pass for the valences, then one for the corners, read them twice: 2M triangles 17 -> 9 ms).
+  std::atomic<bool> triangles{nf < (size_t(1) << 31) / 3};
+  if (triangles) {
+    sized(3 * nf);
+    parallel_each(nf, [&](size_t f) {
+      const auto h0 = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(f)));
+      const auto h1 = om.next_halfedge_handle(h0), h2 = om.next_halfedge_handle(h1);
+      if (om.next_halfedge_handle(h2) != h0) {
+        triangles.store(false, std::memory_order_relaxed);
+        return;
+      }
+      const uint32_t k = static_cast<uint32_t>(3 * f);
+      corner(k, h0), corner(k + 1, h1), corner(k + 2, h2);
+      g.offs[f + 1] = k + 3;
+    });
+  }
+  if (!triangles) {
+    parallel_each(nf, [&](size_t f) { g.offs[f + 1] = om.valence(OpenMesh::FaceHandle(static_cast<int>(f))); });
+    for (size_t f = 0; f < nf; ++f) g.offs[f + 1] += g.offs[f];
+    sized(g.offs[nf]);
+    parallel_each(nf, [&](size_t f) {
+      uint32_t k = g.offs[f];
+      for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) corner(k++, h);
+    });
+  }
   if (mesh.attrs.vertex_colors && nv) g.color.assign(om.vertex_colors(), om.vertex_colors() + nv);
   if (mesh.attrs.vertex_normals && nv) g.attr_vn.assign(om.vertex_normals(), om.vertex_normals() + nv);
   return g;
