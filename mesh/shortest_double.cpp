@@ -15,27 +15,25 @@
 #include <cstring>
 
 namespace texmap {
-namespace {
-
-// The n decimal digits of v at p (n = its digit count, at most 17 here). A 17-digit significand is cut once into its
-// last 8 digits and the rest, formatted in 32-bit arithmetic: shorter chains of dependent divisions than one 64-bit
-// loop over all of them (fmt's own detail::format_decimal is that 64-bit loop; this was 65 -> 59 ns a number).
-inline void put_digits(char* p, uint64_t v, int n) {
-  if (n <= 8) return put_digits32(p, static_cast<uint32_t>(v), n);
-  put_digits32(p, static_cast<uint32_t>(v / 100000000), n - 8);
-  put_8_digits(p + n - 8, static_cast<uint32_t>(v % 100000000));
-}
-
-}  // namespace
 
 char* put_shortest(char* p, double x) {
   if (!std::isfinite(x) || x == 0) return std::to_chars(p, p + kShortestRoom, x).ptr;
   char* const start = p;
-  if (std::signbit(x)) *p++ = '-';
+  *p = '-';
+  p += std::signbit(x);
   const auto d = fmt::detail::dragonbox::to_decimal(std::abs(x));  // |x| = significand * 10^exponent, shortest
-  const uint64_t sig = d.significand;
+  const uint64_t sig = d.significand;                              // (< 10^17)
   const int n = fmt::detail::count_digits(sig);
   const int e = d.exponent;
+  // All 17 digit places of the significand, leading zeros included, in three independent pieces (no chain of
+  // dependent divisions); its n digits are the last n. They are copied out 17 bytes at a time, a fixed size the
+  // compiler inlines (a variable memcpy/memmove/memset was a third of this function's time): the bytes past the
+  // digits land beyond the number, inside its kShortestRoom, and are overwritten by what follows or lie past the end.
+  char dig[40] = {};
+  dig[0] = static_cast<char>('0' + sig / 10000000000000000u);
+  put_8_digits(dig + 1, static_cast<uint32_t>(sig / 100000000 % 100000000));
+  put_8_digits(dig + 9, static_cast<uint32_t>(sig % 100000000));
+  const char* const ds = dig + 17 - n;
   const int sexp = e + n - 1;  // the scientific exponent
   const int aexp = sexp < 0 ? -sexp : sexp;
   const int sci_len = n + (n > 1) + 2 + (aexp >= 100 ? 3 : 2);  // d[.ddd]e+XX
@@ -44,22 +42,23 @@ char* put_shortest(char* p, double x) {
     // An integer written in full: std::to_chars prints its exact digits, not the shortest ones padded with zeros.
     if (e > 0) return std::to_chars(start, start + kShortestRoom, x).ptr;
     if (e == 0) {
-      put_digits(p, sig, n);
+      std::memcpy(p, ds, 17);
       return p + n;
     }
-    if (n + e > 0) {  // dd.dd: the digits, then the fraction moved up one for the point
-      put_digits(p, sig, n);
-      std::memmove(p + n + e + 1, p + n + e, static_cast<size_t>(-e));
-      p[n + e] = '.';
+    if (n + e > 0) {  // dd.dd: the digits one up, the integer part moved in front of the point
+      const int m = n + e;
+      std::memcpy(p + 1, ds, 17);
+      for (int i = 0; i < m; ++i) p[i] = p[i + 1];
+      p[m] = '.';
       return p + n + 1;
     }
-    const int zeros = -(n + e);  // 0.00ddd
-    p[0] = '0', p[1] = '.';
-    std::memset(p + 2, '0', static_cast<size_t>(zeros));
-    put_digits(p + 2 + zeros, sig, n);
+    // 0.00ddd: at most 3 zeros (with more, the scientific form is shorter)
+    const int zeros = -(n + e);
+    std::memcpy(p, "0.000", 5);
+    std::memcpy(p + 2 + zeros, ds, 17);
     return p + 2 + zeros + n;
   }
-  put_digits(p + 1, sig, n);  // the digits one up, the first moved in front of the point
+  std::memcpy(p + 1, ds, 17);  // the digits one up, the first moved in front of the point
   p[0] = p[1];
   if (n > 1) p[1] = '.', p += n + 1;
   else p += 1;
