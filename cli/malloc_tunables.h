@@ -2,13 +2,16 @@
 // tunables only at start):
 // - glibc.malloc.hugetlb=1: arenas backed by transparent huge pages. Large meshes spend much of their time in
 //   first-touch page faults (measured: 30% of a 2M-triangle read, 4x the mapping's own time).
-// - glibc.malloc.mmap_max=0 and a trim threshold of 16 GiB: large blocks come from the heap, and what a stage frees
-//   stays there for the next stage, instead of each large block being a fresh mapping, unmapped on free. On these
-//   virtual machines a page touched for the first time costs far more than one touched again (the kernel zeroes it,
-//   the host backs it), and a whole job frees and allocates its large arrays stage by stage: the read's soup and
-//   connectivity arrays (160 MB on 2M triangles) are what the projection's corner UVs (96 MB) reuse. Measured on the
-//   2M-triangle whole job (`perf stat -e page-faults`, 4 KB pages): 136,565 -> 91,325 pages first touched.
-//   (Threads other than the main one still map blocks over 64 MB: glibc's per-thread heaps are at most that.)
+// - glibc.malloc.mmap_threshold=32 MiB (the most glibc allows) and a trim threshold of 256 MiB: blocks under 32 MiB
+//   come from the heap, and what a stage frees of them stays there for the next stage (up to 256 MiB free at the
+//   heap's top), instead of each being a fresh mapping, unmapped on free. On these virtual machines a page touched
+//   for the first time costs far more than one touched again (the kernel zeroes it, the host backs it), and a whole
+//   job frees and allocates its arrays stage by stage: the read's soup and connectivity arrays are what the
+//   projection's reuse. Measured on the 2M-triangle whole job (`perf stat -e page-faults`, 4 KB pages): 137,652 ->
+//   97,296 pages first touched, wall 0.565 -> 0.51 s (medians of 8, alternating), peak 334 -> 346 MB. Larger blocks
+//   stay mappings, returned on free: with every block in the heap (mmap_max=0) the job touched 89,001 pages (0.50 s),
+//   but a 3M-face displace that grows its arrays kept the blocks it outgrew, 1.59 -> 2.04 GB at its peak; with the
+//   32 MiB threshold it stays at 1.59 GB.
 // Only what the user has not set is added. TEXMAP_NO_MALLOC_TUNABLES=1 (or, as before, TEXMAP_NO_HUGEPAGES=1)
 // turns this off; any failure simply continues without.
 #pragma once
@@ -25,7 +28,7 @@ inline void reexec_with_malloc_tunables(char** argv) {
   const char* cur = std::getenv("GLIBC_TUNABLES");
   const std::string have = cur ? cur : "";
   std::string add;
-  for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_max=0", "glibc.malloc.trim_threshold=17179869184"}) {
+  for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432", "glibc.malloc.trim_threshold=268435456"}) {
     const std::string name(t, std::strchr(t, '=') + 1);  // "glibc.malloc.NAME="
     if (have.find(name) == std::string::npos) add += (have.empty() && add.empty() ? "" : ":") + std::string(t);
   }
