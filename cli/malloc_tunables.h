@@ -23,17 +23,24 @@
 
 namespace texmap {
 
-inline void reexec_with_malloc_tunables(char** argv) {
-  if (std::getenv("TEXMAP_NO_MALLOC_TUNABLES") || std::getenv("TEXMAP_NO_HUGEPAGES")) return;
-  const char* cur = std::getenv("GLIBC_TUNABLES");
-  const std::string have = cur ? cur : "";
+// GLIBC_TUNABLES with texmap's settings added to `have` (the user's value, or empty): those of its names `have` lacks,
+// after it. Empty when there is nothing to add: the restarted process, which sees its own value, does not restart.
+inline std::string malloc_tunables_for(const std::string& have) {
   std::string add;
   for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432", "glibc.malloc.trim_threshold=268435456"}) {
     const std::string name(t, std::strchr(t, '=') + 1);  // "glibc.malloc.NAME="
-    if (have.find(name) == std::string::npos) add += (have.empty() && add.empty() ? "" : ":") + std::string(t);
+    const size_t at = have.find(name);
+    if (at == std::string::npos || (at > 0 && have[at - 1] != ':')) add += (have.empty() && add.empty() ? "" : ":") + std::string(t);
   }
-  if (add.empty()) return;  // all set (by this restart, or by the user)
-  if (setenv("GLIBC_TUNABLES", (have + add).c_str(), 1) != 0) return;
+  return add.empty() ? std::string() : have + add;
+}
+
+inline void reexec_with_malloc_tunables(char** argv) {
+  if (std::getenv("TEXMAP_NO_MALLOC_TUNABLES") || std::getenv("TEXMAP_NO_HUGEPAGES")) return;
+  const char* cur = std::getenv("GLIBC_TUNABLES");
+  const std::string value = malloc_tunables_for(cur ? cur : "");
+  if (value.empty()) return;  // all set (by this restart, or by the user)
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
   // exec failed: carry on in this process.
 }
