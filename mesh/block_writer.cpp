@@ -15,7 +15,8 @@ constexpr size_t kWindow = 32;  // blocks formatted at once: a few MB of text
 // formatting, instead of serially inside the final rename: write 0.603 -> 0.524 s on a 190 MB OBJ); for a new file,
 // where only the copy into the page cache is left, it measured neither gain nor loss (0.373 / 0.376 s), and one path
 // for both keeps it tested. Windows are written one at a time, in order, so the file is the serial writer's, byte for
-// byte. On one thread (--threads 1) no second thread is started.
+// byte. On one thread (--threads 1) no second thread is started, nor for a run of one window when nothing is being
+// written.
 BlockWriter::BlockWriter(OutFile& out) : out_(out), overlap_(tbb::this_task_arena::max_concurrency() > 1) {}
 
 BlockWriter::~BlockWriter() {
@@ -41,7 +42,8 @@ void BlockWriter::blocks(size_t n, const FormatBlock& format, size_t block) {
     auto write_window = [this, &t, count = w1 - w0] {
       for (size_t b = 0; b < count; ++b) out_.write(t[b].data(), t[b].size());
     };
-    if (!overlap_) {
+    // A run of one window with nothing being written (a small mesh's whole file): written here, no thread started.
+    if (!overlap_ || (blocks <= kWindow && !writing_.valid())) {
       write_window();
       continue;
     }
