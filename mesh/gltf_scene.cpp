@@ -1,9 +1,9 @@
 #include "gltf_scene.h"
-#include "utf8.h"
 
 #include "atomic_file.h"
 #include "gltf_document.h"
 #include "gltf_primitive.h"
+#include "utf8.h"
 
 #include <algorithm>
 #include <cmath>

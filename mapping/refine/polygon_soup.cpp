@@ -22,11 +22,11 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   g.nv = nv;
   g.offs.resize(nf + 1);  // (every entry written below: uninitialized, no serial memset of 8 MB on 2M faces)
   g.offs[0] = 0;
-  auto sized = [&](size_t nc) {
-    g.cv.resize(nc);
-    if (mesh.attrs.corner_normals) g.attr_cn.resize(nc);
-    if (mesh.attrs.corner_uvs) g.old_uv.resize(nc);
-    if (corner_he) corner_he->resize(nc);
+  auto sized = [&](size_t nc) {  // (emptied first: after a triangle pass that gave up, nothing is copied over)
+    g.cv.clear(), g.cv.resize(nc);
+    if (mesh.attrs.corner_normals) g.attr_cn.clear(), g.attr_cn.resize(nc);
+    if (mesh.attrs.corner_uvs) g.old_uv.clear(), g.old_uv.resize(nc);
+    if (corner_he) corner_he->clear(), corner_he->resize(nc);
   };
   auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
     g.cv[k] = om.to_vertex_handle(h).idx();
@@ -40,6 +40,7 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   if (triangles) {
     sized(3 * nf);
     parallel_each(nf, [&](size_t f) {
+      if (!triangles.load(std::memory_order_relaxed)) return;  // (a polygon seen: the other faces wait for the pass below)
       const auto h0 = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(f)));
       const auto h1 = om.next_halfedge_handle(h0), h2 = om.next_halfedge_handle(h1);
       if (om.next_halfedge_handle(h2) != h0) {
