@@ -17,6 +17,7 @@ add_library(texmap_mapping STATIC
   project/fit_surface.cpp
   project/frame.cpp
   refine/polygon_soup.cpp
+  refine/split_faces_at.cpp
   refine/refine_loop.cpp
   project/project_mesh.cpp
   project/surfaces/mesh_target.cpp

@@ -4,6 +4,7 @@
 #include "o_mapping.h"
 #include "mapping/refine/polygon_soup.h"
 #include "mapping/refine/refine_loop.h"
+#include "mapping/refine/split_faces_at.h"
 #include "seam_unwrap.h"
 #include "mesh/centroid.h"
 #include "mesh/diagnostics.h"
@@ -156,12 +157,18 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   const bool per_corner = S::face_dependent || !g.CN.empty();
   const size_t nf = g.faces();
   const size_t ncorner = g.cv.size();
-  // Per-vertex samples of earlier rounds stay valid: every soup operation (split, cut_faces, split_faces_at) keeps
-  // the vertices it had, at their indices and with their normals, and appends the new ones. Only those are mapped.
+  // Per-vertex samples of earlier rounds stay valid: every soup operation (split, cut_faces, and split_faces_at on
+  // the mesh) keeps the vertices it had, at their indices and with their normals, and appends the new ones. Only
+  // those are mapped.
   BulkVector<Stored>& samples = cx.vertex_samples;
   const size_t known = per_corner ? 0 : std::min(samples.size(), g.nv);
-  if (per_corner) samples.resize(ncorner);  // every one mapped below (known = 0)
-  else samples.resize(g.nv);              // the new vertices mapped below
+  if (per_corner) {
+    samples.resize(ncorner);  // every one mapped below (known = 0)
+  } else {
+    // (room for the poles a split at the axis adds: those then grow the array in place, not by a copy of it)
+    if (samples.capacity() < g.nv) samples.reserve(g.nv + 16);
+    samples.resize(g.nv);  // the new vertices mapped below
+  }
   if (S::has_charts) cx.landed.resize(samples.size());
   // Per-face contexts only where a surface has any (48 bytes a face: 96 MB of zeros on 2M faces otherwise).
   if (S::face_dependent || S::has_charts) cx.face_ctx.assign(nf, FaceContext{});
@@ -546,6 +553,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   std::vector<Vec2d> uv;
   std::vector<char> pole;
   AssignStats st;
+  bool soup_is_mesh = true;  // false once a cut or a refinement made faces the mesh does not have (then rebuilt)
   try {
     std::vector<char> winds;
     assign(cx, g, uv, pole, st, &winds, sink);
@@ -565,10 +573,34 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
       at.emplace_back(static_cast<uint32_t>(f), fr.world(Vec3d(0, 0, t)));
     }
     if (!at.empty()) {
-      g = split_faces_at(g, at);
+      // Split in the mesh itself and read its soup again (a closed scan has two such faces: rebuilding the whole
+      // mesh from a copied soup made the projection of 2M triangles 0.10 -> 0.45 s and its peak 345 -> 975 MB).
+      // The vertices' sample normals stay those of the faces before the split (a recount would weigh the pieces);
+      // a new vertex gets the mean of its face's corners'.
+      std::vector<Vec3d> N = std::move(g.N);
+      if (!N.empty())
+        for (const auto& [f, p] : at) {
+          Vec3d n(0, 0, 0);
+          for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n += N[static_cast<size_t>(g.cv[k])];
+          N.push_back(unit_or_zero(n));
+        }
+      const bool per_corner_normals = !g.CN.empty();
+      // Texcoords this projection requested hold nothing the assign below does not write again: released over the
+      // split, they are not copied to grow by a few corners (96 MB on 2M triangles) but made again at their size.
+      const bool own_uvs = direct && !mesh.attrs.corner_uvs;
+      if (own_uvs) mesh.om.release_halfedge_texcoords2D();
+      const std::vector<int> made = split_faces_at(mesh, g, at);
+      if (own_uvs) mesh.om.request_halfedge_texcoords2D();
+      g = Polygons(), corner_he = BulkVector<int>();  // (freed first: the new lists reuse the old ones' memory)
+      g = from_mesh(mesh, direct ? &corner_he : nullptr);
+      g.N = std::move(N);
+      if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
+      g.on_axis.assign(g.nv, 0);
+      for (int v : made) g.on_axis[static_cast<size_t>(v)] = 1;
+      if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
       rep.axis_faces_split = at.size();
       st = AssignStats{};
-      assign(cx, g, uv, pole, st);
+      assign(cx, g, uv, pole, st, nullptr, sink);
     }
     if constexpr (S::has_charts) {
       // Faces across a seam of the target: cut along it (the seam found on each crossing edge by bisection), so
@@ -579,6 +611,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
         if (cuts.empty()) break;
         size_t split_now = 0;
         g = cut_faces(g, cuts, own, split_now);
+        soup_is_mesh = false;
         cx.cut_vertex.resize(g.nv, 0);
         for (const auto& [key, cut] : cuts) cx.cut_vertex[static_cast<size_t>(cut.second)] = 1;
         rep.target_seam_faces_split += split_now;
@@ -600,6 +633,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
           [](const Polygons& next) { return static_cast<double>(next.faces()); },
           [&](Polygons&& next) {
             g = std::move(next);
+            soup_is_mesh = false;
             if (opt.progress) opt.progress(rep.refine_rounds + 1, g.faces());
             st = AssignStats{};
             assign(cx, g, uv, pole, st);
@@ -625,7 +659,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   rep.distance_max = st.dist_max;
   rep.distance_mean = st.distances ? st.dist_sum / st.distances : 0;
 
-  if (rep.faces_after != rep.faces_before) {
+  if (!soup_is_mesh) {
     // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
     mesh = to_mesh(mesh, g, uv, rep.warnings);
   } else if (sink.he) {

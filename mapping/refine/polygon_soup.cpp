@@ -290,68 +290,6 @@ Polygons cut_faces(const Polygons& g, std::unordered_map<uint64_t, std::pair<dou
   return o;
 }
 
-Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at) {
-  Polygons o;
-  o.P_own.assign(g.P, g.P + g.nv);
-  o.N = g.N, o.color = g.color, o.attr_vn = g.attr_vn, o.splits = g.splits;
-  o.on_axis = g.on_axis;
-  o.on_axis.resize(g.nv, 0);
-  const bool cn = !g.CN.empty(), acn = !g.attr_cn.empty(), cuv = !g.old_uv.empty();
-  o.cv.reserve(g.cv.size() + 3 * at.size() * 4);
-  auto put = [&](uint32_t k) {
-    o.cv.push_back(g.cv[k]);
-    if (cn) o.CN.push_back(g.CN[k]);
-    if (acn) o.attr_cn.push_back(g.attr_cn[k]);
-    if (cuv) o.old_uv.push_back(g.old_uv[k]);
-  };
-  size_t next = 0;
-  for (size_t f = 0; f < g.faces(); ++f) {
-    const uint32_t b = g.offs[f], e = g.offs[f + 1];
-    if (next >= at.size() || at[next].first != f) {
-      for (uint32_t k = b; k < e; ++k) put(k);
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
-      continue;
-    }
-    // The new vertex: the point, with the means of the face's corners.
-    const int c = static_cast<int>(o.P_own.size());
-    o.P_own.push_back(at[next++].second);
-    o.on_axis.push_back(1);
-    const double w = 1.0 / (e - b);
-    Vec3d n(0, 0, 0), an(0, 0, 0), cnm(0, 0, 0), acnm(0, 0, 0);
-    Vec2d uvm(0, 0);
-    double col[4] = {0, 0, 0, 0};
-    for (uint32_t k = b; k < e; ++k) {
-      const int v = g.cv[k];
-      if (!g.N.empty()) n += g.N[v];
-      if (!g.attr_vn.empty()) an += g.attr_vn[v];
-      if (!g.color.empty())
-        for (int i = 0; i < 4; ++i) col[i] += g.color[v][i] * w;
-      if (cn) cnm += g.CN[k];
-      if (acn) acnm += g.attr_cn[k];
-      if (cuv) uvm += g.old_uv[k] * w;
-    }
-    if (!g.N.empty()) o.N.push_back(unit_or_zero(n));
-    if (!g.attr_vn.empty()) o.attr_vn.push_back(unit_or_zero(an));
-    if (!g.color.empty()) {
-      Vec4uc cc;
-      for (int i = 0; i < 4; ++i) cc[i] = static_cast<unsigned char>(std::lround(col[i]));
-      o.color.push_back(cc);
-    }
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t k2 = k + 1 < e ? k + 1 : b;
-      put(k), put(k2);
-      o.cv.push_back(c);
-      if (cn) o.CN.push_back(unit_or_zero(cnm));
-      if (acn) o.attr_cn.push_back(unit_or_zero(acnm));
-      if (cuv) o.old_uv.push_back(uvm);
-      o.offs.push_back(static_cast<uint32_t>(o.cv.size())), o.origin.push_back(g.origin_of(f));
-    }
-  }
-  o.P = o.P_own.data();
-  o.nv = o.P_own.size();
-  return o;
-}
-
 SharpnessTags carry_tags(const SharpnessTags& in, const Polygons& g) {
   SharpnessTags out = in;
   out.crease_edges.clear();

@@ -57,11 +57,6 @@ struct EdgeKey {
 // pole fans would otherwise keep bisecting their spokes).
 Polygons split(const Polygons& g, std::unordered_map<uint64_t, int>& marks, bool longest_edge_closure = false);
 
-// Each listed face (ascending) becomes the fan of triangles around a new vertex at its point, marked on_axis; the
-// new vertex's attributes are the means of the face's corners. The point lies inside the face, so neighbours keep
-// their edges (no T-junction).
-Polygons split_faces_at(const Polygons& g, const std::vector<std::pair<uint32_t, Vec3d>>& at);
-
 // The subdivision tags of the soup's mesh: a crease edge becomes the chain of its pieces (g.splits) with the same
 // sharpness; every face cut from a hole face is a hole; corners and options are kept (vertex indices of the input
 // survive every split).
