@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <unordered_map>
 
@@ -149,9 +150,11 @@ struct UVSink {
 
 // Maps every corner and fills cx.face_ctx. per_corner: samples per corner (corner normals, face-dependent surfaces).
 // winds (optional): per face, 1 when its corners' angles wind around the axis (the face contains the axis, with no
-// corner on it); only for surfaces with poles on the axis, periodic over a whole turn.
+// corner on it); only for surfaces with poles on the axis, periodic over a whole turn. Found before any corner is
+// written: when a face winds, returns false with no corner written (the caller splits those faces and maps again,
+// its per-vertex samples kept); true when every corner was written.
 template <class S>
-void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
+bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
             std::vector<char>* winds = nullptr, UVSink sink = {}) {
   const S& surf = *cx.surface;
   const bool per_corner = S::face_dependent || !g.CN.empty();
@@ -204,6 +207,29 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   }
 
   // ---- Per face: evaluate in one chart, unwrap the seams, fill poles, write corner UVs ----
+  const double period[2] = {surf.u_period(), surf.v_period()};
+  const bool find_winds = S::poles_on_axis && period[0] == 1 && winds;
+  if (winds) winds->assign(find_winds ? nf : 0, 0);
+  if (find_winds) {
+    // The turning of each face's corners' angles: +-1 turn when the axis passes through the face. A pass of its own,
+    // reading only the samples (7.5 ms on 2M triangles): every closed scan has such faces (its poles fall inside two
+    // of them), and writing every corner, then again after the split, cost 40 ms more.
+    std::atomic<bool> any{false};
+    auto at = [&](uint32_t k) -> size_t { return per_corner ? k : static_cast<size_t>(g.cv[k]); };
+    parallel_each(nf, [&](size_t f) {
+      const uint32_t b = g.offs[f], e = g.offs[f + 1];
+      double turn = 0;
+      for (uint32_t k = b; k < e; ++k) {
+        const Stored& s0 = samples[at(k)];
+        const Stored& s1 = samples[at(k + 1 < e ? k + 1 : b)];
+        if (s0.miss || s1.miss || !s0.u_defined || !s1.u_defined) return;
+        const double d = s1.u - s0.u;
+        turn += d - nearest_integer(d);  // = remainder(d, 1), exactly (ties to even), without libm's slow remainder
+      }
+      if (std::abs(turn) > 0.5) (*winds)[f] = 1, any.store(true, std::memory_order_relaxed);
+    });
+    if (any) return false;
+  }
   if (sink.he) uv.clear();
   else uv.assign(ncorner, Vec2d(0, 0));
   pole.assign(ncorner, 0);
@@ -211,12 +237,9 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     if (sink.he) sink.he[sink.corner_he[k]] = value;
     else uv[k] = value;
   };
-  const double period[2] = {surf.u_period(), surf.v_period()};
   // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
   // A mesh target's UVs are wherever its artist put them (UDIM tiles): no "outside" either.
   const bool check[2] = {!S::has_charts && !(period[0] == 1), !S::has_charts && !(period[1] == 1)};
-  const bool find_winds = S::poles_on_axis && period[0] == 1 && winds;
-  if (winds) winds->assign(find_winds ? nf : 0, 0);
   tbb::combinable<AssignStats> part;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& range) {
     AssignStats& local = part.local();  // this thread's counts, summed into st below
@@ -283,18 +306,6 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
           }
         }
       }
-      if (find_winds) {
-        // The turning of the corners' angles around the face: +-1 turn when the axis passes through the face.
-        double turn = 0;
-        bool all = true;
-        for (uint32_t k = 0; k < n && all; ++k) {
-          const uint32_t k2 = k + 1 < n ? k + 1 : 0;
-          all = !skip[k] && !skip[k2] && cu[k].u_defined && cu[k2].u_defined;
-          const double d = cu[k2].u - cu[k].u;
-          turn += d - nearest_integer(d);  // = remainder(d, 1), exactly (ties to even), without libm's slow remainder
-        }
-        if (all && std::abs(turn) > 0.5) (*winds)[f] = 1;
-      }
       bool moved = false;
       for (int axis = 0; axis < 2; ++axis) {
         for (uint32_t k = 0; k < n; ++k) {
@@ -351,6 +362,7 @@ void assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     st.outside_cell += p.outside_cell;
     st.chart_faces += p.chart_faces;
   });
+  return true;
 }
 
 // ---- Refinement for --max-uv-error ----
@@ -533,13 +545,58 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
   return cuts;
 }
 
+// A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of more
+// than half a turn. It contains the pole: each such face (winds) is split there, the new vertex a pole like any other.
+// The split is made in the mesh itself and its soup `g` read again (with `corner_he` and the UV sink when direct):
+// rebuilding the whole mesh from a copied soup for two triangles made the projection of 2M triangles 0.10 -> 0.45 s
+// and its peak 345 -> 975 MB. The vertices' sample normals stay those of the faces before the split (a recount would
+// weigh the pieces); a new vertex gets the mean of its face's corners'.
+void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, bool direct,
+                   Polygons& g, BulkVector<int>& corner_he, UVSink& sink, ProjectReport& rep) {
+  std::vector<std::pair<uint32_t, Vec3d>> at;
+  for (size_t f = 0; f < winds.size(); ++f) {
+    if (!winds[f]) continue;
+    const uint32_t b = g.offs[f], e = g.offs[f + 1];
+    FanNormal fan;  // in the surface's frame
+    for (uint32_t k = b; k < e; ++k) fan.add(fr.local(g.P[g.cv[k]]));
+    const Vec3d& n = fan.normal();
+    const Vec3d l0 = fr.local(g.P[g.cv[b]]);
+    if (!(std::abs(n[2]) > 1e-9 * n.norm())) continue;  // parallel to the axis: the axis does not cross it
+    const double t = dot(n, l0) / n[2];
+    at.emplace_back(static_cast<uint32_t>(f), fr.world(Vec3d(0, 0, t)));
+  }
+  if (at.empty()) return;
+  std::vector<Vec3d> N = std::move(g.N);
+  if (!N.empty())
+    for (const auto& [f, p] : at) {
+      Vec3d n(0, 0, 0);
+      for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n += N[static_cast<size_t>(g.cv[k])];
+      N.push_back(unit_or_zero(n));
+    }
+  const bool per_corner_normals = !g.CN.empty();
+  // Texcoords this projection requested hold nothing yet (no corner was written): released over the split and made
+  // again, they are not copied to grow by a few corners (96 MB on 2M triangles).
+  const bool own_uvs = direct && !mesh.attrs.corner_uvs;
+  if (own_uvs) mesh.om.release_halfedge_texcoords2D();
+  const std::vector<int> made = split_faces_at(mesh, g, at);
+  if (own_uvs) mesh.om.request_halfedge_texcoords2D();
+  g = Polygons(), corner_he = BulkVector<int>();  // (freed first: the new lists reuse the old ones' memory)
+  g = from_mesh(mesh, direct ? &corner_he : nullptr);
+  g.N = std::move(N);
+  if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
+  g.on_axis.assign(g.nv, 0);
+  for (int v : made) g.on_axis[static_cast<size_t>(v)] = 1;
+  if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
+  rep.axis_faces_split = at.size();
+}
+
 template <class S>
 void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g,
                   BulkVector<int> corner_he) {
   Context<S> cx;
   cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
   // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
-  // writes them straight into the mesh's halfedge texcoords; a split at the axis (below) redoes them in corner order.
+  // writes them straight into the mesh's halfedge texcoords (faces around the axis are split before any is written).
   const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
   if (!direct) corner_he = BulkVector<int>();
   UVSink sink;
@@ -556,49 +613,8 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   bool soup_is_mesh = true;  // false once a cut or a refinement made faces the mesh does not have (then rebuilt)
   try {
     std::vector<char> winds;
-    assign(cx, g, uv, pole, st, &winds, sink);
-    // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of
-    // more than half a turn. It contains the pole: split it there, the new vertex a pole like any other.
-    std::vector<std::pair<uint32_t, Vec3d>> at;
-    const Frame& fr = surface.frame;
-    for (size_t f = 0; f < winds.size(); ++f) {
-      if (!winds[f]) continue;
-      const uint32_t b = g.offs[f], e = g.offs[f + 1];
-      FanNormal fan;  // in the surface's frame
-      for (uint32_t k = b; k < e; ++k) fan.add(fr.local(g.P[g.cv[k]]));
-      const Vec3d& n = fan.normal();
-      const Vec3d l0 = fr.local(g.P[g.cv[b]]);
-      if (!(std::abs(n[2]) > 1e-9 * n.norm())) continue;  // parallel to the axis: the axis does not cross it
-      const double t = dot(n, l0) / n[2];
-      at.emplace_back(static_cast<uint32_t>(f), fr.world(Vec3d(0, 0, t)));
-    }
-    if (!at.empty()) {
-      // Split in the mesh itself and read its soup again (a closed scan has two such faces: rebuilding the whole
-      // mesh from a copied soup made the projection of 2M triangles 0.10 -> 0.45 s and its peak 345 -> 975 MB).
-      // The vertices' sample normals stay those of the faces before the split (a recount would weigh the pieces);
-      // a new vertex gets the mean of its face's corners'.
-      std::vector<Vec3d> N = std::move(g.N);
-      if (!N.empty())
-        for (const auto& [f, p] : at) {
-          Vec3d n(0, 0, 0);
-          for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n += N[static_cast<size_t>(g.cv[k])];
-          N.push_back(unit_or_zero(n));
-        }
-      const bool per_corner_normals = !g.CN.empty();
-      // Texcoords this projection requested hold nothing the assign below does not write again: released over the
-      // split, they are not copied to grow by a few corners (96 MB on 2M triangles) but made again at their size.
-      const bool own_uvs = direct && !mesh.attrs.corner_uvs;
-      if (own_uvs) mesh.om.release_halfedge_texcoords2D();
-      const std::vector<int> made = split_faces_at(mesh, g, at);
-      if (own_uvs) mesh.om.request_halfedge_texcoords2D();
-      g = Polygons(), corner_he = BulkVector<int>();  // (freed first: the new lists reuse the old ones' memory)
-      g = from_mesh(mesh, direct ? &corner_he : nullptr);
-      g.N = std::move(N);
-      if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
-      g.on_axis.assign(g.nv, 0);
-      for (int v : made) g.on_axis[static_cast<size_t>(v)] = 1;
-      if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
-      rep.axis_faces_split = at.size();
+    if (!assign(cx, g, uv, pole, st, &winds, sink)) {  // faces around the axis: nothing written yet
+      split_at_axis(surface.frame, winds, mesh, opt, direct, g, corner_he, sink, rep);
       st = AssignStats{};
       assign(cx, g, uv, pole, st, nullptr, sink);
     }

@@ -8,6 +8,8 @@
 # measured 0.82-1.22 s right after a 2 GB process against 0.70-0.74 s right after itself).
 # WARMUP=1: each program runs once, untimed, right before its timed run, so each starts on the memory it has just
 # freed itself (the same state for both; as a job that follows the same job on a farm node).
+# TURNED=1: the sphere turned and moved off the origin (texmap_make_samples --turned), as a scan lies in its file:
+# the projection's axis then passes through two faces, which texmap splits at the poles.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
@@ -17,8 +19,10 @@ command -v blender >/dev/null || { echo "bench_vs_blender: install Debian's blen
 [ -x /usr/bin/time ] || { echo "bench_vs_blender: needs /usr/bin/time (Debian package 'time')" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$build/tests/texmap_make_samples" --sphere "$tri" "$work/in.obj"
-echo "input: $(du -m "$work/in.obj" | cut -f1) MB, $tri triangles (target)"
+turned=()
+[ "${TURNED:-0}" != 1 ] || turned=(--turned)
+"$build/tests/texmap_make_samples" --sphere "$tri" "$work/in.obj" "${turned[@]}"
+echo "input: $(du -m "$work/in.obj" | cut -f1) MB, $tri triangles (target)${turned:+, turned off the axis}"
 measure() {  # prints "seconds peak_mb"
   /usr/bin/time -f "%e %M" -o "$work/t" "$@" >"$work/log" 2>&1 || { cat "$work/log" >&2; exit 1; }
   awk '{printf "%s %.0f\n", $1, $2 / 1024}' "$work/t"

@@ -11,13 +11,24 @@
 
 int main(int argc, char** argv) {
   using namespace texmap;
-  // texmap_make_samples --sphere TRIANGLES OUT: a lat-long triangle sphere of about that many triangles, no UVs
-  // (the input of the whole-job benchmark).
-  if (argc == 4 && std::string(argv[1]) == "--sphere") {
+  // texmap_make_samples --sphere TRIANGLES OUT [--turned]: a lat-long triangle sphere of about that many triangles,
+  // no UVs (the input of the whole-job benchmark). --turned: turned 0.3 rad about x, then 0.7 about y, and moved off
+  // the origin, as a scan lies in its file: no vertex on the z axis then, the axis passes through two faces.
+  if ((argc == 4 || (argc == 5 && std::string(argv[4]) == "--turned")) && std::string(argv[1]) == "--sphere") {
     const long t = std::atol(argv[2]);
     const int seg = std::max(8, static_cast<int>(std::lround(std::sqrt(static_cast<double>(t)))));
     try {
-      write_mesh(shapes::uv_sphere(seg, seg / 2 + 1, 1.0, Vec3d(0, 0, 0), true), argv[3]);
+      Mesh m = shapes::uv_sphere(seg, seg / 2 + 1, 1.0, Vec3d(0, 0, 0), true);
+      if (argc == 5) {
+        const double ca = std::cos(0.3), sa = std::sin(0.3), cb = std::cos(0.7), sb = std::sin(0.7);
+        for (auto v : m.om.vertices()) {
+          Vec3d p = m.om.point(v);
+          p = Vec3d(p[0], ca * p[1] - sa * p[2], sa * p[1] + ca * p[2]);
+          p = Vec3d(cb * p[0] + sb * p[2], p[1], -sb * p[0] + cb * p[2]);
+          m.om.set_point(v, p + Vec3d(0.123, -0.456, 0.789));
+        }
+      }
+      write_mesh(m, argv[3]);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "texmap_make_samples: %s\n", e.what());
       return 1;
@@ -25,7 +36,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: texmap_make_samples DATA_DIR | --sphere TRIANGLES OUT\n");
+    std::fprintf(stderr, "usage: texmap_make_samples DATA_DIR | --sphere TRIANGLES OUT [--turned]\n");
     return 2;
   }
   const std::string dir = argv[1];

@@ -124,12 +124,32 @@ TEST(Poles, TriangleAroundThePoleIsSplitAtThePole) {
     Mesh m = octasphere(3, 1.0, rot, decimals);
     for (auto v : m.om.vertices()) ASSERT_GT(std::hypot(m.om.point(v)[0], m.om.point(v)[1]), 1e-3);
     const size_t faces = m.om.n_faces();
+    std::vector<std::vector<int>> loops;
+    for (auto f : m.om.faces()) {
+      loops.emplace_back();
+      for (auto v : m.om.fv_range(f)) loops.back().push_back(v.idx());
+    }
     ProjectOptions o;
     o.onto = "sphere";
     o.center = Vec3d(0, 0, 0);  // exact: the split points are then exactly the poles of the surface
     const ProjectReport r = project_mesh(m, o);
     EXPECT_EQ(r.axis_faces_split, 2u);
     EXPECT_EQ(m.om.n_faces(), faces + 4);  // each triangle became three around its pole
+    // Split in place: every other face keeps its index and its corners (a script's face numbers still hold), and the
+    // two faces split keep one piece each at their index, which has the new vertex.
+    size_t kept = 0;
+    for (size_t f = 0; f < faces; ++f) {
+      std::vector<int> loop;
+      for (auto v : m.om.fv_range(OpenMesh::FaceHandle(static_cast<int>(f)))) loop.push_back(v.idx());
+      if (loop == loops[f]) {
+        ++kept;
+        continue;
+      }
+      EXPECT_TRUE(std::count(loop.begin(), loop.end(), static_cast<int>(m.om.n_vertices()) - 1) ||
+                  std::count(loop.begin(), loop.end(), static_cast<int>(m.om.n_vertices()) - 2))
+          << f;
+    }
+    EXPECT_EQ(kept, faces - 2);
     EXPECT_EQ(r.pole_corners, 6u);
     std::vector<char> pole(m.om.n_vertices(), 0);
     size_t on_axis = 0;
