@@ -14,8 +14,6 @@ namespace texmap {
 
 namespace {
 
-constexpr size_t kRoomVertices = 16;  // room reserved for this many vertices (a triangle's worth of edges and faces each)
-
 // The corners' faces and cyclic neighbours. Triangles: by arithmetic (no per-corner array: a 2M-triangle read holds
 // 24 MB less, and the hot sorts and walks read no memory for them); any polygons: through a per-corner face array.
 struct Triangles {
@@ -149,8 +147,7 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
     });
   };
   silence_openmesh();
-  // A little room past the counts (reserved, so never touched): the few faces a projection splits at the axis
-  // then grow the arrays in place instead of copying each one (OpenMesh's push_back doubles a full vector).
+  // (with room for a few splits at a projection's poles: kRoomVertices)
   auto make_arrays = [&] {
     om.reserve(nv + kRoomVertices, static_cast<size_t>(ne) + 3 * kRoomVertices, nf + 2 * kRoomVertices);
     om.resize(nv, static_cast<size_t>(ne), nf);

@@ -14,6 +14,7 @@ extern template class OpenMesh::PropertyT<OpenMesh::Vec2d>;
 extern template class OpenMesh::PropertyT<OpenMesh::Vec4uc>;
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include <string>
@@ -98,6 +99,12 @@ struct Mesh {
     return n;
   }
 };
+
+// Room reserved (never touched) past a large mesh's vertex count, and edges and faces in proportion, where its arrays
+// are made: the projection splits the few faces around its axis at their poles (two in every closed scan), and the
+// arrays then grow in place instead of by a copy (OpenMesh's push_back doubles a full vector: 24 MB of points and
+// 96 MB of halfedges copied on 2M triangles).
+constexpr size_t kRoomVertices = 16;
 
 // Requests the OpenMesh properties that `attrs` names (idempotent).
 void request_attributes(Mesh& mesh);

@@ -105,6 +105,7 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
   MeshSoup s;
   s.file = out.file;
   s.index_base = 1;
+  s.positions.reserve(total.v + kRoomVertices);  // (they become the mesh's points: mesh.h)
   s.positions.resize(total.v);
   s.uv_pool.resize(total.vt);
   s.normal_pool.resize(total.vn);

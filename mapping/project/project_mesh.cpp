@@ -169,7 +169,7 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     samples.resize(ncorner);  // every one mapped below (known = 0)
   } else {
     // (room for the poles a split at the axis adds: those then grow the array in place, not by a copy of it)
-    if (samples.capacity() < g.nv) samples.reserve(g.nv + 16);
+    if (samples.capacity() < g.nv) samples.reserve(g.nv + kRoomVertices);
     samples.resize(g.nv);  // the new vertices mapped below
   }
   if (S::has_charts) cx.landed.resize(samples.size());
@@ -580,8 +580,7 @@ void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, 
   if (own_uvs) mesh.om.release_halfedge_texcoords2D();
   const std::vector<int> made = split_faces_at(mesh, g, at);
   if (own_uvs) mesh.om.request_halfedge_texcoords2D();
-  g = Polygons(), corner_he = BulkVector<int>();  // (freed first: the new lists reuse the old ones' memory)
-  g = from_mesh(mesh, direct ? &corner_he : nullptr);
+  from_mesh(mesh, g, direct ? &corner_he : nullptr);  // (in the lists' own memory: they were made with room)
   g.N = std::move(N);
   if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
   g.on_axis.assign(g.nv, 0);

@@ -13,20 +13,38 @@
 namespace texmap {
 
 Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
+  Polygons g;
+  from_mesh(mesh, g, corner_he);
+  return g;
+}
+
+void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
   // Face by face in parallel (a 2M-triangle mesh is a hot path of every projection): the offsets from the faces'
   // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;
   const size_t nf = om.n_faces(), nv = om.n_vertices();
-  Polygons g;
+  {
+    Polygons fresh;  // g's per-face and per-corner arrays kept (their memory), everything else as new
+    fresh.offs = std::move(g.offs), fresh.cv = std::move(g.cv), fresh.attr_cn = std::move(g.attr_cn);
+    fresh.old_uv = std::move(g.old_uv);
+    g = std::move(fresh);
+  }
   g.P = om.points();
   g.nv = nv;
+  // Each array made with room for the corners of a few splits at a projection's poles (kRoomVertices), so the lists
+  // read again after them fit where these are.
+  auto room = [](auto& v, size_t n, size_t extra) {
+    if (v.capacity() < n) v.reserve(n + extra);
+  };
+  room(g.offs, nf + 1, 3 * kRoomVertices);
   g.offs.resize(nf + 1);  // (every entry written below: uninitialized, no serial memset of 8 MB on 2M faces)
   g.offs[0] = 0;
   auto sized = [&](size_t nc) {  // (emptied first: after a triangle pass that gave up, nothing is copied over)
-    g.cv.clear(), g.cv.resize(nc);
-    if (mesh.attrs.corner_normals) g.attr_cn.clear(), g.attr_cn.resize(nc);
-    if (mesh.attrs.corner_uvs) g.old_uv.clear(), g.old_uv.resize(nc);
-    if (corner_he) corner_he->clear(), corner_he->resize(nc);
+    auto make = [&](auto& v) { v.clear(), room(v, nc, 8 * kRoomVertices), v.resize(nc); };
+    make(g.cv);
+    if (mesh.attrs.corner_normals) make(g.attr_cn);
+    if (mesh.attrs.corner_uvs) make(g.old_uv);
+    if (corner_he) make(*corner_he);
   };
   auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
     g.cv[k] = om.to_vertex_handle(h).idx();
@@ -63,7 +81,6 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   }
   if (mesh.attrs.vertex_colors && nv) g.color.assign(om.vertex_colors(), om.vertex_colors() + nv);
   if (mesh.attrs.vertex_normals && nv) g.attr_vn.assign(om.vertex_normals(), om.vertex_normals() + nv);
-  return g;
 }
 
 Vec3d poly_normal(const Polygons& g, size_t f) {

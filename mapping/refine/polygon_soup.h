@@ -37,6 +37,9 @@ struct Polygons {
 
 // corner_he (optional): per corner, the halfedge that holds its attributes (the one pointing to its vertex).
 Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he = nullptr);
+// The same into `g`, reusing the memory of its face and corner arrays (and corner_he's): the soup read again after a
+// split of a few faces.
+void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he);
 Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
 Vec3d poly_center(const Polygons& g, size_t f);
 Vec3d unit_or_zero(const Vec3d& v);
