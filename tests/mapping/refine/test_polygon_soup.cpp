@@ -73,5 +73,25 @@ TEST(PolygonSoup, FromMeshWalksEveryFaceLoopInOrder) {
   EXPECT_FALSE(mesh_centroid(open.om).volume);
 }
 
+TEST(PolygonSoup, FromMeshIntoASoupLeavesNothingOfItsOldContents) {
+  // Read into a soup that held another mesh (larger, with normals, poles and origins set): the same as a fresh read.
+  const Mesh big = with_corner_uvs(shapes::uv_sphere(24, 12, 2.0, Vec3d(100.5, -3, 7), false));
+  const Mesh small = with_corner_uvs(shapes::cube(0.75));
+  BulkVector<int> he_big, he_fresh;
+  Polygons g = from_mesh(big, &he_big);
+  g.N.assign(g.nv, Vec3d(0, 0, 1)), g.CN.assign(g.cv.size(), Vec3d(1, 0, 0)), g.on_axis.assign(g.nv, 1);
+  g.origin.assign(g.faces(), 3), g.splits[7] = 9;
+  const Polygons fresh = from_mesh(small, &he_fresh);
+  from_mesh(small, g, &he_big);
+  EXPECT_EQ(g.P, fresh.P);
+  EXPECT_EQ(g.nv, fresh.nv);
+  EXPECT_EQ(std::vector<uint32_t>(g.offs.begin(), g.offs.end()), std::vector<uint32_t>(fresh.offs.begin(), fresh.offs.end()));
+  EXPECT_EQ(std::vector<int>(g.cv.begin(), g.cv.end()), std::vector<int>(fresh.cv.begin(), fresh.cv.end()));
+  EXPECT_EQ(std::vector<int>(he_big.begin(), he_big.end()), std::vector<int>(he_fresh.begin(), he_fresh.end()));
+  EXPECT_EQ(g.old_uv, fresh.old_uv);
+  EXPECT_TRUE(g.N.empty() && g.CN.empty() && g.on_axis.empty() && g.origin.empty() && g.splits.empty());
+  expect_same_corners(small);
+}
+
 }  // namespace
 }  // namespace texmap
