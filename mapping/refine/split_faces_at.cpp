@@ -54,6 +54,7 @@ std::vector<int> split_faces_at(Mesh& mesh, const Polygons& g, const std::vector
       if (cuv) om.set_texcoord2D(h, t);
     };
     auto piece = [&](OpenMesh::FaceHandle p) {
+      OpenMesh::HalfedgeHandle first;
       for (auto h : om.fh_range(p)) {
         if (om.to_vertex_handle(h) == c) {
           set_corner(h, unit_or_zero(acn), uvm);
@@ -62,8 +63,13 @@ std::vector<int> split_faces_at(Mesh& mesh, const Polygons& g, const std::vector
           uint32_t k = b;
           while (k + 1 < e && g.cv[k] != v) ++k;
           set_corner(h, g.attr_cn.empty() ? Vec3d(0, 0, 0) : g.attr_cn[k], g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[k]);
+          // The piece's loop starts at a (a, b, c: the face's own order, then the new vertex), as the corner lists
+          // the projection reads it by: a face's unwrap across the seam starts from its first corner, and a piece
+          // listed from b came out a whole turn away from its neighbours (CGAL's corner_with_hole.off).
+          first = h;
         }
       }
+      if (first.is_valid()) om.set_halfedge_handle(p, first);
     };
     piece(fh);
     for (size_t p = first_new; p < om.n_faces(); ++p) {

@@ -13,7 +13,8 @@
 namespace texmap {
 
 // Each listed face (ascending, each once) becomes the fan of triangles around a new vertex at its point (OpenMesh's
-// 1-to-n split): one piece keeps the face's index, the others follow the mesh's last face. `g` is the mesh's soup
+// 1-to-n split): one piece keeps the face's index, the others follow the mesh's last face. The piece on the face's edge
+// (a, b) lists its corners a, b, then the new vertex. `g` is the mesh's soup
 // before the split (from_mesh): the new vertex gets the means of the face's corners' attributes there (normals
 // renormalized, colours rounded), each new corner its vertex's value in the face, so the pieces carry what the face
 // carried. Face groups and hole tags follow the pieces; corner derivatives and copied-vertex origins are dropped (the

@@ -1,7 +1,8 @@
 // split_faces_at (split_faces_at.h) on a mesh carrying every attribute a file can: each face split at a point
 // becomes the fan of triangles around it, every piece keeps what the face carried (a corner at an old vertex its value
-// in the face, the corner at the new vertex the means), groups and hole tags follow the pieces, and the rest of the
-// mesh is untouched. The expected values are recorded from the mesh before the split, face by face, here.
+// in the face, the corner at the new vertex the means; listed from the face's corner before the piece's edge), groups
+// and hole tags follow the pieces, and the rest of the mesh is untouched. The expected values are recorded from the
+// mesh before the split, face by face, here.
 #include "mapping/refine/split_faces_at.h"
 #include "mesh/mesh_soup.h"
 
@@ -101,6 +102,14 @@ TEST(SplitFacesAt, EveryPieceCarriesWhatItsFaceCarried) {
     piece_area[o] += area(m.om, f);
     if (c < 0) continue;
     ASSERT_EQ(m.om.valence(f), 3u) << f.idx();
+    // Listed a, b, new vertex, with (a, b) an edge of the face in its own order (the order the unwrap starts from).
+    std::vector<int> loop, face;
+    for (auto v : m.om.fv_range(f)) loop.push_back(v.idx());
+    for (auto v : before.om.fv_range(OpenMesh::FaceHandle(o))) face.push_back(v.idx());
+    EXPECT_EQ(loop[2], c) << f.idx();
+    const auto a_at = std::find(face.begin(), face.end(), loop[0]);
+    ASSERT_NE(a_at, face.end()) << f.idx();
+    EXPECT_EQ(loop[1], *(a_at + 1 == face.end() ? face.begin() : a_at + 1)) << f.idx();
     bool has_centre = false;
     for (auto h : m.om.fh_range(f)) {
       const int v = m.om.to_vertex_handle(h).idx();
