@@ -578,9 +578,14 @@ void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, 
   // again, they are not copied to grow by a few corners (96 MB on 2M triangles).
   const bool own_uvs = direct && !mesh.attrs.corner_uvs;
   if (own_uvs) mesh.om.release_halfedge_texcoords2D();
+  const size_t faces_before = mesh.om.n_faces();
   const std::vector<int> made = split_faces_at(mesh, g, at);
   if (own_uvs) mesh.om.request_halfedge_texcoords2D();
-  from_mesh(mesh, g, direct ? &corner_he : nullptr);  // (in the lists' own memory: they were made with room)
+  // Only the split faces and their pieces read again (a full read was 10 ms of 2M triangles), in the lists' own memory
+  // (they were made with room).
+  std::vector<uint32_t> changed;
+  for (const auto& a : at) changed.push_back(a.first);
+  reread_faces(mesh, g, direct ? &corner_he : nullptr, changed, faces_before);
   g.N = std::move(N);
   if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
   g.on_axis.assign(g.nv, 0);

@@ -83,6 +83,55 @@ void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
   if (mesh.attrs.vertex_normals && nv) g.attr_vn.assign(om.vertex_normals(), om.vertex_normals() + nv);
 }
 
+void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, const std::vector<uint32_t>& changed,
+                  size_t first_new) {
+  const PolyMesh& om = mesh.om;
+  const size_t nf = om.n_faces(), nv = om.n_vertices(), old_nv = g.nv;
+  bool same_sizes = first_new + 1 == g.offs.size() && first_new <= nf && old_nv <= nv;
+  for (uint32_t f : changed)
+    same_sizes = same_sizes && f < first_new && om.valence(OpenMesh::FaceHandle(static_cast<int>(f))) == g.offs[f + 1] - g.offs[f];
+  if (!same_sizes) {  // a changed face has another corner count (a quad split into triangles): the whole soup again
+    from_mesh(mesh, g, corner_he);
+    return;
+  }
+  const Vec3d* P = om.points();
+  BulkVector<uint32_t> offs = std::move(g.offs);
+  BulkVector<int> cv = std::move(g.cv);
+  std::vector<Vec3d> attr_cn = std::move(g.attr_cn), attr_vn = std::move(g.attr_vn);
+  std::vector<Vec2d> old_uv = std::move(g.old_uv);
+  std::vector<Vec4uc> color = std::move(g.color);
+  g = Polygons();  // (everything else as from_mesh leaves it)
+  g.P = P, g.nv = nv;
+  g.offs = std::move(offs), g.cv = std::move(cv), g.attr_cn = std::move(attr_cn), g.attr_vn = std::move(attr_vn);
+  g.old_uv = std::move(old_uv), g.color = std::move(color);
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
+    g.cv[k] = om.to_vertex_handle(h).idx();
+    if (corner_he) (*corner_he)[k] = h.idx();
+    if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
+    if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
+  };
+  for (uint32_t f : changed) {
+    uint32_t k = g.offs[f];
+    for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) corner(k++, h);
+  }
+  for (size_t f = first_new; f < nf; ++f) {
+    uint32_t k = g.offs[f];
+    const auto fh = OpenMesh::FaceHandle(static_cast<int>(f));
+    const size_t n = om.valence(fh);
+    g.cv.resize(k + n);
+    if (corner_he) corner_he->resize(k + n);
+    if (mesh.attrs.corner_normals) g.attr_cn.resize(k + n);
+    if (mesh.attrs.corner_uvs) g.old_uv.resize(k + n);
+    for (auto h : om.fh_range(fh)) corner(k++, h);
+    g.offs.push_back(k);
+  }
+  for (size_t v = old_nv; v < nv; ++v) {
+    const auto vh = OpenMesh::VertexHandle(static_cast<int>(v));
+    if (mesh.attrs.vertex_colors) g.color.push_back(om.color(vh));
+    if (mesh.attrs.vertex_normals) g.attr_vn.push_back(om.normal(vh));
+  }
+}
+
 Vec3d poly_normal(const Polygons& g, size_t f) {
   FanNormal n;
   for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) n.add(g.P[g.cv[k]]);

@@ -40,6 +40,11 @@ Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he = nullptr);
 // The same into `g`, reusing the memory of its face and corner arrays (and corner_he's): the soup read again after a
 // split of a few faces.
 void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he);
+// The same after faces `changed` of the mesh `g` was read from were replaced in place, and faces from `first_new` on
+// and vertices after g.nv appended (split_faces_at): only those are read; the whole soup again when a changed face
+// has another corner count. Leaves `g` (and corner_he) as from_mesh would.
+void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, const std::vector<uint32_t>& changed,
+                  size_t first_new);
 Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
 Vec3d poly_center(const Polygons& g, size_t f);
 Vec3d unit_or_zero(const Vec3d& v);

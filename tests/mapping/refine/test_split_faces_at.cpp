@@ -165,5 +165,38 @@ TEST(SplitFacesAt, EveryPieceCarriesWhatItsFaceCarried) {
   for (auto e : m.om.edges()) EXPECT_FALSE(m.om.is_boundary(m.om.halfedge_handle(e, 0)) && m.om.is_boundary(m.om.halfedge_handle(e, 1)));
 }
 
+void expect_same_soup(const Polygons& a, const BulkVector<int>& ha, const Polygons& b, const BulkVector<int>& hb) {
+  EXPECT_EQ(a.P, b.P);
+  EXPECT_EQ(a.nv, b.nv);
+  EXPECT_EQ(std::vector<uint32_t>(a.offs.begin(), a.offs.end()), std::vector<uint32_t>(b.offs.begin(), b.offs.end()));
+  EXPECT_EQ(std::vector<int>(a.cv.begin(), a.cv.end()), std::vector<int>(b.cv.begin(), b.cv.end()));
+  EXPECT_EQ(std::vector<int>(ha.begin(), ha.end()), std::vector<int>(hb.begin(), hb.end()));
+  EXPECT_EQ(a.attr_cn, b.attr_cn);
+  EXPECT_EQ(a.old_uv, b.old_uv);
+  EXPECT_EQ(a.attr_vn, b.attr_vn);
+  EXPECT_EQ(a.color, b.color);
+  EXPECT_TRUE(a.N.empty() && a.CN.empty() && a.on_axis.empty() && a.origin.empty() && a.splits.empty());
+}
+
+TEST(SplitFacesAt, RereadingTheSplitFacesGivesTheWholeSoup) {
+  // The triangle split (its piece keeps 3 corners: only the split faces are read again), then a quad (its piece has
+  // fewer corners than the quad: the whole soup read again); each time against a fresh read of the split mesh.
+  for (uint32_t f : {2u, 1u}) {
+    Mesh m = strip();
+    BulkVector<int> he;
+    Polygons g = from_mesh(m, &he);
+    g.N.assign(g.nv, Vec3d(0, 0, 1)), g.on_axis.assign(g.nv, 0);  // (what the projection sets; reset by the read)
+    const size_t faces = m.om.n_faces();
+    Vec3d c(0, 0, 0);
+    for (auto v : m.om.fv_range(OpenMesh::FaceHandle(static_cast<int>(f)))) c += m.om.point(v);
+    split_faces_at(m, g, {{f, c / m.om.valence(OpenMesh::FaceHandle(static_cast<int>(f)))}});
+    reread_faces(m, g, &he, {f}, faces);
+    BulkVector<int> he_fresh;
+    const Polygons fresh = from_mesh(m, &he_fresh);
+    ASSERT_GT(fresh.faces(), faces);
+    expect_same_soup(g, he, fresh, he_fresh);
+  }
+}
+
 }  // namespace
 }  // namespace texmap
