@@ -5,6 +5,7 @@
 #include "mapping/refine/polygon_soup.h"
 #include "mesh/centroid.h"
 #include "tests/support/shapes.h"
+#include "tests/support/soup_compare.h"
 
 #include <gtest/gtest.h>
 
@@ -83,13 +84,7 @@ TEST(PolygonSoup, FromMeshIntoASoupLeavesNothingOfItsOldContents) {
   g.origin.assign(g.faces(), 3), g.splits[7] = 9;
   const Polygons fresh = from_mesh(small, &he_fresh);
   from_mesh(small, g, &he_big);
-  EXPECT_EQ(g.P, fresh.P);
-  EXPECT_EQ(g.nv, fresh.nv);
-  EXPECT_EQ(std::vector<uint32_t>(g.offs.begin(), g.offs.end()), std::vector<uint32_t>(fresh.offs.begin(), fresh.offs.end()));
-  EXPECT_EQ(std::vector<int>(g.cv.begin(), g.cv.end()), std::vector<int>(fresh.cv.begin(), fresh.cv.end()));
-  EXPECT_EQ(std::vector<int>(he_big.begin(), he_big.end()), std::vector<int>(he_fresh.begin(), he_fresh.end()));
-  EXPECT_EQ(g.old_uv, fresh.old_uv);
-  EXPECT_TRUE(g.N.empty() && g.CN.empty() && g.on_axis.empty() && g.origin.empty() && g.splits.empty());
+  expect_same_soup(g, he_big, fresh, he_fresh);
   expect_same_corners(small);
 }
 

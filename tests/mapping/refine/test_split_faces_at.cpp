@@ -5,6 +5,7 @@
 // mesh before the split, face by face, here.
 #include "mapping/refine/split_faces_at.h"
 #include "mesh/mesh_soup.h"
+#include "tests/support/soup_compare.h"
 
 #include <gtest/gtest.h>
 
@@ -163,19 +164,6 @@ TEST(SplitFacesAt, EveryPieceCarriesWhatItsFaceCarried) {
   for (auto h : m.om.halfedges()) boundary += m.om.is_boundary(h);
   EXPECT_EQ(boundary, 7u);
   for (auto e : m.om.edges()) EXPECT_FALSE(m.om.is_boundary(m.om.halfedge_handle(e, 0)) && m.om.is_boundary(m.om.halfedge_handle(e, 1)));
-}
-
-void expect_same_soup(const Polygons& a, const BulkVector<int>& ha, const Polygons& b, const BulkVector<int>& hb) {
-  EXPECT_EQ(a.P, b.P);
-  EXPECT_EQ(a.nv, b.nv);
-  EXPECT_EQ(std::vector<uint32_t>(a.offs.begin(), a.offs.end()), std::vector<uint32_t>(b.offs.begin(), b.offs.end()));
-  EXPECT_EQ(std::vector<int>(a.cv.begin(), a.cv.end()), std::vector<int>(b.cv.begin(), b.cv.end()));
-  EXPECT_EQ(std::vector<int>(ha.begin(), ha.end()), std::vector<int>(hb.begin(), hb.end()));
-  EXPECT_EQ(a.attr_cn, b.attr_cn);
-  EXPECT_EQ(a.old_uv, b.old_uv);
-  EXPECT_EQ(a.attr_vn, b.attr_vn);
-  EXPECT_EQ(a.color, b.color);
-  EXPECT_TRUE(a.N.empty() && a.CN.empty() && a.on_axis.empty() && a.origin.empty() && a.splits.empty());
 }
 
 TEST(SplitFacesAt, RereadingTheSplitFacesGivesTheWholeSoup) {
