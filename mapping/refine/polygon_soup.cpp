@@ -12,6 +12,27 @@
 
 namespace texmap {
 
+namespace {
+// `g` emptied as a new soup, but for its face and corner arrays (their memory is what a read into it reuses) and,
+// with vertex_attrs, its per-vertex attributes.
+void keep_only_arrays(Polygons& g, bool vertex_attrs) {
+  Polygons fresh;
+  fresh.offs = std::move(g.offs), fresh.cv = std::move(g.cv), fresh.attr_cn = std::move(g.attr_cn);
+  fresh.old_uv = std::move(g.old_uv);
+  if (vertex_attrs) fresh.color = std::move(g.color), fresh.attr_vn = std::move(g.attr_vn);
+  g = std::move(fresh);
+}
+
+// Corner k of the soup from the mesh's halfedge h (the one pointing to the corner's vertex, holding its attributes).
+inline void read_corner(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, uint32_t k, OpenMesh::HalfedgeHandle h) {
+  const PolyMesh& om = mesh.om;
+  g.cv[k] = om.to_vertex_handle(h).idx();
+  if (corner_he) (*corner_he)[k] = h.idx();
+  if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
+  if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
+}
+}  // namespace
+
 Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
   Polygons g;
   from_mesh(mesh, g, corner_he);
@@ -23,12 +44,7 @@ void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
   // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;
   const size_t nf = om.n_faces(), nv = om.n_vertices();
-  {
-    Polygons fresh;  // g's per-face and per-corner arrays kept (their memory), everything else as new
-    fresh.offs = std::move(g.offs), fresh.cv = std::move(g.cv), fresh.attr_cn = std::move(g.attr_cn);
-    fresh.old_uv = std::move(g.old_uv);
-    g = std::move(fresh);
-  }
+  keep_only_arrays(g, false);
   g.P = om.points();
   g.nv = nv;
   // Each array made with room for the corners of a few splits at a projection's poles (kRoomVertices), so the lists
@@ -46,12 +62,7 @@ void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
     if (mesh.attrs.corner_uvs) make(g.old_uv);
     if (corner_he) make(*corner_he);
   };
-  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
-    g.cv[k] = om.to_vertex_handle(h).idx();
-    if (corner_he) (*corner_he)[k] = h.idx();
-    if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
-    if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
-  };
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, corner_he, k, h); };
   // Triangles first (most large meshes): each face's corners at 3 f, and whether it is one, in one walk of the
   // halfedges (a pass for the valences, then one for the corners, read them twice: 2M triangles 17 -> 9 ms).
   std::atomic<bool> triangles{nf < (size_t(1) << 31) / 3};
@@ -94,22 +105,9 @@ void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, con
     from_mesh(mesh, g, corner_he);
     return;
   }
-  const Vec3d* P = om.points();
-  BulkVector<uint32_t> offs = std::move(g.offs);
-  BulkVector<int> cv = std::move(g.cv);
-  std::vector<Vec3d> attr_cn = std::move(g.attr_cn), attr_vn = std::move(g.attr_vn);
-  std::vector<Vec2d> old_uv = std::move(g.old_uv);
-  std::vector<Vec4uc> color = std::move(g.color);
-  g = Polygons();  // (everything else as from_mesh leaves it)
-  g.P = P, g.nv = nv;
-  g.offs = std::move(offs), g.cv = std::move(cv), g.attr_cn = std::move(attr_cn), g.attr_vn = std::move(attr_vn);
-  g.old_uv = std::move(old_uv), g.color = std::move(color);
-  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) {
-    g.cv[k] = om.to_vertex_handle(h).idx();
-    if (corner_he) (*corner_he)[k] = h.idx();
-    if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
-    if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
-  };
+  keep_only_arrays(g, true);  // (everything else as from_mesh leaves it)
+  g.P = om.points(), g.nv = nv;
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, corner_he, k, h); };
   for (uint32_t f : changed) {
     uint32_t k = g.offs[f];
     for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) corner(k++, h);
