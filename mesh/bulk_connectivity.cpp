@@ -4,7 +4,7 @@
 #include "silence_openmesh.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -29,18 +29,19 @@ struct AnyPolygons {
   uint32_t prev(uint32_t k) const { return k > offs[face_of[k]] ? k - 1 : offs[face_of[k] + 1] - 1; }
 };
 
+// The connectivity itself (`build`'s, once OpenMesh's arrays are under way in `arrays`): false when not a manifold.
 template <class Layout>
-bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
-           BulkVector<int>& corner_he, const Layout& layout) {
+bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+             BulkVector<int>& corner_he, const Layout& layout, tbb::task_group& arrays, size_t ne_made) {
   using OpenMesh::FaceHandle;
   using OpenMesh::HalfedgeHandle;
   using OpenMesh::VertexHandle;
   const size_t nc = cv.size();
   const size_t nf = offs.size() - 1;
-  // The loops over vertices and corners run in parallel (each writes only its own element; the halfedges they set are
-  // distinct: every halfedge is one corner's, or the boundary twin of one, and the next of exactly one).
   auto next = [&](uint32_t k) { return layout.next(k); };
   auto prev = [&](uint32_t k) { return layout.prev(k); };
+  // The loops over vertices and corners run in parallel (each writes only its own element; the halfedges they set are
+  // distinct: every halfedge is one corner's, or the boundary twin of one, and the next of exactly one).
   auto to = [&](uint32_t k) { return cv[next(k)]; };
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
@@ -94,10 +95,6 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   });
   for (size_t b = 0; b < blocks; ++b) first_edge[b + 1] += first_edge[b];
   const int ne = first_edge[blocks];
-  // OpenMesh's arrays are made by one serial resize, which default-constructs the halfedges and so touches their
-  // pages first on one thread (96 MB on 2M triangles: 0.10-0.15 s when the machine's memory is cold, the other
-  // core idle). It runs beside the rest of the connectivity (the halfedge numbers, the fans), which touches no mesh;
-  // should the fans show a non-manifold vertex, the arrays are cleared again.
   std::vector<int> vertex_he(nv, -1);
   auto number_and_walk = [&] {
     tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
@@ -146,17 +143,10 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
       if (open == 0) vertex_he[v] = c_he;
     });
   };
-  silence_openmesh();
-  // (with room for a few splits at a projection's poles: kRoomVertices)
-  auto make_arrays = [&] {
-    om.reserve(nv + kRoomVertices, static_cast<size_t>(ne) + 3 * kRoomVertices, nf + 2 * kRoomVertices);
-    om.resize(nv, static_cast<size_t>(ne), nf);
-  };
-  tbb::parallel_invoke(make_arrays, number_and_walk);
-  if (!manifold) {
-    om.clear();
-    return false;
-  }
+  number_and_walk();
+  arrays.wait();
+  if (!manifold) return false;
+  if (static_cast<size_t>(ne) != ne_made) om.resize(nv, static_cast<size_t>(ne), nf);  // (within the reserved room)
   parallel_each(nc, [&](size_t kk) {
     const uint32_t k = static_cast<uint32_t>(kk);
     const HalfedgeHandle h(he[k]);
@@ -178,6 +168,43 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   parallel_each(nc, [&](size_t k) { twin[k] = he[prev(static_cast<uint32_t>(k))]; });
   corner_he.swap(twin);
   return true;
+}
+
+template <class Layout>
+bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+           BulkVector<int>& corner_he, const Layout& layout) {
+  const size_t nc = cv.size();
+  const size_t nf = offs.size() - 1;
+  // OpenMesh's arrays are made by one serial resize, which default-constructs the halfedges and so touches their
+  // pages first, on one thread: 96 MB on 2M triangles, 0.17 s when the machine's memory is cold (0.04 s warm). It
+  // starts here, on another thread, beside all of the connectivity below (which touches no mesh), sized for the
+  // edge count of a closed mesh (half the corners) with room reserved, untouched, for every corner to be its own
+  // edge; once the edges are counted the arrays are resized to the count (only the boundary's extra edges are then
+  // touched, or the surplus dropped). Before, it ran beside the numbering and fan walk only, after the sorts and
+  // the twins, which cold took 0.12 s of their own. (Should the faces not be a manifold, the arrays are cleared.)
+  // (with room for a few splits at a projection's poles: kRoomVertices)
+  silence_openmesh();
+  const size_t ne_closed = nc / 2;
+  tbb::task_group arrays;
+  arrays.run([&] {
+    om.reserve(nv + kRoomVertices, nc + 3 * kRoomVertices, nf + 2 * kRoomVertices);
+    om.resize(nv, ne_closed, nf);
+  });
+  // Every way out waits for it (a task still running would write into `om` after the caller cleared it).
+  auto abandon = [&] {
+    arrays.wait();
+    om.clear();
+    return false;
+  };
+  try {
+    return connect(om, nv, cv, offs, corner_he, layout, arrays, ne_closed) || abandon();
+  } catch (...) {
+    try {
+      arrays.wait();
+    } catch (...) {
+    }
+    throw;
+  }
 }
 
 }  // namespace
