@@ -96,54 +96,52 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
   for (size_t b = 0; b < blocks; ++b) first_edge[b + 1] += first_edge[b];
   const int ne = first_edge[blocks];
   std::vector<int> vertex_he(nv, -1);
-  auto number_and_walk = [&] {
-    tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
-      int e = first_edge[b];
-      for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k)
-        if (makes_edge(k)) he[k] = 2 * e++;
-    });
-    parallel_each(nc, [&](size_t k) {
-      if (!makes_edge(k)) he[k] = he[static_cast<size_t>(twin[k])] ^ 1;
-    });
-    // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
-    // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
-    // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
-    parallel_each(nv, [&](size_t v) {
-      const uint32_t b = start[v], e = start[v + 1];
-      if (b == e) return;  // isolated
-      uint32_t first = by_vertex[b];
-      int open = 0;
-      for (uint32_t i = b; i < e; ++i)
-        if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
-      if (open > 1) {  // two gaps: faces meeting only at this vertex
-        manifold = false;
-        return;
-      }
-      uint32_t c = first, steps = 0, last_face = 0;
-      int c_he = -1;
-      while (true) {
-        ++steps;
-        if (layout.face(c) >= last_face) last_face = layout.face(c), c_he = he[c];
-        const int t = twin[prev(c)];
-        if (t < 0) {
-          if (open == 0) {  // cannot happen in a closed fan
-            manifold = false;
-            return;
-          }
-          vertex_he[v] = he[prev(c)] ^ 1;
-          break;
+  // The halfedge numbers, then the fans.
+  tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+    int e = first_edge[b];
+    for (size_t k = b * per_block; k < std::min(nc, (b + 1) * per_block); ++k)
+      if (makes_edge(k)) he[k] = 2 * e++;
+  });
+  parallel_each(nc, [&](size_t k) {
+    if (!makes_edge(k)) he[k] = he[static_cast<size_t>(twin[k])] ^ 1;
+  });
+  // Every vertex's corners must form one fan: walking from corner to corner across the edge each comes in by
+  // (c -> twin[prev(c)]) from the one whose outgoing edge is on the boundary (any, for a closed fan) reaches them
+  // all. Its halfedge: the outgoing boundary halfedge, or (closed) the outgoing halfedge of its last face.
+  parallel_each(nv, [&](size_t v) {
+    const uint32_t b = start[v], e = start[v + 1];
+    if (b == e) return;  // isolated
+    uint32_t first = by_vertex[b];
+    int open = 0;
+    for (uint32_t i = b; i < e; ++i)
+      if (twin[by_vertex[i]] < 0) ++open, first = by_vertex[i];
+    if (open > 1) {  // two gaps: faces meeting only at this vertex
+      manifold = false;
+      return;
+    }
+    uint32_t c = first, steps = 0, last_face = 0;
+    int c_he = -1;
+    while (true) {
+      ++steps;
+      if (layout.face(c) >= last_face) last_face = layout.face(c), c_he = he[c];
+      const int t = twin[prev(c)];
+      if (t < 0) {
+        if (open == 0) {  // cannot happen in a closed fan
+          manifold = false;
+          return;
         }
-        c = static_cast<uint32_t>(t);
-        if (c == first || steps > e - b) break;
+        vertex_he[v] = he[prev(c)] ^ 1;
+        break;
       }
-      if (steps != e - b) {  // more than one fan around the vertex
-        manifold = false;
-        return;
-      }
-      if (open == 0) vertex_he[v] = c_he;
-    });
-  };
-  number_and_walk();
+      c = static_cast<uint32_t>(t);
+      if (c == first || steps > e - b) break;
+    }
+    if (steps != e - b) {  // more than one fan around the vertex
+      manifold = false;
+      return;
+    }
+    if (open == 0) vertex_he[v] = c_he;
+  });
   arrays.wait();
   if (!manifold) return false;
   if (static_cast<size_t>(ne) != ne_made) om.resize(nv, static_cast<size_t>(ne), nf);  // (within the reserved room)
