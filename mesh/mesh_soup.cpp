@@ -107,8 +107,8 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   size_t repeating_faces = 0, first_repeating_face = 0;  // faces repeating a vertex (options.copy_repeated_vertices)
   std::vector<uint32_t> repeating;                        // those faces, ascending
   BulkVector<int64_t>& cv = s.corner_vertex;
-  std::vector<int64_t>& cuv = s.corner_uv;
-  std::vector<int64_t>& cn = s.corner_normal;
+  BulkVector<int64_t>& cuv = s.corner_uv;
+  BulkVector<int64_t>& cn = s.corner_normal;
   std::vector<uint32_t>& offsets = s.face_offsets;
   std::vector<uint32_t> src_face;  // original index of each kept face; empty while none was dropped (identity)
   std::vector<uint32_t> keep;

@@ -30,8 +30,10 @@ struct MeshSoup {
   // Index into positions (already resolved from negative indices). A BulkVector: resize() does not zero it (the
   // parallel OBJ reader fills its 48 MB on a 2M-triangle file itself); a reader that resizes it writes every element.
   BulkVector<int64_t> corner_vertex;
-  std::vector<int64_t> corner_uv;         // index into uv_pool, -1 for none; empty if no face has any
-  std::vector<int64_t> corner_normal;     // index into normal_pool, -1 for none; empty if no face has any
+  // Index into uv_pool / normal_pool, -1 for none; empty if no face has any. BulkVectors too (the parallel OBJ reader
+  // writes every element, -1 included, so they are not filled serially first).
+  BulkVector<int64_t> corner_uv;
+  BulkVector<int64_t> corner_normal;
   std::vector<long> face_line;            // source line per face (text formats), else empty
   int index_base = 0;                     // how the file numbers vertices in messages (OBJ: 1)
   SharpnessTags sharpness;                // OBJ crease / corner tags (indices into positions)

@@ -43,7 +43,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   bool any_color = false, warned_w = false, warned_unknown = false;
   size_t ignored_statements = 0;
   std::map<std::string, size_t> unsupported_tags;
-  std::vector<int64_t> uv_of_corner, n_of_corner;
+  BulkVector<int64_t> uv_of_corner, n_of_corner;
   bool any_uv = false, any_n = false;
   // o / g / usemtl / s: the statement in force for each kind, as an index into s.groups.names (-1: none yet).
   std::array<int, 4> group_state{-1, -1, -1, -1};

@@ -38,7 +38,9 @@ inline Line classify(const char* p, const char* eol) {
 
 struct Counts {
   size_t v = 0, vt = 0, vn = 0, f = 0, corners = 0;
-  bool slash = false;  // some face corner has a '/': corner UV or normal indices may follow
+  // Some face corner may have a UV index (a character other than '/' right after its first '/'), a normal index (a
+  // second '/'): only then is the array of such indices made. (The parse checks it found none where none were seen.)
+  bool uv_index = false, normal_index = false;
 };
 
 }  // namespace
@@ -82,7 +84,12 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
             while (q < l.le && obj_is_space(*q)) ++q;
             if (q >= l.le) break;
             ++k.corners;
-            while (q < l.le && !obj_is_space(*q)) k.slash |= *q++ == '/';
+            int slashes = 0;
+            for (; q < l.le && !obj_is_space(*q); ++q) {
+              if (*q != '/') continue;
+              if (slashes++ == 0 && q + 1 < l.le && q[1] != '/' && !obj_is_space(q[1])) k.uv_index = true;
+            }
+            if (slashes >= 2) k.normal_index = true;
           }
           break;
         }
@@ -98,7 +105,8 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
     base[c + 1].v = base[c].v + counts[c].v, base[c + 1].vt = base[c].vt + counts[c].vt;
     base[c + 1].vn = base[c].vn + counts[c].vn, base[c + 1].f = base[c].f + counts[c].f;
     base[c + 1].corners = base[c].corners + counts[c].corners;
-    base[c + 1].slash = base[c].slash || counts[c].slash;
+    base[c + 1].uv_index = base[c].uv_index || counts[c].uv_index;
+    base[c + 1].normal_index = base[c].normal_index || counts[c].normal_index;
   }
   const Counts& total = base[nc];
   if (total.corners >= (size_t(1) << 32) || total.f >= (size_t(1) << 32)) return false;  // (offsets are 32-bit)
@@ -111,8 +119,9 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
   s.normal_pool.resize(total.vn);
   s.face_offsets.assign(total.f + 1, 0);
   s.corner_vertex.resize(total.corners);
-  std::vector<int64_t> cuv, cn;
-  if (total.slash) cuv.assign(total.corners, -1), cn.assign(total.corners, -1);
+  // (every element written by the parse below, in parallel: on a 2M-triangle file with UVs the serial fill of both
+  // with -1 was 96 MB first touched on one thread, and the normals' half of it made for a file that has none)
+  BulkVector<int64_t> cuv(total.uv_index ? total.corners : 0), cn(total.normal_index ? total.corners : 0);
   std::atomic<bool> ok{true}, any_uv{false}, any_n{false};
   tbb::parallel_for(size_t(0), nc, [&](size_t c) {
     size_t v = base[c].v, vt = base[c].vt, vn = base[c].vn, f = base[c].f, k = base[c].corners;
@@ -162,10 +171,12 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
               if (idx[i] == 0 || (idx[i] < 0 && idx[i] < -static_cast<long long>(pools[i]))) ok = false;
               resolved[i] = idx[i] < 0 ? static_cast<int64_t>(pools[i]) + idx[i] : idx[i] - 1;
             }
+            if ((has[1] && cuv.empty()) || (has[2] && cn.empty())) ok = false;  // an index the count did not see
             if (!ok) break;
             s.corner_vertex[k] = resolved[0];
-            if (has[1]) cuv[k] = resolved[1], uv_here = true;
-            if (has[2]) cn[k] = resolved[2], n_here = true;
+            if (!cuv.empty()) cuv[k] = resolved[1];  // (-1 when absent)
+            if (!cn.empty()) cn[k] = resolved[2];
+            uv_here |= has[1], n_here |= has[2];
             ++k;
           }
           s.face_offsets[++f] = static_cast<uint32_t>(k);

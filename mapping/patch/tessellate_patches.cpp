@@ -424,7 +424,7 @@ TessellatedPoints assemble_points(const PatchSet& set, const Tessellator& tz, co
   soup.vertex_normals.resize(nout);
   soup.uv_pool.resize(ncoords);  // one UV per face coordinate: corners index them
   soup.corner_vertex.assign(ncorners, 0);
-  soup.corner_uv.resize(ncorners);
+  soup.corner_uv.assign(ncorners, 0);
   soup.face_offsets.resize(nfacets + 1);
   du.resize(opt.derivatives ? ncoords : 0), dv.resize(du.size());
   ou.resize(opt.frames ? ncoords : 0), ov.resize(ou.size());
@@ -516,7 +516,7 @@ PatchTessellation build_output(TessellatedPoints&& pts, const TessellateOptions&
   const std::vector<Vec3d>&du = pts.du, &dv = pts.dv, &ou = pts.ou, &ov = pts.ov;
   const size_t nfacets = pts.facets;
   // Corner attributes per halfedge afterwards: keep each corner's face coordinate and position to match them.
-  std::vector<int64_t> corner_coord;
+  BulkVector<int64_t> corner_coord;
   if (opt.derivatives || opt.frames) corner_coord = soup.corner_uv;
   const std::vector<Vec3d> positions = (opt.derivatives || opt.frames) ? soup.positions : std::vector<Vec3d>();
   const std::vector<int64_t> cv = (opt.derivatives || opt.frames) ? std::vector<int64_t>(soup.corner_vertex.begin(), soup.corner_vertex.end()) : std::vector<int64_t>();

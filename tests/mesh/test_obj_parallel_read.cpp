@@ -107,6 +107,8 @@ TEST(ObjParallelRead, LeavesToTheSerialReaderWhatItDoesNotRead) {
                                  "f 1 2 3junk\n",
                                  // one corner to the reader, two runs of characters: "2/ 2" is vertex 2 with UV 2
                                  "f 1/1  2/ 1 3\n",
+                                 // ... and in a file whose corners have no other UV index (no array of them is made)
+                                 "f 1 2/ 1 3\n",
                                  // not text: a NUL byte, in a comment or in a number
                                  "# a\0b\nf 1 2 3\n"s, "v 0 0\0 1\nf 1 2 3\n"s}) {
     for (size_t chunk : {size_t(1), size_t(8), size_t(1000)}) {
