@@ -38,10 +38,10 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
   using OpenMesh::VertexHandle;
   const size_t nc = cv.size();
   const size_t nf = offs.size() - 1;
-  auto next = [&](uint32_t k) { return layout.next(k); };
-  auto prev = [&](uint32_t k) { return layout.prev(k); };
   // The loops over vertices and corners run in parallel (each writes only its own element; the halfedges they set are
   // distinct: every halfedge is one corner's, or the boundary twin of one, and the next of exactly one).
+  auto next = [&](uint32_t k) { return layout.next(k); };
+  auto prev = [&](uint32_t k) { return layout.prev(k); };
   auto to = [&](uint32_t k) { return cv[next(k)]; };
 
   // Each vertex's corners (its outgoing halfedges), sorted by the vertex they point to: a counting sort, then a sort
