@@ -549,8 +549,8 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 // than half a turn. It contains the pole: each such face (winds) is split there, the new vertex a pole like any other.
 // The split is made in the mesh itself and the split faces read into its soup `g` again (with `corner_he` and the UV
 // sink when direct): rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
-// 2M-triangle sphere 0.11 -> 1.26 s and its peak 351 -> 975 MB. The vertices' sample normals stay those of the faces before the split (a recount would
-// weigh the pieces); a new vertex gets the mean of its face's corners'.
+// 2M-triangle sphere 0.11 -> 1.26 s and its peak 351 -> 975 MB. The vertices' sample normals stay those of the faces
+// before the split (a recount would weigh the pieces); a new vertex gets the mean of its face's corners'.
 void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, bool direct,
                    Polygons& g, BulkVector<int>& corner_he, UVSink& sink, ProjectReport& rep) {
   std::vector<std::pair<uint32_t, Vec3d>> at;
