@@ -90,8 +90,8 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       } else if (q + 1 < end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
         ++nf;
       }
-      const char* nl = static_cast<const char*>(memchr(q, '\n', end - q));
-      q = nl ? nl + 1 : end;
+      const char* nl = obj_line_end(q, end);
+      q = nl < end ? nl + 1 : end;
     }
     s.positions.reserve(nv);
     s.uv_pool.reserve(nvt);
@@ -101,8 +101,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
   }
   while (p < end) {
     ++line;
-    const char* eol = static_cast<const char*>(memchr(p, '\n', end - p));
-    if (!eol) eol = end;
+    const char* eol = obj_line_end(p, end);
     const char* q = p;
     while (q < eol && obj_is_space(*q)) ++q;
     const char* le = eol;

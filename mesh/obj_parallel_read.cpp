@@ -68,8 +68,7 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
     Counts k;
     if (memchr(cut[c], '\0', static_cast<size_t>(cut[c + 1] - cut[c])) != nullptr) simple = false;  // not text
     for (const char* p = cut[c]; p < cut[c + 1] && simple.load(std::memory_order_relaxed);) {
-      const char* eol = static_cast<const char*>(memchr(p, '\n', static_cast<size_t>(cut[c + 1] - p)));
-      if (!eol) eol = cut[c + 1];
+      const char* eol = obj_line_end(p, cut[c + 1]);
       const Line l = classify(p, eol);
       p = eol + 1;
       switch (l.kind) {
@@ -127,8 +126,7 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
     size_t v = base[c].v, vt = base[c].vt, vn = base[c].vn, f = base[c].f, k = base[c].corners;
     bool uv_here = false, n_here = false;
     for (const char* p = cut[c]; p < cut[c + 1] && ok.load(std::memory_order_relaxed);) {
-      const char* eol = static_cast<const char*>(memchr(p, '\n', static_cast<size_t>(cut[c + 1] - p)));
-      if (!eol) eol = cut[c + 1];
+      const char* eol = obj_line_end(p, cut[c + 1]);
       Line l = classify(p, eol);
       p = eol + 1;
       const char* q = l.q;
