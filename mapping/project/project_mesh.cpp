@@ -32,19 +32,34 @@ struct Sample {
   bool missed = false;     // the asked-for O-mapping missed (whatever happened next)
 };
 
-// What assign keeps of a sample, per vertex (or corner) of the soup: 32 bytes, not the 150 of a Sample with its
-// gradients and landing point (the projection is memory-bound: a 2M-triangle mesh has 1M of these). The landing
-// points are kept apart, and only for surfaces with charts (a mesh target needs them per face).
+// What assign keeps of a sample, per vertex (or corner) of the soup: 24 bytes, not the 150 of a Sample with its
+// gradients and landing point (the projection is memory-bound: a 2M-triangle mesh has 1M of these, and its peak is
+// the projection's). The landing points are kept apart, and only for surfaces with charts (a mesh target needs them
+// per face); the distances and misses are counted as the samples are made (SampleCounts), not kept.
 // (No default member values: the samples array is a BulkVector, sized without a pass over it; `of` sets every field.)
 struct Stored {
-  double u, v, dist;
-  bool u_defined, v_defined, miss, fell_back, missed;
+  double u, v;
+  bool u_defined, v_defined, miss;
   static Stored of(const Sample& s) {
     Stored o;
-    o.u = s.uv.u, o.v = s.uv.v, o.dist = s.dist;
+    o.u = s.uv.u, o.v = s.uv.v;
     o.u_defined = s.uv.u_defined, o.v_defined = s.uv.v_defined;
-    o.miss = s.miss, o.fell_back = s.fell_back, o.missed = s.missed;
+    o.miss = s.miss;
     return o;
+  }
+};
+
+// The counts over every sample made so far (the samples assign keeps): misses, fallbacks, kept misses, distances.
+struct SampleCounts {
+  size_t misses = 0, fallbacks = 0, kept = 0, distances = 0;
+  double dist_max = 0, dist_sum = 0;
+  void add(const Sample& s) {
+    misses += s.missed, fallbacks += s.fell_back, kept += s.miss;
+    if (!s.miss) dist_max = std::max(dist_max, s.dist), dist_sum += s.dist, ++distances;
+  }
+  void add(const SampleCounts& o) {
+    misses += o.misses, fallbacks += o.fallbacks, kept += o.kept, distances += o.distances;
+    dist_max = std::max(dist_max, o.dist_max), dist_sum += o.dist_sum;
   }
 };
 
@@ -64,6 +79,7 @@ struct Context {
   std::vector<char> beyond;           // mesh targets: per corner, 1 when it lies beyond its face's side of a seam
   std::vector<char> cut_vertex;       // mesh targets: per vertex, 1 for a vertex made on a seam cut
   BulkVector<Stored> vertex_samples;         // the samples of the last assign (per vertex: reused by the next)
+  SampleCounts counts;                        // over vertex_samples
   std::vector<SurfacePoint> landed;           // surfaces with charts: where each sample landed
 };
 
@@ -120,12 +136,14 @@ Sample sample_point(const Context<S>& cx, const Vec3d& p, const Vec3d& n, const 
   return s;
 }
 
-// Samples [b, e) of assign (per vertex, or per corner when per_corner) into cx.vertex_samples (and cx.landed).
+// Samples [b, e) of assign (per vertex, or per corner when per_corner) into cx.vertex_samples (and cx.landed); returns
+// their counts.
 // Flattened: with the surface's map inlined here, the gradients it also computes (read by no caller of assign) are
 // seen to die with the Sample and are not computed (on a 2M-triangle sphere this pass is a third of the projection).
 template <class S>
-[[gnu::flatten]] void map_samples(Context<S>& cx, const Polygons& g, const std::vector<uint32_t>& face_of_corner, bool per_corner,
-                                  size_t b, size_t e) {
+[[gnu::flatten]] SampleCounts map_samples(Context<S>& cx, const Polygons& g, const std::vector<uint32_t>& face_of_corner,
+                                          bool per_corner, size_t b, size_t e) {
+  SampleCounts c;
   for (size_t i = b; i < e; ++i) {
     Sample smp;
     if (per_corner) {
@@ -136,7 +154,9 @@ template <class S>
     }
     cx.vertex_samples[i] = Stored::of(smp);
     if (S::has_charts) cx.landed[i] = smp.q;
+    c.add(smp);
   }
+  return c;
 }
 
 constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
@@ -187,13 +207,20 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     for (size_t f = 0; f < nf; ++f)
       for (uint32_t k = g.offs[f]; k < g.offs[f + 1]; ++k) face_of_corner[k] = static_cast<uint32_t>(f);
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(known, samples.size(), 1024), [&](const auto& r) {
-    map_samples(cx, g, face_of_corner, per_corner, r.begin(), r.end());
-  });
-  for (const auto& s : samples) {
-    st.misses += s.missed, st.fallbacks += s.fell_back, st.kept += s.miss;
-    if (!s.miss) st.dist_max = std::max(st.dist_max, s.dist), st.dist_sum += s.dist, ++st.distances;
-  }
+  // Counted per block of 1024 samples and summed in block order: the mean distance is the same whatever the threads.
+  if (known == 0) cx.counts = {};
+  constexpr size_t kBlock = 1024;
+  std::vector<SampleCounts> block_counts((samples.size() - known + kBlock - 1) / kBlock);
+  parallel_each(
+      block_counts.size(),
+      [&](size_t i) {
+        const size_t b = known + i * kBlock;
+        block_counts[i] = map_samples(cx, g, face_of_corner, per_corner, b, std::min(samples.size(), b + kBlock));
+      },
+      1);
+  for (const SampleCounts& c : block_counts) cx.counts.add(c);
+  st.misses = cx.counts.misses, st.fallbacks = cx.counts.fallbacks, st.kept = cx.counts.kept;
+  st.dist_max = cx.counts.dist_max, st.dist_sum = cx.counts.dist_sum, st.distances = cx.counts.distances;
   // Vertices placed on the axis (where a face around it was split) are poles whatever rounding says.
   if (!g.on_axis.empty())
     for (size_t i = 0; i < samples.size(); ++i)
@@ -232,7 +259,10 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   }
   if (sink.he) uv.clear();
   else uv.assign(ncorner, Vec2d(0, 0));
-  pole.assign(ncorner, 0);
+  // The corners' pole marks are read again only by --max-uv-error's measure: when the UVs go straight into the mesh
+  // (no refinement follows), each face keeps its own on the stack (6 MB a 2M-triangle mesh at its peak otherwise).
+  if (sink.he) pole.clear();
+  else pole.assign(ncorner, 0);
   auto put = [&](size_t k, const Vec2d& value) {
     if (sink.he) sink.he[sink.corner_he[k]] = value;
     else uv[k] = value;
@@ -253,7 +283,8 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     std::vector<Vec2d> written_big;
     CornerUV cu_small[kSmall];
     double x_small[kSmall];
-    char defined_small[kSmall], skip_small[kSmall];
+    char defined_small[kSmall], skip_small[kSmall], pole_small[kSmall];
+    std::vector<char> pole_big;
     Vec2d written_small[kSmall];
     auto scratch = [](auto* small, auto& big, uint32_t n) {
       if (n <= kSmall) return small;
@@ -270,6 +301,8 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       double* x = scratch(x_small, x_big, n);
       char* defined = scratch(defined_small, defined_big, n);
       Vec2d* written = scratch(written_small, written_big, n);
+      char* pm = pole.empty() ? scratch(pole_small, pole_big, n) : pole.data() + b;  // this face's pole marks
+      if (pole.empty()) std::fill(pm, pm + n, char(0));
       for (uint32_t k = 0; k < n; ++k) {
         const Stored& st_k = samples[at(b + k)];
         cu[k] = CornerUV{st_k.u, st_k.v, st_k.u_defined, st_k.v_defined};
@@ -326,7 +359,7 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         for (uint32_t k = 0; k < n; ++k) {
           if (axis) cu[k].v = x[k];
           else cu[k].u = x[k];
-          if (!skip[k] && !defined[k]) pole[b + k] |= axis ? kUndefinedV : kUndefinedU;
+          if (!skip[k] && !defined[k]) pm[k] |= axis ? kUndefinedV : kUndefinedU;
         }
       }
       local.seam_faces += moved;
@@ -334,7 +367,7 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
         put(b + k, written[k]);
         if (skip[k]) continue;
-        local.poles += pole[b + k] != 0;
+        local.poles += pm[k] != 0;
         if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
       }
       if constexpr (std::is_same_v<S, BoxSurface>) {
