@@ -29,8 +29,9 @@ constexpr int kEndedEarly = -1;
 // first time it is read (the host's shadow page tables are filled one 4 KB page at a time; MAP_POPULATE does not
 // help: 62 -> 56 ms to first read a 107 MB OBJ), where the kernel's copy into huge pages costs 0.1-0.2 ms a MB. The
 // pages it fills are fresh, but they are freed when the reader returns and the mesh build's arrays, made next, get
-// them back warm. Measured on the 2M-triangle `texmap project` job (parse / build seconds, medians of 6): right
-// after a run of its own 0.125 / 0.091 -> 0.099 / 0.090; right after Blender 0.194 / 0.243 -> 0.228 / 0.151.
+// them back warm. Measured on the 2M-triangle `texmap project` job (parse / build seconds): right after a run of its
+// own 0.125 / 0.091 -> 0.099 / 0.090 (single runs); right after Blender 0.194 / 0.243 -> 0.228 / 0.151 (medians of 6).
+// (tests/bench/bench_first_touch.cpp --file measures the first read both ways.)
 void* read_into_huge_pages(int fd, size_t size, size_t& mapped, int& err) {
   mapped = (size + kHugePage - 1) / kHugePage * kHugePage;
   void* m = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

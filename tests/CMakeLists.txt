@@ -46,7 +46,9 @@ target_link_libraries(texmap_bench_io PRIVATE texmap_testsupport texmap_mesh tin
 add_test(NAME bench_io_smoke COMMAND texmap_bench_io --triangles 20000 --dir ${CMAKE_CURRENT_BINARY_DIR})
 
 add_executable(texmap_bench_first_touch bench/bench_first_touch.cpp)
+target_link_libraries(texmap_bench_first_touch PRIVATE texmap_mesh)
 add_test(NAME bench_first_touch_smoke COMMAND texmap_bench_first_touch --mb 8 --rounds 1)
+add_test(NAME bench_first_touch_file_smoke COMMAND texmap_bench_first_touch --file $<TARGET_FILE:texmap_bench_first_touch>)
 
 add_executable(texmap_bench_project bench/bench_project.cpp)
 target_link_libraries(texmap_bench_project PRIVATE texmap_testsupport texmap_mapping TBB::tbb)
