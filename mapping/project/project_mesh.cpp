@@ -109,10 +109,9 @@ FaceContext face_context(const Context<S>& cx, const Polygons& g, size_t f) {
   }
 }
 
+// The counts of one assign's corners and faces (the samples' own are Context::counts, over all rounds' samples).
 struct AssignStats {
-  size_t misses = 0, fallbacks = 0, kept = 0, outside = 0, poles = 0, seam_faces = 0, zero_normals = 0, outside_cell = 0;
-  size_t chart_faces = 0, distances = 0;
-  double dist_max = 0, dist_sum = 0;
+  size_t outside = 0, poles = 0, seam_faces = 0, zero_normals = 0, outside_cell = 0, chart_faces = 0;
 };
 
 // One sample: map, and on a miss apply --on-miss.
@@ -219,8 +218,6 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       },
       1);
   for (const SampleCounts& c : block_counts) cx.counts.add(c);
-  st.misses = cx.counts.misses, st.fallbacks = cx.counts.fallbacks, st.kept = cx.counts.kept;
-  st.dist_max = cx.counts.dist_max, st.dist_sum = cx.counts.dist_sum, st.distances = cx.counts.distances;
   // Vertices placed on the axis (where a face around it was split) are poles whatever rounding says.
   if (!g.on_axis.empty())
     for (size_t i = 0; i < samples.size(); ++i)
@@ -700,17 +697,17 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   rep.faces_after = g.faces();
   rep.samples = (S::face_dependent || !g.CN.empty()) ? g.cv.size() : g.nv;
   rep.corners = g.cv.size();
-  rep.misses = st.misses;
-  rep.misses_mapped_by_surface = st.fallbacks;
-  rep.misses_kept = st.kept;
+  rep.misses = cx.counts.misses;
+  rep.misses_mapped_by_surface = cx.counts.fallbacks;
+  rep.misses_kept = cx.counts.kept;
   rep.outside = st.outside;
   rep.pole_corners = st.poles;
   rep.seam_faces = st.seam_faces;
   rep.box_faces_outside_cell = st.outside_cell;
   rep.target_seam_faces = st.chart_faces;  // after any cuts: the faces still evaluated by an extension
   rep.zero_normals = st.zero_normals;
-  rep.distance_max = st.dist_max;
-  rep.distance_mean = st.distances ? st.dist_sum / st.distances : 0;
+  rep.distance_max = cx.counts.dist_max;
+  rep.distance_mean = cx.counts.distances ? cx.counts.dist_sum / cx.counts.distances : 0;
 
   if (!soup_is_mesh) {
     // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
