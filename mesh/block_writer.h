@@ -61,7 +61,7 @@ class BlockWriter {
   BlockWriter& operator=(const BlockWriter&) = delete;
   ~BlockWriter();
   // Formats items [0, n) with `format`, `block` items per call, and writes their text after what was written before.
-  void blocks(size_t n, const FormatBlock& format, size_t block = 16384);
+  void blocks(size_t n, const FormatBlock& format, size_t block = 4096);
   // Waits until all text is written; rethrows the writing thread's error (disk full).
   void finish();
 
@@ -74,6 +74,6 @@ class BlockWriter {
 };
 
 // One run of items written alone: BlockWriter's blocks() and finish().
-void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t block = 16384);
+void write_blocks(OutFile& out, size_t n, const FormatBlock& format, size_t block = 4096);
 
 }  // namespace texmap

@@ -28,7 +28,9 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace texmap {
 MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
@@ -417,17 +419,39 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
 
   // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, in vertex order and,
   // at each vertex, in the order its corners are circulated. One pass over the vertices, in blocks, writes those
-  // lines and gives each corner the number of its value among its vertex's values; the face lines add the numbers
-  // of the values before the vertex (a prefix sum of the counts). (The lines do not depend on the numbers, so no
-  // second circulation of every vertex is needed to write them: the write of a 2M-triangle sphere 0.233 -> 0.222 s
-  // and 0.248 -> 0.232 s, medians of 10, alternating.)
-  const size_t nh = om.n_halfedges(), nv = om.n_vertices();
-  // (32-bit: halfedge indices are ints, so no count of corners, and no number of values, reaches 2^31)
-  // (BulkVector: every face halfedge's entry is set by the pass below before anything reads it; boundary ones are
-  // never read)
-  BulkVector<int32_t> vt_of(a.corner_uvs ? nh : 0), vn_of(a.corner_normals ? nh : 0);
-  // Per vertex: how many distinct values it has, then (after the pass) how many the vertices before it have.
-  BulkVector<uint32_t> vt_first(a.corner_uvs ? nv : 0), vn_first(a.corner_normals ? nv : 0);
+  // lines and counts each vertex's values; a prefix sum of the counts gives the number of each vertex's first value.
+  // A face line's corner then takes its vertex's first number when the vertex has one value (every vertex off a seam)
+  // and otherwise circulates the vertex again, numbering its values the same way up to the corner's. (Each corner's
+  // number was kept from the first pass before: 24 MB of a 2M-triangle mesh at the write's peak, for the few
+  // vertices on a seam.)
+  const size_t nv = om.n_vertices();
+  // Per vertex: how many distinct values it has, then (after the pass) how many the vertices before it have; entry nv
+  // then holds the total. (32-bit: halfedge indices are ints, so no number of values reaches 2^31; BulkVector: each
+  // entry is set by the pass below before anything reads it.)
+  BulkVector<uint32_t> vt_first(a.corner_uvs ? nv + 1 : 0), vn_first(a.corner_normals ? nv + 1 : 0);
+  // The number, among v's values in circulation order, of the value at `corner` (a halfedge pointing to v); the lines
+  // written are the first of each value by ==, so a NaN is a value of its own at every corner.
+  auto value_number = [&om](OpenMesh::VertexHandle v, OpenMesh::HalfedgeHandle corner, const auto& value_of) {
+    using Value = std::decay_t<decltype(value_of(corner))>;
+    Value distinct[16];
+    std::vector<Value> more;
+    uint32_t n = 0;
+    for (auto h : om.vih_range(v)) {
+      if (om.is_boundary(h)) continue;
+      const Value x = value_of(h);
+      uint32_t id = 0;
+      while (id < n && !((id < 16 ? distinct[id] : more[id - 16]) == x)) ++id;
+      if (id == n) {
+        if (n < 16) distinct[n] = x;
+        else more.push_back(x);
+        ++n;
+      }
+      if (h == corner) return id;
+    }
+    return uint32_t(0);  // (not reached: the corner is one of v's)
+  };
+  auto uv_of = [&om](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); };
+  auto normal_of = [&om](OpenMesh::HalfedgeHandle h) { return om.normal(h); };
   if (a.corner_uvs || a.corner_normals) {
     text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
@@ -435,39 +459,43 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         seen.clear();
         for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
           if (!om.is_boundary(h)) seen.push_back(h);
-        int32_t n_vt = 0, n_vn = 0;
+        uint32_t n_vt = 0, n_vn = 0;
         for (size_t c = 0; c < seen.size(); ++c) {
           const auto h = seen[c];
           if (a.corner_uvs) {
-            int32_t id = -1;
-            for (size_t j = 0; j < c && id < 0; ++j)
-              if (om.texcoord2D(seen[j]) == om.texcoord2D(h)) id = vt_of[seen[j].idx()];
-            if (id < 0) {
-              id = n_vt++;
+            size_t j = 0;
+            while (j < c && !(om.texcoord2D(seen[j]) == om.texcoord2D(h))) ++j;
+            if (j == c) {
+              ++n_vt;
               t.commit(put_line(t.room(4 + 2 * kNumberRoom), "vt", om.texcoord2D(h), 2));
             }
-            vt_of[h.idx()] = id;
           }
           if (a.corner_normals) {
-            int32_t id = -1;
-            for (size_t j = 0; j < c && id < 0; ++j)
-              if (om.normal(seen[j]) == om.normal(h)) id = vn_of[seen[j].idx()];
-            if (id < 0) {
-              id = n_vn++;
+            size_t j = 0;
+            while (j < c && !(om.normal(seen[j]) == om.normal(h))) ++j;
+            if (j == c) {
+              ++n_vn;
               t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(h), 3));
             }
-            vn_of[h.idx()] = id;
           }
         }
-        if (a.corner_uvs) vt_first[i] = static_cast<uint32_t>(n_vt);
-        if (a.corner_normals) vn_first[i] = static_cast<uint32_t>(n_vn);
+        if (a.corner_uvs) vt_first[i] = n_vt;
+        if (a.corner_normals) vn_first[i] = n_vn;
       }
     });
     for (BulkVector<uint32_t>* first : {&vt_first, &vn_first}) {
+      if (first->empty()) continue;
+      (*first)[nv] = 0;
       uint32_t before = 0;
       for (uint32_t& x : *first) before += std::exchange(x, before);
     }
   }
+  // The number (1-based) of corner h's value at vertex v.
+  auto number = [&](const BulkVector<uint32_t>& first, int v, OpenMesh::HalfedgeHandle h, const auto& value_of) {
+    const uint32_t at = first[static_cast<size_t>(v)];
+    const uint32_t id = first[static_cast<size_t>(v) + 1] - at == 1 ? 0 : value_number(OpenMesh::VertexHandle(v), h, value_of);
+    return static_cast<long long>(at) + id + 1;
+  };
   if (a.vertex_normals && !a.corner_normals) {
     text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       for (size_t i = b; i < e; ++i) {
@@ -506,10 +534,10 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         p = put_number(p, vi);
         if (a.corner_uvs || a.corner_normals || vertex_vn) {
           *p++ = '/';
-          if (a.corner_uvs) p = put_number(p, static_cast<long long>(vt_first[v]) + vt_of[h.idx()] + 1);
+          if (a.corner_uvs) p = put_number(p, number(vt_first, v, h, uv_of));
           if (a.corner_normals) {
             *p++ = '/';
-            p = put_number(p, static_cast<long long>(vn_first[v]) + vn_of[h.idx()] + 1);
+            p = put_number(p, number(vn_first, v, h, normal_of));
           } else if (vertex_vn) {
             *p++ = '/';
             p = put_number(p, vi);

@@ -120,6 +120,39 @@ TEST(RoundTrip, ObjNumbersEachVertexsDistinctCornerValuesAcrossBlocks) {
   expect_same_corners(m, b, false);
 }
 
+// A fan of 24 triangles around one vertex whose corners there carry 20 distinct UVs (four repeated, not next to
+// one another), past the writer's 16 kept on the stack while it numbers a vertex's values; the rim's corners two
+// each. The vt count is the distinct (vertex, value) pairs counted here, and every corner reads back its own value.
+TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
+  test::TempDir d;
+  Mesh m;
+  PolyMesh& om = m.om;
+  const int n = 24;
+  const auto centre = om.add_vertex(Vec3d(0.5, -0.25, 3));
+  std::vector<OpenMesh::VertexHandle> rim;
+  for (int i = 0; i < n; ++i) rim.push_back(om.add_vertex(Vec3d(0.5 + std::cos(i * 2 * M_PI / n), -0.25 + std::sin(i * 2 * M_PI / n), 3)));
+  for (int i = 0; i < n; ++i) om.add_face(centre, rim[static_cast<size_t>(i)], rim[static_cast<size_t>((i + 1) % n)]);
+  m.attrs.corner_uvs = true;
+  request_attributes(m);
+  std::set<std::pair<int, std::array<double, 2>>> uvs;
+  for (auto f : om.faces())
+    for (auto h : om.fh_range(f)) {
+      const int v = om.to_vertex_handle(h).idx();
+      const Vec2d uv = v == centre.idx() ? Vec2d((f.idx() * 7 % 20) / 20.0, 1.0 / 3.0) : Vec2d(v / 100.0, (f.idx() % 2) / 3.0);
+      om.set_texcoord2D(h, uv);
+      uvs.insert({v, {uv[0], uv[1]}});
+    }
+  ASSERT_EQ(uvs.size(), 20u + 2u * n);
+  write_mesh(m, d.file("fan.obj"));
+  size_t vt = 0;
+  std::istringstream text(test::read_text(d.file("fan.obj")));
+  for (std::string line; std::getline(text, line);) vt += line.rfind("vt ", 0) == 0;
+  EXPECT_EQ(vt, uvs.size());
+  Warnings w;
+  const Mesh b = read_mesh(d.file("fan.obj"), w);
+  expect_same_corners(m, b, false);
+}
+
 TEST(RoundTrip, PlyBinaryAndAsciiSplitSeamVerticesAndKeepValues) {
   const Mesh m = rich_cube();
   // Independent count: each of the 8 cube vertices has 3 corners with 3 different flat normals -> 24 vertices.
