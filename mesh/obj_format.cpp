@@ -28,7 +28,6 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -420,41 +419,41 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // One `vt` (and `vn` for corner normals) per distinct value among the corners of each vertex, in vertex order and,
   // at each vertex, in the order its corners are circulated. One pass over the vertices, in blocks, writes those
   // lines and counts each vertex's values; a prefix sum of the counts gives the number of each vertex's first value.
-  // A face line's corner then takes its vertex's first number when the vertex has one value (every vertex off a seam)
-  // and otherwise circulates the vertex again, numbering its values the same way up to the corner's. (Each corner's
-  // number was kept from the first pass before: 24 MB of a 2M-triangle mesh at the write's peak, for the few
-  // vertices on a seam.)
+  // A face line's corner takes its vertex's first number when the vertex has one value (every vertex off a seam);
+  // the corners of vertices with several are numbered by the pass, in circulation order, in a list of their own
+  // (every corner's number was kept before: 24 MB of a 2M-triangle mesh at the write's peak, for the few vertices on a
+  // seam).
   const size_t nv = om.n_vertices();
+  constexpr size_t kVertexBlock = 4096;
   // Per vertex: how many distinct values it has, then (after the pass) how many the vertices before it have; entry nv
   // then holds the total. (32-bit: halfedge indices are ints, so no number of values reaches 2^31; BulkVector: each
   // entry is set by the pass below before anything reads it.)
   BulkVector<uint32_t> vt_first(a.corner_uvs ? nv + 1 : 0), vn_first(a.corner_normals ? nv + 1 : 0);
-  // The number, among v's values in circulation order, of the value at `corner` (a halfedge pointing to v); the lines
-  // written are the first of each value by ==, so a NaN is a value of its own at every corner.
-  auto value_number = [&om](OpenMesh::VertexHandle v, OpenMesh::HalfedgeHandle corner, const auto& value_of) {
-    using Value = std::decay_t<decltype(value_of(corner))>;
-    Value distinct[16];
-    std::vector<Value> more;
-    uint32_t n = 0;
-    for (auto h : om.vih_range(v)) {
-      if (om.is_boundary(h)) continue;
-      const Value x = value_of(h);
-      uint32_t id = 0;
-      while (id < n && !((id < 16 ? distinct[id] : more[id - 16]) == x)) ++id;
-      if (id == n) {
-        if (n < 16) distinct[n] = x;
-        else more.push_back(x);
-        ++n;
-      }
-      if (h == corner) return id;
+  // The vertices with several values, ascending, where their corners' numbers start in `number`, and the numbers
+  // (each corner's among its vertex's values, in circulation order); filled per block of vertices, then joined.
+  struct SeveralValues {
+    std::vector<uint32_t> vertex, at, number;
+    void add(const SeveralValues& o) {
+      for (size_t i = 0; i < o.vertex.size(); ++i) vertex.push_back(o.vertex[i]), at.push_back(static_cast<uint32_t>(number.size() + o.at[i]));
+      number.insert(number.end(), o.number.begin(), o.number.end());
     }
-    return uint32_t(0);  // (not reached: the corner is one of v's)
   };
-  auto uv_of = [&om](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); };
-  auto normal_of = [&om](OpenMesh::HalfedgeHandle h) { return om.normal(h); };
+  SeveralValues vt_several, vn_several;
   if (a.corner_uvs || a.corner_normals) {
+    std::vector<SeveralValues> block_vt((nv + kVertexBlock - 1) / kVertexBlock), block_vn(block_vt.size());
     text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
+      // The number of each of seen's corners among the values (first of each by ==, so a NaN is one of its own).
+      auto numbers = [&](SeveralValues& sv, size_t i, const auto& value_of) {
+        sv.vertex.push_back(static_cast<uint32_t>(i)), sv.at.push_back(static_cast<uint32_t>(sv.number.size()));
+        const size_t at = sv.number.size();
+        uint32_t n = 0;
+        for (size_t c = 0; c < seen.size(); ++c) {
+          size_t j = 0;
+          while (j < c && !(value_of(seen[j]) == value_of(seen[c]))) ++j;
+          sv.number.push_back(j == c ? n++ : sv.number[at + j]);
+        }
+      };
       for (size_t i = b; i < e; ++i) {
         seen.clear();
         for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
@@ -480,9 +479,13 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
           }
         }
         if (a.corner_uvs) vt_first[i] = n_vt;
+        if (a.corner_uvs && n_vt > 1) numbers(block_vt[b / kVertexBlock], i, [&](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); });
         if (a.corner_normals) vn_first[i] = n_vn;
+        if (a.corner_normals && n_vn > 1) numbers(block_vn[b / kVertexBlock], i, [&](OpenMesh::HalfedgeHandle h) { return om.normal(h); });
       }
-    });
+    }, kVertexBlock);
+    for (const SeveralValues& sv : block_vt) vt_several.add(sv);
+    for (const SeveralValues& sv : block_vn) vn_several.add(sv);
     for (BulkVector<uint32_t>* first : {&vt_first, &vn_first}) {
       if (first->empty()) continue;
       (*first)[nv] = 0;
@@ -490,11 +493,20 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
       for (uint32_t& x : *first) before += std::exchange(x, before);
     }
   }
-  // The number (1-based) of corner h's value at vertex v.
-  auto number = [&](const BulkVector<uint32_t>& first, int v, OpenMesh::HalfedgeHandle h, const auto& value_of) {
+  // The number (1-based) of corner h's value at vertex v: the vertex's first when it has one value; otherwise h's
+  // place in v's circulation (boundary halfedges skipped, as in the pass) gives its number among v's values.
+  auto several_number = [&om](const SeveralValues& several, int v, OpenMesh::HalfedgeHandle h) {
+    const size_t i = static_cast<size_t>(std::lower_bound(several.vertex.begin(), several.vertex.end(), static_cast<uint32_t>(v)) - several.vertex.begin());
+    size_t place = 0;
+    for (auto g : om.vih_range(OpenMesh::VertexHandle(v))) {
+      if (g == h) break;
+      place += !om.is_boundary(g);
+    }
+    return several.number[several.at[i] + place];
+  };
+  auto number = [&](const BulkVector<uint32_t>& first, const SeveralValues& several, int v, OpenMesh::HalfedgeHandle h) {
     const uint32_t at = first[static_cast<size_t>(v)];
-    const uint32_t id = first[static_cast<size_t>(v) + 1] - at == 1 ? 0 : value_number(OpenMesh::VertexHandle(v), h, value_of);
-    return static_cast<long long>(at) + id + 1;
+    return static_cast<long long>(at) + 1 + (first[static_cast<size_t>(v) + 1] - at == 1 ? 0 : several_number(several, v, h));
   };
   if (a.vertex_normals && !a.corner_normals) {
     text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
@@ -534,10 +546,10 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
         p = put_number(p, vi);
         if (a.corner_uvs || a.corner_normals || vertex_vn) {
           *p++ = '/';
-          if (a.corner_uvs) p = put_number(p, number(vt_first, v, h, uv_of));
+          if (a.corner_uvs) p = put_number(p, number(vt_first, vt_several, v, h));
           if (a.corner_normals) {
             *p++ = '/';
-            p = put_number(p, number(vn_first, v, h, normal_of));
+            p = put_number(p, number(vn_first, vn_several, v, h));
           } else if (vertex_vn) {
             *p++ = '/';
             p = put_number(p, vi);

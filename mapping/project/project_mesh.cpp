@@ -161,12 +161,10 @@ template <class S>
 constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
 
 // Where assign writes corner UVs: `uv` in corner order, or (direct) straight into the mesh's halfedge texcoords,
-// leaving `uv` empty (no second corner-sized array when nothing reads it again). Face f's corners are its halfedge
-// loop from halfedge_handle(f) (from_mesh's order, polygon_soup.h): the writer walks it, keeping no corner's halfedge
-// (24 MB of a 2M-triangle mesh at the projection's peak; the walk costs a few ms).
+// corner k at halfedge corner_he[k], leaving `uv` empty (no second corner-sized array when nothing reads it again).
 struct UVSink {
   Vec2d* he = nullptr;
-  const PolyMesh* om = nullptr;
+  const int* corner_he = nullptr;
 };
 
 // Maps every corner and fills cx.face_ctx. per_corner: samples per corner (corner normals, face-dependent surfaces).
@@ -262,6 +260,10 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
   // (no refinement follows), each face keeps its own on the stack (6 MB a 2M-triangle mesh at its peak otherwise).
   if (sink.he) pole.clear();
   else pole.assign(ncorner, 0);
+  auto put = [&](size_t k, const Vec2d& value) {
+    if (sink.he) sink.he[sink.corner_he[k]] = value;
+    else uv[k] = value;
+  };
   // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
   // A mesh target's UVs are wherever its artist put them (UDIM tiles): no "outside" either.
   const bool check[2] = {!S::has_charts && !(period[0] == 1), !S::has_charts && !(period[1] == 1)};
@@ -358,15 +360,9 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         }
       }
       local.seam_faces += moved;
-      for (uint32_t k = 0; k < n; ++k)
-        written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
-      if (sink.he) {
-        OpenMesh::HalfedgeHandle h = sink.om->halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(f)));
-        for (uint32_t k = 0; k < n; ++k, h = sink.om->next_halfedge_handle(h)) sink.he[h.idx()] = written[k];
-      } else {
-        std::copy(written, written + n, uv.begin() + b);
-      }
       for (uint32_t k = 0; k < n; ++k) {
+        written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
+        put(b + k, written[k]);
         if (skip[k]) continue;
         local.poles += pm[k] != 0;
         if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
@@ -581,12 +577,12 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 
 // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of more
 // than half a turn. It contains the pole: each such face (winds) is split there, the new vertex a pole like any other.
-// The split is made in the mesh itself and the split faces read into its soup `g` again (and the UV sink made again
-// when direct): rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
+// The split is made in the mesh itself and the split faces read into its soup `g` again (with `corner_he` and the UV
+// sink when direct): rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
 // 2M-triangle sphere 0.11 -> 1.26 s and its peak 351 -> 975 MB. The vertices' sample normals stay those of the faces
 // before the split (a recount would weigh the pieces); a new vertex gets the mean of its face's corners'.
 void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, bool direct,
-                   Polygons& g, UVSink& sink, ProjectReport& rep) {
+                   Polygons& g, BulkVector<int>& corner_he, UVSink& sink, ProjectReport& rep) {
   std::vector<std::pair<uint32_t, Vec3d>> at;
   for (size_t f = 0; f < winds.size(); ++f) {
     if (!winds[f]) continue;
@@ -619,27 +615,29 @@ void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, 
   // (they were made with room).
   std::vector<uint32_t> changed;
   for (const auto& a : at) changed.push_back(a.first);
-  reread_faces(mesh, g, changed, faces_before);
+  reread_faces(mesh, g, direct ? &corner_he : nullptr, changed, faces_before);
   g.N = std::move(N);
   if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
   g.on_axis.assign(g.nv, 0);
   for (int v : made) g.on_axis[static_cast<size_t>(v)] = 1;
-  if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), &mesh.om};
+  if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
   rep.axis_faces_split = at.size();
 }
 
 template <class S>
-void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g) {
+void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g,
+                  BulkVector<int> corner_he) {
   Context<S> cx;
   cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
   // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
   // writes them straight into the mesh's halfedge texcoords (faces around the axis are split before any is written).
   const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
+  if (!direct) corner_he = BulkVector<int>();
   UVSink sink;
   if (direct) {
     mesh.om.request_halfedge_texcoords2D();  // (mesh.attrs says so once the UVs are final)
     if (mesh.om.n_halfedges())
-      sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), &mesh.om};
+      sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
   }
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();
@@ -650,7 +648,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   try {
     std::vector<char> winds;
     if (!assign(cx, g, uv, pole, st, &winds, sink)) {  // faces around the axis: nothing written yet
-      split_at_axis(surface.frame, winds, mesh, opt, direct, g, sink, rep);
+      split_at_axis(surface.frame, winds, mesh, opt, direct, g, corner_he, sink, rep);
       st = AssignStats{};
       assign(cx, g, uv, pole, st, nullptr, sink);
     }
@@ -740,8 +738,10 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
 ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   if (mesh.om.n_faces() == 0) throw MeshError(mesh.source, "the mesh has no faces to map");
   ProjectReport rep;
-  // The faces as flat corner lists, once, for the centroid and the mapping.
-  Polygons g = from_mesh(mesh);
+  // The faces as flat corner lists, once, for the centroid and the mapping (with each corner's halfedge: where the
+  // UVs go when no later step reads them again; dropped in project_with otherwise).
+  BulkVector<int> corner_he;
+  Polygons g = from_mesh(mesh, &corner_he);
   const Centroid cen = faces_centroid(g.P, g.nv, g.offs.data(), g.faces(), g.cv.data(), mesh.om.n_halfedges());
   rep.centroid = opt.centroid.value_or(cen.point);
   rep.centroid_is_volume = !opt.centroid && cen.volume;
@@ -753,7 +753,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
     const auto [lo, hi] = parallel_bounds(mesh.om.n_vertices(), [&](size_t i) { return mesh.om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
     min_width = std::min(*resolution, 1e-6 * (hi - lo).norm());
   }
-  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width, std::move(g)); }, rep.surface);
+  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width, std::move(g), std::move(corner_he)); }, rep.surface);
   return rep;
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -120,9 +121,10 @@ TEST(RoundTrip, ObjNumbersEachVertexsDistinctCornerValuesAcrossBlocks) {
   expect_same_corners(m, b, false);
 }
 
-// A fan of 24 triangles around one vertex whose corners there carry 20 distinct UVs (four repeated, not next to
-// one another), past the writer's 16 kept on the stack while it numbers a vertex's values; the rim's corners two
-// each. The vt count is the distinct (vertex, value) pairs counted here, and every corner reads back its own value.
+// Two fans of triangles meeting at one vertex only (a gap on either side: boundary halfedges in the middle of its
+// circulation), whose 22 corners there carry 20 distinct UVs (two repeated, not next to one another), past the
+// writer's per-vertex case of one value; rim corners one or two each. The vt count is the distinct (vertex, value)
+// pairs counted here, and every corner reads back its own value.
 TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
   test::TempDir d;
   Mesh m;
@@ -131,7 +133,8 @@ TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
   const auto centre = om.add_vertex(Vec3d(0.5, -0.25, 3));
   std::vector<OpenMesh::VertexHandle> rim;
   for (int i = 0; i < n; ++i) rim.push_back(om.add_vertex(Vec3d(0.5 + std::cos(i * 2 * M_PI / n), -0.25 + std::sin(i * 2 * M_PI / n), 3)));
-  for (int i = 0; i < n; ++i) om.add_face(centre, rim[static_cast<size_t>(i)], rim[static_cast<size_t>((i + 1) % n)]);
+  for (int i = 0; i < n; ++i)
+    if (i != 12 && i != 23) ASSERT_TRUE(om.add_face(centre, rim[static_cast<size_t>(i)], rim[static_cast<size_t>((i + 1) % n)]).is_valid());
   m.attrs.corner_uvs = true;
   request_attributes(m);
   std::set<std::pair<int, std::array<double, 2>>> uvs;
@@ -142,7 +145,8 @@ TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
       om.set_texcoord2D(h, uv);
       uvs.insert({v, {uv[0], uv[1]}});
     }
-  ASSERT_EQ(uvs.size(), 20u + 2u * n);
+  EXPECT_EQ(om.valence(centre), 24u);  // 22 faces' edges, 2 of them boundary on each side of a gap
+  ASSERT_EQ(std::count_if(uvs.begin(), uvs.end(), [&](const auto& e) { return e.first == centre.idx(); }), 20);
   write_mesh(m, d.file("fan.obj"));
   size_t vt = 0;
   std::istringstream text(test::read_text(d.file("fan.obj")));
