@@ -61,6 +61,8 @@ class BlockWriter {
   BlockWriter& operator=(const BlockWriter&) = delete;
   ~BlockWriter();
   // Formats items [0, n) with `format`, `block` items per call, and writes their text after what was written before.
+  // (4096 items a block: two windows of a 2M-triangle OBJ's face lines hold ~13 MB of text; at 16384 they held ~55 MB,
+  // the peak RSS 337 -> 326 MB, the write's time the same: 0.172 s either way, medians of 10)
   void blocks(size_t n, const FormatBlock& format, size_t block = 4096);
   // Waits until all text is written; rethrows the writing thread's error (disk full).
   void finish();

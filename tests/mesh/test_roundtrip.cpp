@@ -86,7 +86,7 @@ TEST(RoundTrip, ObjKeepsEverythingExactly) {
   expect_same_corners(m, b, true);
 }
 
-// Many vertices (several of the writer's blocks of 16384), each with one to three distinct UVs and normals among its
+// Many vertices (several of the writer's blocks of 4096), each with one to three distinct UVs and normals among its
 // corners: the file has one vt (vn) per distinct (vertex, value) pair, counted here from the mesh, and every corner
 // reads back its own value.
 TEST(RoundTrip, ObjNumbersEachVertexsDistinctCornerValuesAcrossBlocks) {
@@ -107,7 +107,7 @@ TEST(RoundTrip, ObjNumbersEachVertexsDistinctCornerValuesAcrossBlocks) {
       uvs.insert({v, {uv[0], uv[1]}});
       normals.insert({v, {n[0], n[1], n[2]}});
     }
-  ASSERT_GT(m.om.n_vertices(), 3 * 16384u);
+  ASSERT_GT(m.om.n_vertices(), 3 * 4096u);
   write_mesh(m, d.file("s.obj"));
   size_t vt = 0, vn = 0;
   std::istringstream text(test::read_text(d.file("s.obj")));
@@ -133,8 +133,10 @@ TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
   const auto centre = om.add_vertex(Vec3d(0.5, -0.25, 3));
   std::vector<OpenMesh::VertexHandle> rim;
   for (int i = 0; i < n; ++i) rim.push_back(om.add_vertex(Vec3d(0.5 + std::cos(i * 2 * M_PI / n), -0.25 + std::sin(i * 2 * M_PI / n), 3)));
-  for (int i = 0; i < n; ++i)
-    if (i != 12 && i != 23) ASSERT_TRUE(om.add_face(centre, rim[static_cast<size_t>(i)], rim[static_cast<size_t>((i + 1) % n)]).is_valid());
+  for (int i = 0; i < n; ++i) {
+    if (i == 12 || i == 23) continue;  // the gaps
+    ASSERT_TRUE(om.add_face(centre, rim[static_cast<size_t>(i)], rim[static_cast<size_t>((i + 1) % n)]).is_valid());
+  }
   m.attrs.corner_uvs = true;
   request_attributes(m);
   std::set<std::pair<int, std::array<double, 2>>> uvs;
