@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <future>
@@ -31,7 +32,10 @@ class TextBlock {
     }
     return data_.get() + size_;
   }
-  void commit(char* end) { size_ = static_cast<size_t>(end - data_.get()); }
+  void commit(char* end) {
+    size_ = static_cast<size_t>(end - data_.get());
+    if (size_ > cap_) std::abort();  // written past the room asked for: a writer's bug, never a file written from it
+  }
   void append(std::string_view s) {
     char* p = room(s.size());
     std::memcpy(p, s.data(), s.size());

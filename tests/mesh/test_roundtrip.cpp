@@ -159,6 +159,29 @@ TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
   expect_same_corners(m, b, false);
 }
 
+// Faces of 3 to 400 corners with UVs and normals per corner, coordinates of 17 digits: the writer asks for room
+// corner by corner (TextBlock aborts on a write past it); every corner reads back as written.
+TEST(RoundTrip, ObjKeepsFacesOfManyCorners) {
+  test::TempDir d;
+  Mesh m;
+  PolyMesh& om = m.om;
+  for (int n : {3, 4, 5, 17, 40, 400}) {
+    std::vector<OpenMesh::VertexHandle> loop;
+    for (int i = 0; i < n; ++i)
+      loop.push_back(om.add_vertex(Vec3d(n + std::cos(i * 2 * M_PI / n) / 3.0, std::sin(i * 2 * M_PI / n) / 7.0, -1.0 / 3.0)));
+    ASSERT_TRUE(om.add_face(loop).is_valid());
+  }
+  m.attrs.corner_uvs = m.attrs.corner_normals = true;
+  request_attributes(m);
+  for (auto h : om.halfedges())
+    if (!om.is_boundary(h)) om.set_texcoord2D(h, Vec2d(h.idx() / 3.0, -h.idx() / 11.0)), om.set_normal(h, Vec3d(0, h.idx() % 2, 1));
+  write_mesh(m, d.file("ngons.obj"));
+  Warnings w;
+  const Mesh b = read_mesh(d.file("ngons.obj"), w);
+  EXPECT_EQ(b.om.n_faces(), 6u);
+  expect_same_corners(m, b, false);
+}
+
 TEST(RoundTrip, PlyBinaryAndAsciiSplitSeamVerticesAndKeepValues) {
   const Mesh m = rich_cube();
   // Independent count: each of the 8 cube vertices has 3 corners with 3 different flat normals -> 24 vertices.
