@@ -443,45 +443,35 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
     std::vector<SeveralValues> block_vt((nv + kVertexBlock - 1) / kVertexBlock), block_vn(block_vt.size());
     text.blocks(nv, [&](size_t b, size_t e, TextBlock& t) {
       std::vector<OpenMesh::HalfedgeHandle> seen;
-      // The number of each of seen's corners among the values (first of each by ==, so a NaN is one of its own).
-      auto numbers = [&](SeveralValues& sv, size_t i, const auto& value_of) {
+      std::vector<uint32_t> id_vt, id_vn;  // seen's numbers among the vertex's values
+      // Corner c's number: that of the first corner before it with the same value by == (a NaN is one of its own),
+      // or the next one, its line written.
+      auto number_of = [&](size_t c, std::vector<uint32_t>& ids, uint32_t& n, const auto& value_of, const char* tag, int dim) {
+        size_t j = 0;
+        while (j < c && !(value_of(seen[j]) == value_of(seen[c]))) ++j;
+        if (j == c) t.commit(put_line(t.room(4 + 3 * kNumberRoom), tag, value_of(seen[c]), dim));
+        ids.push_back(j == c ? n++ : ids[j]);
+      };
+      auto uv = [&](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); };
+      auto normal = [&](OpenMesh::HalfedgeHandle h) { return om.normal(h); };
+      auto keep = [&](std::vector<SeveralValues>& blocks, size_t i, const std::vector<uint32_t>& ids) {
+        SeveralValues& sv = blocks[b / kVertexBlock];
         sv.vertex.push_back(static_cast<uint32_t>(i)), sv.at.push_back(static_cast<uint32_t>(sv.number.size()));
-        const size_t at = sv.number.size();
-        uint32_t n = 0;
-        for (size_t c = 0; c < seen.size(); ++c) {
-          size_t j = 0;
-          while (j < c && !(value_of(seen[j]) == value_of(seen[c]))) ++j;
-          sv.number.push_back(j == c ? n++ : sv.number[at + j]);
-        }
+        sv.number.insert(sv.number.end(), ids.begin(), ids.end());
       };
       for (size_t i = b; i < e; ++i) {
-        seen.clear();
+        seen.clear(), id_vt.clear(), id_vn.clear();
         for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
           if (!om.is_boundary(h)) seen.push_back(h);
         uint32_t n_vt = 0, n_vn = 0;
-        for (size_t c = 0; c < seen.size(); ++c) {
-          const auto h = seen[c];
-          if (a.corner_uvs) {
-            size_t j = 0;
-            while (j < c && !(om.texcoord2D(seen[j]) == om.texcoord2D(h))) ++j;
-            if (j == c) {
-              ++n_vt;
-              t.commit(put_line(t.room(4 + 2 * kNumberRoom), "vt", om.texcoord2D(h), 2));
-            }
-          }
-          if (a.corner_normals) {
-            size_t j = 0;
-            while (j < c && !(om.normal(seen[j]) == om.normal(h))) ++j;
-            if (j == c) {
-              ++n_vn;
-              t.commit(put_line(t.room(4 + 3 * kNumberRoom), "vn", om.normal(h), 3));
-            }
-          }
+        for (size_t c = 0; c < seen.size(); ++c) {  // (a corner's vt line, then its vn line)
+          if (a.corner_uvs) number_of(c, id_vt, n_vt, uv, "vt", 2);
+          if (a.corner_normals) number_of(c, id_vn, n_vn, normal, "vn", 3);
         }
         if (a.corner_uvs) vt_first[i] = n_vt;
-        if (a.corner_uvs && n_vt > 1) numbers(block_vt[b / kVertexBlock], i, [&](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); });
+        if (a.corner_uvs && n_vt > 1) keep(block_vt, i, id_vt);
         if (a.corner_normals) vn_first[i] = n_vn;
-        if (a.corner_normals && n_vn > 1) numbers(block_vn[b / kVertexBlock], i, [&](OpenMesh::HalfedgeHandle h) { return om.normal(h); });
+        if (a.corner_normals && n_vn > 1) keep(block_vn, i, id_vn);
       }
     }, kVertexBlock);
     for (const SeveralValues& sv : block_vt) vt_several.add(sv);
