@@ -433,6 +433,10 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
   // (each corner's among its vertex's values, in circulation order); filled per block of vertices, then joined.
   struct SeveralValues {
     std::vector<uint32_t> vertex, at, number;
+    void keep(size_t v, const std::vector<uint32_t>& ids) {
+      vertex.push_back(static_cast<uint32_t>(v)), at.push_back(static_cast<uint32_t>(number.size()));
+      number.insert(number.end(), ids.begin(), ids.end());
+    }
     void add(const SeveralValues& o) {
       for (size_t i = 0; i < o.vertex.size(); ++i) vertex.push_back(o.vertex[i]), at.push_back(static_cast<uint32_t>(number.size() + o.at[i]));
       number.insert(number.end(), o.number.begin(), o.number.end());
@@ -454,11 +458,6 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
       };
       auto uv = [&](OpenMesh::HalfedgeHandle h) { return om.texcoord2D(h); };
       auto normal = [&](OpenMesh::HalfedgeHandle h) { return om.normal(h); };
-      auto keep = [&](std::vector<SeveralValues>& blocks, size_t i, const std::vector<uint32_t>& ids) {
-        SeveralValues& sv = blocks[b / kVertexBlock];
-        sv.vertex.push_back(static_cast<uint32_t>(i)), sv.at.push_back(static_cast<uint32_t>(sv.number.size()));
-        sv.number.insert(sv.number.end(), ids.begin(), ids.end());
-      };
       for (size_t i = b; i < e; ++i) {
         seen.clear(), id_vt.clear(), id_vn.clear();
         for (auto h : om.vih_range(OpenMesh::VertexHandle(static_cast<int>(i))))
@@ -469,9 +468,9 @@ void write_obj(const Mesh& mesh, const std::string& path, const WriteOptions& op
           if (a.corner_normals) number_of(c, id_vn, n_vn, normal, "vn", 3);
         }
         if (a.corner_uvs) vt_first[i] = n_vt;
-        if (a.corner_uvs && n_vt > 1) keep(block_vt, i, id_vt);
+        if (a.corner_uvs && n_vt > 1) block_vt[b / kVertexBlock].keep(i, id_vt);
         if (a.corner_normals) vn_first[i] = n_vn;
-        if (a.corner_normals && n_vn > 1) keep(block_vn, i, id_vn);
+        if (a.corner_normals && n_vn > 1) block_vn[b / kVertexBlock].keep(i, id_vn);
       }
     }, kVertexBlock);
     for (const SeveralValues& sv : block_vt) vt_several.add(sv);

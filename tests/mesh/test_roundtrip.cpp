@@ -159,8 +159,9 @@ TEST(RoundTrip, ObjNumbersAVertexWithManyDistinctCornerValues) {
   expect_same_corners(m, b, false);
 }
 
-// Faces of 3 to 400 corners with UVs and normals per corner, coordinates of 17 digits: the writer asks for room
-// corner by corner (TextBlock aborts on a write past it); every corner reads back as written.
+// Faces of 3 to 400 corners with UVs and normals per corner, coordinates of 17 digits: every corner reads back as
+// written. (An overrun of the room the writer asks for would not show here, the block's buffer having room to spare
+// from the longer v lines; TextBlock::commit aborts on one.)
 TEST(RoundTrip, ObjKeepsFacesOfManyCorners) {
   test::TempDir d;
   Mesh m;
