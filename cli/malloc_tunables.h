@@ -12,6 +12,14 @@
 //   stay mappings, returned on free: with every block in the heap (mmap_max=0) the job touched 89,001 pages (0.50 s),
 //   but a 3M-face displace that grows its arrays kept the blocks it outgrew, 1.59 -> 2.04 GB at its peak; with the
 //   32 MiB threshold it stays at 1.59 GB.
+// - glibc.malloc.arena_max=1: every thread allocates from the main arena. glibc gives each other thread an arena of
+//   its own (mapped heaps of 64 MB), and with hugetlb=1 those are not given huge pages: blocks a TBB worker or a
+//   writer thread allocates were 4 KB pages, about 8.5 us a fault here against 0.1 ms for a whole 2 MB page warm
+//   (tests/bench/bench_first_touch.cpp). Measured on the 2M-triangle whole job (`perf stat -e page-faults`): 2,350-
+//   2,560 -> 1,270-1,720 faults (the OBJ writer's text blocks were most of the difference), wall 0.489 -> 0.471 s
+//   (medians of 10, alternating, right after each other). Small blocks still come from each thread's own cache
+//   (glibc's tcache) without the arena's lock; a machine with many cores on a job whose threads allocate much
+//   would contend for it: GLIBC_TUNABLES=glibc.malloc.arena_max=N (the user's setting wins) undoes it.
 // Only what the user has not set is added. TEXMAP_NO_MALLOC_TUNABLES=1 (or, as before, TEXMAP_NO_HUGEPAGES=1)
 // turns this off; any failure simply continues without.
 #pragma once
@@ -27,7 +35,8 @@ namespace texmap {
 // after it. Empty when there is nothing to add: the restarted process, which sees its own value, does not restart.
 inline std::string malloc_tunables_for(const std::string& have) {
   std::string add;
-  for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432", "glibc.malloc.trim_threshold=268435456"}) {
+  for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432", "glibc.malloc.trim_threshold=268435456",
+                        "glibc.malloc.arena_max=1"}) {
     const std::string name(t, std::strchr(t, '=') + 1);  // "glibc.malloc.NAME="
     const size_t at = have.find(name);
     if (at == std::string::npos || (at > 0 && have[at - 1] != ':')) add += (have.empty() && add.empty() ? "" : ":") + std::string(t);

@@ -2,6 +2,7 @@
 
 #include "parallel_each.h"
 #include "silence_openmesh.h"
+#include "whole_huge_pages.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
@@ -183,11 +184,13 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   // (with room for a few splits at a projection's poles: kRoomVertices)
   silence_openmesh();
   const size_t ne_closed = nc / 2;
+  // The room is reserved here, the pages touched on the other thread: a worker thread's allocations come from a
+  // glibc arena of its own, which is not given huge pages (the faces' and vertices' arrays were 2,650 faults of 4 KB
+  // on 2M triangles). The edges' room is whole huge pages (whole_huge_pages.h).
+  om.reserve(nv + kRoomVertices, count_in_whole_huge_pages(nc + 3 * kRoomVertices, sizeof(OpenMesh::ArrayItems::Edge)),
+             nf + 2 * kRoomVertices);
   tbb::task_group arrays;
-  arrays.run([&] {
-    om.reserve(nv + kRoomVertices, nc + 3 * kRoomVertices, nf + 2 * kRoomVertices);
-    om.resize(nv, ne_closed, nf);
-  });
+  arrays.run([&] { om.resize(nv, ne_closed, nf); });
   // Every way out waits for it (a task still running would write into `om` after the caller cleared it).
   auto abandon = [&] {
     arrays.wait();

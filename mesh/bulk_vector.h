@@ -5,6 +5,8 @@
 // Only for arrays every element of which is written before it is read.
 #pragma once
 
+#include "whole_huge_pages.h"
+
 #include <memory>
 #include <new>
 #include <utility>
@@ -22,6 +24,9 @@ struct DefaultInitAllocator : std::allocator<T> {
   struct rebind {
     using other = DefaultInitAllocator<U>;
   };
+  // Large arrays are asked for in whole huge pages (whole_huge_pages.h); the vector uses only the n it asked for.
+  T* allocate(size_t n) { return static_cast<T*>(::operator new(bytes_in_whole_huge_pages(n * sizeof(T)))); }
+  void deallocate(T* p, size_t n) noexcept { ::operator delete(p, bytes_in_whole_huge_pages(n * sizeof(T))); }
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;  // default-initialization: nothing for trivial types

@@ -1,10 +1,24 @@
 #include "mesh.h"
 
+#include "whole_huge_pages.h"
+
 namespace texmap {
+
+void request_corner_uvs(PolyMesh& om) {
+  if (om.has_halfedge_texcoords2D()) return;
+  om.request_halfedge_texcoords2D();
+  std::vector<Vec2d>& uv = om.property(om.halfedge_texcoords2D_pph()).data_vector();
+  const size_t room = count_in_whole_huge_pages(uv.size() + 6 * kRoomVertices, sizeof(Vec2d));
+  if (room * sizeof(Vec2d) < kWholeHugePagesFrom) return;
+  std::vector<Vec2d> placed;
+  placed.reserve(room);
+  placed.resize(uv.size());  // (Vec2d's constructor writes nothing: no page is touched)
+  uv.swap(placed);
+}
 
 void request_attributes(Mesh& mesh) {
   auto& om = mesh.om;
-  if (mesh.attrs.corner_uvs && !om.has_halfedge_texcoords2D()) om.request_halfedge_texcoords2D();
+  if (mesh.attrs.corner_uvs) request_corner_uvs(om);
   if (mesh.attrs.vertex_normals && !om.has_vertex_normals()) om.request_vertex_normals();
   if (mesh.attrs.corner_normals && !om.has_halfedge_normals()) om.request_halfedge_normals();
   if (mesh.attrs.vertex_colors && !om.has_vertex_colors()) om.request_vertex_colors();

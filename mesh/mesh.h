@@ -106,6 +106,10 @@ struct Mesh {
 // 96 MB of halfedges copied on 2M triangles).
 constexpr size_t kRoomVertices = 16;
 
+// Requests the halfedge texcoords (idempotent). On a large mesh their array is made with room for the projection's
+// splits (kRoomVertices), in whole huge pages (whole_huge_pages.h), and left untouched: whoever fills it touches it.
+void request_corner_uvs(PolyMesh& om);
+
 // Requests the OpenMesh properties that `attrs` names (idempotent).
 void request_attributes(Mesh& mesh);
 

@@ -610,7 +610,7 @@ void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, 
   if (own_uvs) mesh.om.release_halfedge_texcoords2D();
   const size_t faces_before = mesh.om.n_faces();
   const std::vector<int> made = split_faces_at(mesh, g, at);
-  if (own_uvs) mesh.om.request_halfedge_texcoords2D();
+  if (own_uvs) request_corner_uvs(mesh.om);
   // Only the split faces and their pieces read again (a full read was 10 ms of 2M triangles), in the lists' own memory
   // (they were made with room).
   std::vector<uint32_t> changed;
@@ -635,7 +635,7 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   if (!direct) corner_he = BulkVector<int>();
   UVSink sink;
   if (direct) {
-    mesh.om.request_halfedge_texcoords2D();  // (mesh.attrs says so once the UVs are final)
+    request_corner_uvs(mesh.om);  // (mesh.attrs says so once the UVs are final)
     if (mesh.om.n_halfedges())
       sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
   }

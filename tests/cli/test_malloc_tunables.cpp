@@ -8,15 +8,16 @@
 namespace texmap {
 namespace {
 
-const std::string kAll = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=268435456";
+const std::string kAll =
+    "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=268435456:glibc.malloc.arena_max=1";
 
 TEST(MallocTunables, AddsWhatIsMissingKeepsWhatIsSetAndRestartsOnce) {
   EXPECT_EQ(malloc_tunables_for(""), kAll);
   EXPECT_EQ(malloc_tunables_for(kAll), "");  // the restarted process: no second restart
   // The user's own settings stay, first and unchanged; only the missing ones follow.
   EXPECT_EQ(malloc_tunables_for("glibc.malloc.mmap_threshold=65536"),
-            "glibc.malloc.mmap_threshold=65536:glibc.malloc.hugetlb=1:glibc.malloc.trim_threshold=268435456");
-  EXPECT_EQ(malloc_tunables_for("glibc.malloc.hugetlb=0:glibc.malloc.mmap_threshold=1:glibc.malloc.trim_threshold=2"), "");
+            "glibc.malloc.mmap_threshold=65536:glibc.malloc.hugetlb=1:glibc.malloc.trim_threshold=268435456:glibc.malloc.arena_max=1");
+  EXPECT_EQ(malloc_tunables_for("glibc.malloc.hugetlb=0:glibc.malloc.mmap_threshold=1:glibc.malloc.trim_threshold=2:glibc.malloc.arena_max=4"), "");
   EXPECT_EQ(malloc_tunables_for("glibc.pthread.rseq=0"), "glibc.pthread.rseq=0:" + kAll);
   // A name inside another's value (or another tunable's name ending the same way) is not the setting itself.
   EXPECT_EQ(malloc_tunables_for("x.glibc.malloc.hugetlb=0"), "x.glibc.malloc.hugetlb=0:" + kAll);
