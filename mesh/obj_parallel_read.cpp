@@ -43,6 +43,48 @@ struct Counts {
   bool uv_index = false, normal_index = false;
 };
 
+// The corners of an f line's [q, le) (after its keyword), and whether one has a UV index or a normal index, exactly
+// as the byte loop in the count below finds them, from bit masks of 64 bytes at once: a corner is a run of non-space
+// bytes; a corner's first '/' followed on the line by a byte other than '/' and a space means a UV index, a second
+// '/' in one corner a normal index. False (the byte loop's turn) for a line of more than 64 bytes, or one that starts
+// within 64 bytes of the text's end (the loads would pass it). Why: the count pass read each face line byte by byte,
+// a third of the parallel read's time on a 2M-triangle file (22 of 72 ms on two threads).
+inline bool count_corners_by_masks(const char* q, const char* le, const char* text_end, Counts& k) {
+#if defined(__SSE2__)
+  const size_t len = static_cast<size_t>(le - q);
+  if (len > 64 || text_end - q < 64) return false;
+  uint64_t space = 0, slash = 0;
+  const __m128i sp = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r'), sl = _mm_set1_epi8('/');
+  for (int i = 0; i < 4; ++i) {
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(q + 16 * i));
+    const __m128i s = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(b, sp), _mm_cmpeq_epi8(b, tab)), _mm_cmpeq_epi8(b, cr));
+    space |= static_cast<uint64_t>(static_cast<uint32_t>(_mm_movemask_epi8(s))) << (16 * i);
+    slash |= static_cast<uint64_t>(static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(b, sl)))) << (16 * i);
+  }
+  const uint64_t in_line = len == 64 ? ~uint64_t(0) : (uint64_t(1) << len) - 1;
+  const uint64_t word = ~space & in_line;
+  k.corners += static_cast<size_t>(__builtin_popcountll(word & ~(word << 1)));  // the first byte of each run
+  slash &= in_line;
+  if (k.uv_index && k.normal_index) return true;
+  const uint64_t slashes = slash;
+  int prev = -1;  // the line's previous '/'
+  while (slash != 0) {
+    const int i = __builtin_ctzll(slash);
+    slash &= slash - 1;
+    if (prev >= 0 && ((space >> prev) & ((uint64_t(1) << (i - prev)) - 1)) == 0) {
+      k.normal_index = true;  // no space since the previous '/': the same corner's second
+    } else if (i + 1 < static_cast<int>(len) && ((slashes | space) >> (i + 1) & 1) == 0) {
+      k.uv_index = true;  // a corner's first '/', a byte other than '/' and a space after it
+    }
+    prev = i;
+  }
+  return true;
+#else
+  (void)q, (void)le, (void)text_end, (void)k;
+  return false;
+#endif
+}
+
 }  // namespace
 
 bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, MeshSoup& out) {
@@ -78,6 +120,7 @@ bool parse_obj_geometry_parallel(std::string_view data, size_t chunk_bytes, Mesh
         case kVn: ++k.vn; break;
         case kF: {
           ++k.f;
+          if (count_corners_by_masks(l.q, l.le, end, k)) break;
           // Corners: the runs of non-space characters after the keyword.
           for (const char* q = l.q; q < l.le;) {
             while (q < l.le && obj_is_space(*q)) ++q;

@@ -96,6 +96,40 @@ TEST(ObjParallelRead, SameSoupAsTheSerialReaderAtEveryChunkSize) {
   }
 }
 
+// Face lines short enough for the count's bit masks (64 bytes from the line's keyword on, and 64 bytes of text after
+// it: a long comment follows each here) count the corners and see UV and normal indices as the byte loop does: the
+// same soup as the serial reader's, and the same refusals. Lengths 63 to 65 bytes sit at the masks' edge.
+TEST(ObjParallelRead, FaceLinesCountTheSameByMasksAsByteByByte) {
+  test::TempDir d;
+  const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvn 0 0 1\n";
+  const std::string pad = "# " + std::string(80, 'x') + "\n";
+  auto spaced = [](size_t length) {  // "f 1/1/1 <spaces> 2/2/1 3/1/1": `length` bytes after the "f"
+    return "f 1/1/1" + std::string(length - 18, ' ') + " 2/2/1 3/1/1";
+  };
+  int n = 0;
+  for (const std::string& face : {std::string("f 1 2 3"), std::string("f\t1\t2 \t3\r"), std::string("f 1/1 2/2 3/1  "),
+                                  std::string("f 1//1 2//1 3//1"), std::string("f 1/1/1 2/2/1 3/1/1"),
+                                  std::string("f -3/-2/-1 -2/-1/-1 -1/-2/-1"), std::string("f 1 2/2 3"), std::string("f 1 2//1 3"),
+                                  std::string("f 1 2 3 1/1/1 2/2/1"), spaced(63), spaced(64), spaced(65)}) {
+    const std::string text = head + face + "\n" + pad + face + "\n" + pad;
+    const std::string path = d.file("m" + std::to_string(n++) + ".obj");
+    test::write_text(path, text);
+    Warnings w;
+    const MeshSoup serial = read_obj_soup(path, w);
+    for (size_t chunk : {size_t(1), size_t(40), text.size()}) {
+      MeshSoup par;
+      const bool ok = parse_obj_geometry_parallel(text, chunk, par);
+      ASSERT_TRUE(ok) << face << " chunk " << chunk;
+      SCOPED_TRACE(face + " chunk " + std::to_string(chunk));
+      expect_same(serial, par);
+    }
+  }
+  for (const std::string& face : {std::string("f 1/1  2/ 1 3"), std::string("f 1 2/ 1 3")}) {
+    MeshSoup par;
+    EXPECT_FALSE(parse_obj_geometry_parallel(head + face + "\n" + pad, 1000, par)) << face;
+  }
+}
+
 TEST(ObjParallelRead, LeavesToTheSerialReaderWhatItDoesNotRead) {
   const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
   using namespace std::string_literals;
