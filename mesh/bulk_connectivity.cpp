@@ -171,7 +171,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
 
 template <class Layout>
 bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
-           BulkVector<int>& corner_he, const Layout& layout) {
+           BulkVector<int>& corner_he, const Layout& layout, std::vector<Vec3d>* points) {
   const size_t nc = cv.size();
   const size_t nf = offs.size() - 1;
   // OpenMesh's arrays are made by one serial resize, which default-constructs the halfedges and so touches their
@@ -186,7 +186,15 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   const size_t ne_closed = nc / 2;
   // The room is reserved here, the pages touched on the other thread: a worker thread's allocations come from a
   // glibc arena of its own, which is not given huge pages (the faces' and vertices' arrays were 2,650 faults of 4 KB
-  // on 2M triangles). The edges' room is whole huge pages (whole_huge_pages.h).
+  // on 2M triangles). The edges' room is whole huge pages (whole_huge_pages.h). The points are the caller's, moved in
+  // first: a room of OpenMesh's own for them (24 MB on 2M triangles), never touched and freed once the caller's
+  // replaced it, was a hole in the heap that later arrays took fresh pages from while the build's freed ones sat
+  // unused (19 MB more at the whole job's peak).
+  std::vector<Vec3d>& om_points = om.property(om.points_pph()).data_vector();
+  if (points) om_points.swap(*points);
+  auto give_back = [&] {
+    if (points) om_points.swap(*points);
+  };
   om.reserve(nv + kRoomVertices, count_in_whole_huge_pages(nc + 3 * kRoomVertices, sizeof(OpenMesh::ArrayItems::Edge)),
              nf + 2 * kRoomVertices);
   tbb::task_group arrays;
@@ -194,6 +202,7 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   // Every way out waits for it (a task still running would write into `om` after the caller cleared it).
   auto abandon = [&] {
     arrays.wait();
+    give_back();
     om.clear();
     return false;
   };
@@ -204,6 +213,7 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
       arrays.wait();
     } catch (...) {
     }
+    give_back();
     throw;
   }
 }
@@ -211,9 +221,10 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
 }  // namespace
 
 bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
-                        BulkVector<int>& corner_he) {
+                        BulkVector<int>& corner_he, std::vector<Vec3d>* points) {
   const size_t nc = cv.size();
   if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;
+  if (points && points->size() != nv) return false;
   const size_t nf = offs.size() - 1;
   if (nc >= (size_t(1) << 30) || nv >= (size_t(1) << 31)) return false;  // halfedge ids are ints: 2 per corner
   if (offs[nf] != nc) return false;
@@ -222,12 +233,12 @@ bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, 
     parallel_each(nf, [&](size_t f) {
       if (offs[f + 1] != 3 * (f + 1)) triangles.store(false, std::memory_order_relaxed);
     });
-  if (triangles) return build(om, nv, cv, offs, corner_he, Triangles{});
+  if (triangles) return build(om, nv, cv, offs, corner_he, Triangles{}, points);
   AnyPolygons layout{offs, std::vector<uint32_t>(nc)};
   parallel_each(nf, [&](size_t f) {
     for (uint32_t k = offs[f]; k < offs[f + 1]; ++k) layout.face_of[k] = static_cast<uint32_t>(f);
   });
-  return build(om, nv, cv, offs, corner_he, layout);
+  return build(om, nv, cv, offs, corner_he, layout, points);
 }
 
 }  // namespace texmap

@@ -24,7 +24,10 @@ namespace texmap {
 // empty; every property `om` has requested is sized to match. Returns false, leaving `om` empty, when the faces are
 // not an oriented 2-manifold. On success, `corner_halfedge[k]` is the halfedge that points to corner k's vertex in
 // its face (where OpenMesh keeps per-corner attributes).
+// points (optional; nv of them): they become om's points, moved in (no copy) before its arrays are reserved, so the
+// reserve finds its room in them (make them with room: kRoomVertices); on false they are given back.
 bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& corner_vertex,
-                        const std::vector<uint32_t>& offsets, BulkVector<int>& corner_halfedge);
+                        const std::vector<uint32_t>& offsets, BulkVector<int>& corner_halfedge,
+                        std::vector<Vec3d>* points = nullptr);
 
 }  // namespace texmap

@@ -159,6 +159,7 @@ MeshSoup decode_drc_in_process(const std::string& path, std::string_view data, W
   MeshSoup s;
   s.file = path;
   // One vertex per distinct position value (Draco splits points wherever any attribute differs).
+  s.positions.reserve(pos->size() + kRoomVertices);  // (they become the mesh's points: mesh.h)
   s.positions.resize(pos->size());
   for (draco::AttributeValueIndex i(0); i < static_cast<uint32_t>(pos->size()); ++i) {
     float p[3] = {0, 0, 0};

@@ -276,7 +276,10 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     }
     if (a.corner_normals) om.set_normal(h, cn[k] >= 0 ? s.normal_pool[cn[k]] : Vec3d(0, 0, 0));
   };
-  // Faces of zero area, counted in parallel beside the bulk connectivity, whose counting sort is serial.
+  // Faces of zero area, counted in parallel beside the bulk connectivity, whose counting sort is serial. (Through P:
+  // the connectivity moves the positions' vector into the mesh meanwhile; their memory stays where it is.)
+  const Vec3d* const P = s.positions.data();
+  const size_t n_positions = s.positions.size();
   size_t zero_area = 0, first_zero_area = 0;
   auto find_zero_area = [&] {
     std::atomic<size_t> zero{0}, first_zero{SIZE_MAX};
@@ -285,8 +288,8 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
       FanNormal fan;
       double scale = 0;
       for (uint32_t k = b; k < e; ++k) {
-        fan.add(s.positions[cv[k]]);
-        scale = std::max(scale, (s.positions[cv[k]] - s.positions[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
+        fan.add(P[cv[k]]);
+        scale = std::max(scale, (P[cv[k]] - P[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
       }
       const double len = fan.normal().norm();
       if (len > 1e-300 && !(len <= 1e-15 * scale)) return;
@@ -300,23 +303,24 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
 
   size_t nonmanifold = 0, first_nonmanifold = 0;
   BulkVector<int> corner_he;
-  bool bulk = false;
+  bool bulk = false, moved_in = false;
   {
     // The count on TBB's threads, the connectivity on this one: its arrays then come from this thread's malloc arena,
     // as the rest of the job's do (built on a worker thread, they left 30 MB more resident at the job's peak).
     tbb::task_group other;
     other.run(find_zero_area);
-    if (repeating.empty()) bulk = build_connectivity(om, nv, cv, offsets, corner_he);
+    // The soup's positions become the mesh's points, one vector of the same type for another: no copy, and 24 MB of
+    // a 2M-triangle read not touched a second time. Moved in by the connectivity when they have the room its reserve
+    // asks for (the readers make them so), else after it (its reserve then makes room of its own, never touched);
+    // given back if the faces need the one-by-one path.
+    moved_in = s.positions.capacity() >= nv + kRoomVertices;
+    if (repeating.empty()) bulk = build_connectivity(om, nv, cv, offsets, corner_he, moved_in ? &s.positions : nullptr);
     other.wait();
   }
   if (bulk) {
-    // A manifold mesh: its connectivity in bulk, the attributes in flat passes.
+    // A manifold mesh: its connectivity in bulk (its points the soup's positions), the attributes in flat passes.
     // (in parallel: each loop writes only its own vertex, face or halfedge)
-    // The soup's positions become the mesh's points, one vector of the same type for another: no copy, and 24 MB of
-    // a 2M-triangle read not touched a second time. (s.positions holds the mesh's untouched one after; only its size
-    // is read below.)
-    std::vector<Vec3d>& points = om.property(om.points_pph()).data_vector();
-    points.swap(s.positions);
+    if (!moved_in) om.property(om.points_pph()).data_vector().swap(s.positions);
     if (a.vertex_colors || a.vertex_normals)
       parallel_each(nv, [&](size_t i) { vertex_attributes(OpenMesh::VertexHandle(static_cast<int>(i)), static_cast<int64_t>(i)); });
     if (a.corner_uvs || a.corner_normals)
@@ -385,14 +389,14 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
   if (isolated > 0) warnings.add(s.file, std::to_string(isolated) + " isolated vertex(es) (used by no face) kept");
   for (size_t k = 0; k < s.sharpness.crease_edges.size(); ++k) {
     const auto [ca, cb] = s.sharpness.crease_edges[k];
-    if (ca < 0 || cb < 0 || static_cast<size_t>(ca) >= s.positions.size() || static_cast<size_t>(cb) >= s.positions.size() || ca == cb)
+    if (ca < 0 || cb < 0 || static_cast<size_t>(ca) >= n_positions || static_cast<size_t>(cb) >= n_positions || ca == cb)
       throw MeshError(s.file, "crease " + std::to_string(k) + ": vertices " + std::to_string(ca) + ", " + std::to_string(cb) +
-                                  " are not an edge of " + std::to_string(s.positions.size()) + " vertices (0-based)");
+                                  " are not an edge of " + std::to_string(n_positions) + " vertices (0-based)");
   }
   for (int v : s.sharpness.corner_vertices)
-    if (v < 0 || static_cast<size_t>(v) >= s.positions.size())
+    if (v < 0 || static_cast<size_t>(v) >= n_positions)
       throw MeshError(s.file, "corner tag: vertex " + std::to_string(v) + " out of range (0-based, " +
-                                  std::to_string(s.positions.size()) + " vertices)");
+                                  std::to_string(n_positions) + " vertices)");
   // Hole tags name faces of the file: renumbered past faces dropped above, dropped with them.
   if (!s.sharpness.hole_faces.empty()) {
     std::vector<int> kept_index(nf, -1);

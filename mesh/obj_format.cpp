@@ -94,7 +94,7 @@ MeshSoup read_obj_soup(const std::string& path, Warnings& warnings) {
       const char* nl = obj_line_end(q, end);
       q = nl < end ? nl + 1 : end;
     }
-    s.positions.reserve(nv);
+    s.positions.reserve(nv + kRoomVertices);  // (they become the mesh's points: mesh.h)
     s.uv_pool.reserve(nvt);
     s.normal_pool.reserve(nvn);
     s.face_offsets.reserve(nf + 1);

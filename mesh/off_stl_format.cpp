@@ -96,7 +96,7 @@ MeshSoup read_off_soup(const std::string& path, Warnings& warnings) {
       static_cast<unsigned long long>(nf) > (remaining - static_cast<size_t>(nv) * per_vertex) / 4)
     throw MeshError(path, line_at(i - 1), "header says " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                                               " faces, more than the file holds (truncated?)");
-  s.positions.reserve(nv);
+  s.positions.reserve(static_cast<size_t>(nv) + kRoomVertices);  // (they become the mesh's points: mesh.h)
   for (long long v = 0; v < nv; ++v) {
     const long ln = line_at(i);
     double x = real("a vertex"), y = real("a vertex"), z = real("a vertex");

@@ -266,7 +266,7 @@ MeshSoup read_ply_soup(const std::string& path, Warnings& warnings) {
           ignored_example = "vertex." + n;
         }
       }
-      s.positions.reserve(e.count);
+      s.positions.reserve(e.count + kRoomVertices);  // (they become the mesh's points: mesh.h)
       if (has_n) s.vertex_normals.reserve(e.count);
       if (has_uv) s.vertex_uvs.reserve(e.count);
       if (has_c) s.colors.reserve(e.count);

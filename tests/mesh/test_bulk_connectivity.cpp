@@ -183,5 +183,47 @@ TEST(BulkConnectivity, RefusesWhatIsNotAManifold) {
   EXPECT_FALSE(check(cones));
 }
 
+// Points handed to the builder become the mesh's, their memory moved in (no copy); refused faces give them back as
+// they were, and so does a count that is not the vertices'.
+TEST(BulkConnectivity, MovesThePointsInOrGivesThemBack) {
+  const Mesh sphere = shapes::uv_sphere(24, 12);
+  const Faces F = faces_of(sphere.om);
+  auto points_with_room = [&] {
+    std::vector<Vec3d> p;
+    p.reserve(F.nv + kRoomVertices);
+    for (auto v : sphere.om.vertices()) p.push_back(sphere.om.point(v));
+    return p;
+  };
+  {
+    std::vector<Vec3d> p = points_with_room();
+    const Vec3d* const memory = p.data();
+    PolyMesh om, plain;
+    BulkVector<int> he, plain_he;
+    ASSERT_TRUE(build_connectivity(om, F.nv, F.cv, F.offs, he, &p));
+    ASSERT_TRUE(build_connectivity(plain, F.nv, F.cv, F.offs, plain_he));
+    EXPECT_TRUE(p.empty());
+    EXPECT_EQ(om.points(), memory);
+    ASSERT_EQ(om.n_vertices(), sphere.om.n_vertices());
+    for (auto v : om.vertices()) EXPECT_EQ(om.point(v), sphere.om.point(v));
+    EXPECT_EQ(he, plain_he);  // the same connectivity as without them
+    EXPECT_GE(om.property(om.points_pph()).data_vector().capacity(), F.nv + kRoomVertices);  // room kept
+  }
+  Faces flipped = F;  // one face wound the other way: refused
+  std::reverse(flipped.cv.begin() + flipped.offs[3], flipped.cv.begin() + flipped.offs[4]);
+  for (const Faces* faces : {static_cast<const Faces*>(&flipped), &F}) {
+    std::vector<Vec3d> p = points_with_room();
+    const std::vector<Vec3d> before = p;
+    const Vec3d* const memory = p.data();
+    if (faces == &F) p.pop_back();  // one short of the vertices
+    PolyMesh om;
+    BulkVector<int> he;
+    EXPECT_FALSE(build_connectivity(om, faces->nv, faces->cv, faces->offs, he, &p));
+    EXPECT_EQ(om.n_vertices(), 0u);
+    EXPECT_EQ(p.data(), memory);
+    ASSERT_EQ(p.size(), faces == &F ? F.nv - 1 : F.nv);
+    for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p[i], before[i]);
+  }
+}
+
 }  // namespace
 }  // namespace texmap
