@@ -26,7 +26,7 @@ struct DefaultInitAllocator : std::allocator<T> {
   };
   // Large arrays are asked for in whole huge pages (whole_huge_pages.h); the vector uses only the n it asked for.
   T* allocate(size_t n) { return static_cast<T*>(::operator new(bytes_in_whole_huge_pages(n * sizeof(T)))); }
-  void deallocate(T* p, size_t n) noexcept { ::operator delete(p, bytes_in_whole_huge_pages(n * sizeof(T))); }
+  void deallocate(T* p, size_t) noexcept { ::operator delete(p); }  // (unsized: clang declares the sized one only with -fsized-deallocation)
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
     ::new (static_cast<void*>(p)) U;  // default-initialization: nothing for trivial types
