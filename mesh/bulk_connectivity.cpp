@@ -189,7 +189,7 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
   // on 2M triangles). The edges' room is whole huge pages (whole_huge_pages.h). The points are the caller's, moved in
   // first: a room of OpenMesh's own for them (24 MB on 2M triangles), never touched and freed once the caller's
   // replaced it, was a hole in the heap that later arrays took fresh pages from while the build's freed ones sat
-  // unused (19 MB more at the whole job's peak).
+  // unused (16 MB more at the whole job's peak: 338 against 322 MB).
   std::vector<Vec3d>& om_points = om.property(om.points_pph()).data_vector();
   if (points) om_points.swap(*points);
   auto give_back = [&] {
