@@ -1,6 +1,7 @@
 #include "file_bytes.h"
 
 #include "diagnostics.h"
+#include "whole_huge_pages.h"
 
 #include <tbb/parallel_for.h>
 
@@ -17,7 +18,6 @@ namespace texmap {
 namespace {
 
 constexpr size_t kReadMinBytes = size_t(16) << 20;
-constexpr size_t kHugePage = size_t(2) << 20;
 constexpr size_t kReadBlock = size_t(8) << 20;  // what one pread asks for
 
 constexpr int kEndedEarly = -1;
@@ -33,7 +33,7 @@ constexpr int kEndedEarly = -1;
 // own 0.125 / 0.091 -> 0.099 / 0.090 (single runs); right after Blender 0.194 / 0.243 -> 0.228 / 0.151 (medians of 6).
 // (tests/bench/bench_first_touch.cpp --file measures the first read both ways.)
 void* read_into_huge_pages(int fd, size_t size, size_t& mapped, int& err) {
-  mapped = (size + kHugePage - 1) / kHugePage * kHugePage;
+  mapped = (size + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
   void* m = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (m == MAP_FAILED) {
     err = 0;
