@@ -29,13 +29,20 @@ std::string read_all(const fs::path& p) {
 // Item i's text: a line whose length varies with i (blocks of different sizes).
 std::string item(size_t i) { return std::to_string(i * 7919 % 1000003) + std::string(i % 13, 'x') + "\n"; }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("texmap_block_writer_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+// This process's scratch directory, removed with whatever is left in it when the test ends (ctest runs each test in
+// a process of its own, so a directory left behind by one is never cleaned by another).
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("texmap_block_writer_" + std::to_string(::getpid()));
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  fs::path operator()(const std::string& name) const { return dir / name; }
+};
 
 TEST(BlockWriter, SameBytesAsASerialWriterOnAnyThreadCount) {
+  const Scratch scratch;
   const size_t n = 300001, block = 1000;  // 301 blocks: ten windows of 32, the last one short
   std::string expected;
   for (size_t i = 0; i < n; ++i) expected += item(i);
@@ -57,6 +64,7 @@ TEST(BlockWriter, SameBytesAsASerialWriterOnAnyThreadCount) {
 }
 
 TEST(BlockWriter, RunsAfterOneAnotherKeepTheirOrderWhileTheWritingThreadCarriesOver) {
+  const Scratch scratch;
   // Runs of 0, 1, 31, 32, 33 and 301 blocks, each run's items tagged with its run: one writer for all, so a run's
   // first window is formatted while the last window of the run before is still being written, into the other
   // window's buffers (a window reusing the buffers still being written would show as wrong or missing text).
@@ -139,6 +147,7 @@ TEST(BlockWriter, OnlyAReplacedFileOnExtIsFlushedOnCommit) {
 }
 
 TEST(BlockWriter, WriteBehindOverAnExistingFileKeepsEveryByte) {
+  const Scratch scratch;
   const fs::path p = scratch("replaced.bin");
   fs::remove(p);
   {
@@ -165,7 +174,6 @@ TEST(BlockWriter, WriteBehindOverAnExistingFileKeepsEveryByte) {
   EXPECT_EQ(read_all(p), "old\n");  // not replaced before commit
   af.commit();
   EXPECT_EQ(read_all(p), expected);
-  fs::remove_all(p.parent_path());
 }
 
 }  // namespace
