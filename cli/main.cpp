@@ -3,12 +3,14 @@
 #include "malloc_tunables.h"
 
 #include "mapping/texture/image.h"
+#include "mesh/atomic_file.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -35,6 +37,13 @@ int run_texmap(int argc, const char* const* argv) {
                  "({\"stage\", \"done\", \"total\", \"seconds\"}) for each stage's start, end, and up to 4 times a "
                  "second between (farm logs); none")
       ->check(CLI::IsMember({"auto", "bar", "json", "none"}))
+      ->capture_default_str();
+  app.add_option("--direct-write", globals().direct_write,
+                 "Files over 4 MB written past the page cache (O_DIRECT). auto: on local disks (ext4, XFS, btrfs), where "
+                 "it saves the copy into the cache and the fresh memory the cache would take (a 190 MB OBJ right after "
+                 "another large job: 0.32 -> 0.14 s); but a program reading the file next reads it from the disk. on: on "
+                 "any filesystem that takes it; off: never")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   // A studio preset: TOML (CLI11's reader), the command's options under [command] (e.g. [project] onto = "sphere");
   // the command line wins over the file.
@@ -86,8 +95,21 @@ int run_texmap(int argc, const char* const* argv) {
   }
   if (print_config) {  // the job's own options only: the globals, then the command's section
     std::string text = "quiet=" + std::string(globals().quiet ? "true" : "false") + "\nthreads=" + std::to_string(globals().threads) +
-                       "\nprogress=\"" + globals().progress + "\"\n";
-    for (CLI::App* sub : app.get_subcommands()) text += "\n[" + sub->get_name() + "]\n" + sub->config_to_str(true, false);
+                       "\nprogress=\"" + globals().progress + "\"\ndirect-write=\"" + globals().direct_write + "\"\n";
+    // Options left unset (no default, e.g. max-uv-error) print as key="", which CLI11 cannot read back into a number
+    // or a list: they are left out, so the printed file runs as it is.
+    auto set_only = [](const std::string& section) {
+      std::string kept;
+      size_t at = 0;
+      while (at < section.size()) {
+        const size_t nl = std::min(section.find('\n', at), section.size());
+        const std::string line = section.substr(at, nl - at);
+        if (!(line.size() >= 3 && line.compare(line.size() - 3, 3, "=\"\"") == 0)) kept += line + "\n";
+        at = nl + 1;
+      }
+      return kept;
+    };
+    for (CLI::App* sub : app.get_subcommands()) text += "\n[" + sub->get_name() + "]\n" + set_only(sub->config_to_str(true, false));
     std::fputs(text.c_str(), stdout);
     return kOk;
   }
@@ -96,6 +118,10 @@ int run_texmap(int argc, const char* const* argv) {
   if (globals().threads > 0 && !globals().in_batch)
     threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(globals().threads));
   if (!globals().in_batch) texmap::set_image_threads(globals().threads);
+  if (!globals().in_batch)
+    texmap::set_direct_write(globals().direct_write == "on"    ? texmap::DirectWrite::On
+                             : globals().direct_write == "off" ? texmap::DirectWrite::Off
+                                                               : texmap::DirectWrite::Auto);
   std::optional<tbb::task_arena> arena;
   if (globals().threads > 0) arena.emplace(globals().threads);
   auto fail = [](int code, const std::string& message) {

@@ -2,17 +2,19 @@
 
 #include "diagnostics.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <mutex>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <random>
 #include <unistd.h>
-#ifdef __linux__
 #include <fcntl.h>
+#ifdef __linux__
 #include <sys/vfs.h>
 #endif
 
@@ -74,6 +76,12 @@ void unregister_temp(const char* p) {
 }
 }  // namespace
 
+namespace {
+std::atomic<DirectWrite> g_direct_write{DirectWrite::Auto};
+}
+void set_direct_write(DirectWrite mode) { g_direct_write.store(mode); }
+DirectWrite direct_write() { return g_direct_write.load(); }
+
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fs::path t(target_);
   fs::path dir = t.parent_path();
@@ -83,8 +91,13 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   replaces_ = fs::exists(fs::symlink_status(t, ec));
 #ifdef __linux__
   struct statfs sf {};
-  constexpr decltype(sf.f_type) kExtMagic = 0xEF53;  // EXT2/3/4_SUPER_MAGIC (linux/magic.h)
-  flushed_on_commit_ = replaces_ && ::statfs(dir.c_str(), &sf) == 0 && sf.f_type == kExtMagic;
+  const bool known = ::statfs(dir.c_str(), &sf) == 0;
+  // (linux/magic.h: EXT2/3/4_SUPER_MAGIC, XFS_SUPER_MAGIC, BTRFS_SUPER_MAGIC)
+  constexpr decltype(sf.f_type) kExtMagic = 0xEF53, kXfsMagic = 0x58465342, kBtrfsMagic = static_cast<decltype(sf.f_type)>(0x9123683E);
+  const bool ext = known && sf.f_type == kExtMagic;
+  flushed_on_commit_ = replaces_ && ext;
+  const DirectWrite mode = direct_write();
+  direct_ok_ = mode == DirectWrite::On || (mode == DirectWrite::Auto && (ext || (known && (sf.f_type == kXfsMagic || sf.f_type == kBtrfsMagic))));
 #endif
   std::random_device rd;
   char tag[32];
@@ -105,41 +118,95 @@ void AtomicFile::commit() {
   unregister_temp(temp_.c_str());
 }
 
+namespace {
+constexpr size_t kDirectAlign = 4096;  // buffer address, offsets and lengths of direct writes: any block device's
+                                       // logical block (512 or 4096 bytes) divides it
+[[noreturn]] void write_failed(const std::string& name, int err) {
+  throw MeshError(name, std::string("write failed: ") + std::strerror(err));
+}
+}  // namespace
+
 OutFile::OutFile(const std::string& path, const std::string& display_name) : name_(display_name) {
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw MeshError(name_, std::string("cannot open for writing: ") + std::strerror(errno));
-  std::setvbuf(f, nullptr, _IOFBF, 1 << 20);
-  fp_ = f;
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw MeshError(name_, std::string("cannot open for writing: ") + std::strerror(errno));
+  buf_ = static_cast<char*>(std::aligned_alloc(kDirectAlign, kBufferBytes));
+  if (!buf_) {
+    ::close(fd_);
+    throw MeshError(name_, "cannot open for writing: out of memory");
+  }
 }
 
-OutFile::OutFile(const AtomicFile& af) : OutFile(af.temp_path(), af.target()) { write_behind_ = af.flushed_on_commit(); }
+OutFile::OutFile(const AtomicFile& af) : OutFile(af.temp_path(), af.target()) {
+  write_behind_ = af.flushed_on_commit();
+  may_direct_ = af.direct_ok();
+}
 
 OutFile::~OutFile() {
-  if (fp_) std::fclose(static_cast<FILE*>(fp_));
+  if (fd_ >= 0) ::close(fd_);
+  std::free(buf_);
 }
 
 void OutFile::write(const void* data, size_t n) {
-  FILE* f = static_cast<FILE*>(fp_);
-  if (n && std::fwrite(data, 1, n, f) != n) throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
-  written_ += n;
+  const char* p = static_cast<const char*>(data);
+  while (n) {
+    const size_t k = std::min(n, kBufferBytes - used_);
+    std::memcpy(buf_ + used_, p, k);
+    used_ += k, p += k, n -= k;
+    if (used_ == kBufferBytes) flush_buffer();
+  }
+}
+
+void OutFile::flush_buffer() {
 #ifdef __linux__
-  if (write_behind_ && written_ - started_ >= kWriteBehind) {
-    if (std::fflush(f) != 0) throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
-    // (advisory: an error here is an I/O error the final fflush/fclose reports too)
-    ::sync_file_range(fileno(f), static_cast<off64_t>(started_), static_cast<off64_t>(written_ - started_), SYNC_FILE_RANGE_WRITE);
+  // Direct from the first full buffer on (written_ is then a multiple of kBufferBytes: aligned); the last, partial
+  // buffer goes through the page cache (its length is not aligned).
+  const bool whole = used_ == kBufferBytes;
+  if (may_direct_ && whole != direct_) {
+    const int flags = ::fcntl(fd_, F_GETFL);
+    if (flags < 0 || ::fcntl(fd_, F_SETFL, whole ? flags | O_DIRECT : flags & ~O_DIRECT) != 0) {
+      if (whole) may_direct_ = false;  // refused: through the page cache from here on
+      else write_failed(name_, errno);
+    } else {
+      direct_ = whole;
+    }
+  }
+#endif
+  size_t at = 0;
+  while (at < used_) {
+    const ssize_t r = ::write(fd_, buf_ + at, used_ - at);
+    if (r < 0 && errno == EINTR) continue;
+#ifdef __linux__
+    if (r < 0 && errno == EINVAL && direct_) {  // the filesystem takes the flag but not the write: page cache
+      const int flags = ::fcntl(fd_, F_GETFL);
+      if (flags < 0 || ::fcntl(fd_, F_SETFL, flags & ~O_DIRECT) != 0) write_failed(name_, errno);
+      direct_ = may_direct_ = false;
+      continue;
+    }
+#endif
+    if (r < 0) write_failed(name_, errno);
+    if (r == 0) write_failed(name_, ENOSPC);
+    wrote_direct_ |= direct_;
+    at += static_cast<size_t>(r);
+  }
+  written_ += used_;
+  used_ = 0;
+#ifdef __linux__
+  if (direct_) {
+    started_ = written_;  // (on the disk already)
+  } else if (write_behind_ && written_ - started_ >= kWriteBehind) {
+    // (advisory: an error here is an I/O error the final close reports too)
+    ::sync_file_range(fd_, static_cast<off64_t>(started_), static_cast<off64_t>(written_ - started_), SYNC_FILE_RANGE_WRITE);
     started_ = written_;
   }
 #endif
 }
 
 void OutFile::close() {
-  FILE* f = static_cast<FILE*>(fp_);
-  fp_ = nullptr;
-  if (std::fflush(f) != 0 || std::ferror(f)) {
-    std::fclose(f);
-    throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
-  }
-  if (std::fclose(f) != 0) throw MeshError(name_, std::string("write failed: ") + std::strerror(errno));
+  if (fd_ < 0) return;
+  if (used_) flush_buffer();  // (throws with fd_ open: the destructor closes it)
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) write_failed(name_, errno);
 }
 
 }  // namespace texmap

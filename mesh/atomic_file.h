@@ -6,6 +6,13 @@
 
 namespace texmap {
 
+// Whether large files are written past the page cache (O_DIRECT; see OutFile below). Auto: on local disk filesystems
+// (ext2/3/4, XFS, btrfs), not on tmpfs (memory either way) nor on network or FUSE mounts (each write would wait on
+// the server). On: wherever the filesystem takes it. Off: never. A process-wide setting (the CLI's --direct-write).
+enum class DirectWrite { Auto, On, Off };
+void set_direct_write(DirectWrite mode);
+DirectWrite direct_write();
+
 class AtomicFile {
  public:
   explicit AtomicFile(std::string target);  // throws MeshError if the folder is not writable
@@ -19,6 +26,8 @@ class AtomicFile {
   // commit() will have the kernel write the new file back at once: it replaces a file on ext2/3/4, whose
   // auto_da_alloc (the default) does so in the rename. (Other filesystems defer it, as for any new file.)
   bool flushed_on_commit() const { return flushed_on_commit_; }
+  // Files written to it may go past the page cache (direct_write() and the folder's filesystem allow it).
+  bool direct_ok() const { return direct_ok_; }
   void commit();  // rename the temporary file onto the target; throws MeshError on failure
 
  private:
@@ -26,33 +35,54 @@ class AtomicFile {
   bool committed_ = false;
   bool replaces_ = false;
   bool flushed_on_commit_ = false;
+  bool direct_ok_ = false;
 };
 
-// Buffered binary writer on a FILE*, with errors as MeshError naming the file.
+// Buffered binary writer, with errors as MeshError naming the file.
 class OutFile {
  public:
   explicit OutFile(const std::string& path, const std::string& display_name);
-  // The temporary file of `af`, errors naming its target. When `af`'s commit will flush the file anyway (it replaces
-  // one on ext4), the kernel's writeback of what is written starts as it is written (write_behind below).
+  // The temporary file of `af`, errors naming its target. A large file is written past the page cache (direct below);
+  // otherwise, when `af`'s commit will flush the file anyway (it replaces one on ext4), the kernel's writeback of what
+  // is written starts as it is written (write_behind below).
   explicit OutFile(const AtomicFile& af);
   ~OutFile();
+  OutFile(const OutFile&) = delete;
+  OutFile& operator=(const OutFile&) = delete;
   void write(const void* data, size_t n);
   void write(const std::string& s) { write(s.data(), s.size()); }
   void close();  // flushes; throws on a write error (disk full)
+  bool wrote_direct() const { return wrote_direct_; }  // some of the file went to the disk past the page cache
+
+  // Bytes buffered before a write; a file that outgrows it is written directly when the file allows it.
+  static constexpr size_t kBufferBytes = size_t(4) << 20;
 
  private:
+  void flush_buffer();  // writes the whole buffer (kBufferBytes, or less at close)
   std::string name_;
-  void* fp_ = nullptr;
-  // Write-behind: every kWriteBehind bytes, the kernel is asked to start writing them to disk (sync_file_range,
-  // asynchronous; Linux only). Why: ext4 (auto_da_alloc, its default) writes a file back synchronously inside the
-  // rename() that replaces an existing file with it, so that a crash cannot leave the target empty: 0.15 s of a
-  // 190 MB OBJ, serial, at the very end of a job. Started as the text is written, the same work runs while the other
-  // threads format (block_writer.cpp writes from a thread of its own), and rename() finds it done. Not done for a
-  // new target, nor on filesystems that do not flush in the rename (XFS, btrfs, tmpfs): there the writeback is the
-  // kernel's background work, none of the job's time, and starting it would add I/O to the job.
+  int fd_ = -1;
+  char* buf_ = nullptr;  // kBufferBytes, aligned for direct I/O
+  size_t used_ = 0;      // bytes in buf_
+  size_t written_ = 0;   // bytes handed to the kernel
+  // Direct: from the first full buffer on, a file written through an AtomicFile whose direct_ok() is set is written
+  // with O_DIRECT (Linux; always whole, aligned buffers; the last partial one without). Why: the page cache's pages for a file just written
+  // are fresh memory, and on the project's virtual machines fresh memory that another process has just freed costs
+  // about 1.5 ms a MB to touch first (the guest has handed it back to its host). A 190 MB OBJ written right after
+  // another large job took 0.32 s through the page cache against 0.14 s past it (dd, 4 MB blocks), and the copy into
+  // the page cache is gone too. What it costs: a program that reads the file next reads it from the disk. Where the
+  // filesystem refuses O_DIRECT (EINVAL: tmpfs before 6.6, some FUSE), the file is written through the page cache.
+  bool may_direct_ = false, direct_ = false, wrote_direct_ = false;
+  // Write-behind (a file written through the page cache): every kWriteBehind bytes, the kernel is asked to start
+  // writing them to disk (sync_file_range, asynchronous; Linux only). Why: ext4 (auto_da_alloc, its default) writes a
+  // file back synchronously inside the rename() that replaces an existing file with it, so that a crash cannot leave
+  // the target empty: 0.15 s of a 190 MB OBJ, serial, at the very end of a job. Started as the text is written, the
+  // same work runs while the other threads format (block_writer.cpp writes from a thread of its own), and rename()
+  // finds it done. Not done for a new target, nor on filesystems that do not flush in the rename (XFS, btrfs, tmpfs):
+  // there the writeback is the kernel's background work, none of the job's time, and starting it would add I/O to
+  // the job.
   static constexpr size_t kWriteBehind = size_t(8) << 20;
   bool write_behind_ = false;
-  size_t written_ = 0, started_ = 0;
+  size_t started_ = 0;
 };
 
 }  // namespace texmap

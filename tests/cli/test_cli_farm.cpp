@@ -100,6 +100,16 @@ TEST(CliFarm, ConfigPresetsApplyAndTheCommandLineWins) {
   r = test::run(TEXMAP_BINARY, "--config " + d.file("effective.toml") + " project");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::read_text(d.file("c.obj")) == test::read_text(d.file("a.obj")));
+  // From the defaults too: options left unset (--max-uv-error has no default) are left out, so the file runs as it is.
+  r = test::run(TEXMAP_BINARY, "--direct-write off project " + in + " -o " + d.file("e.obj") + " --onto sphere --print-config");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("direct-write=\"off\""), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("=\"\"\n"), std::string::npos) << r.out;
+  test::write_text(d.file("defaults.toml"), r.out);
+  r = test::run(TEXMAP_BINARY, "--config " + d.file("defaults.toml") + " project");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + in + " -o " + d.file("f.obj") + " --onto sphere").exit_code, 0);
+  EXPECT_TRUE(test::read_text(d.file("e.obj")) == test::read_text(d.file("f.obj")));
   EXPECT_EQ(test::run(TEXMAP_BINARY, "--config " + d.file("missing.toml") + " info " + in).exit_code, 2);
 }
 

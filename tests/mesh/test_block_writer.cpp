@@ -2,7 +2,8 @@
 // after another through one writer), on one thread (no writing thread) and on
 // several (windows written from a thread of their own while the next is formatted); a write error raised on that
 // thread reaches the caller naming the file; AtomicFile knows whether it replaces a file, and OutFile's write-behind
-// over an existing file leaves exactly the bytes written.
+// over an existing file leaves exactly the bytes written; large files go past the page cache (checked with mincore)
+// only where the mode and the filesystem allow it, with the same bytes.
 #include "mesh/atomic_file.h"
 #include "mesh/block_writer.h"
 #include "mesh/diagnostics.h"
@@ -10,6 +11,13 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -174,6 +182,99 @@ TEST(BlockWriter, WriteBehindOverAnExistingFileKeepsEveryByte) {
   EXPECT_EQ(read_all(p), "old\n");  // not replaced before commit
   af.commit();
   EXPECT_EQ(read_all(p), expected);
+}
+
+
+// Whether the folder's filesystem takes a direct write at all: an aligned 4 KB write through open(O_DIRECT), the
+// second way to the answer OutFile finds by trying.
+bool takes_direct_writes(const fs::path& dir) {
+  const fs::path p = dir / ("texmap_probe_" + std::to_string(::getpid()));
+  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_DIRECT, 0600);
+  bool ok = false;
+  if (fd >= 0) {
+    void* b = std::aligned_alloc(4096, 4096);
+    std::memset(b, 'x', 4096);
+    ok = ::write(fd, b, 4096) == 4096;
+    std::free(b);
+    ::close(fd);
+  }
+  fs::remove(p);
+  return ok;
+}
+
+// Per 4 KB page of the file: whether the page cache holds it (mincore of a mapping; reads nothing).
+std::vector<unsigned char> cached_pages(const fs::path& p) {
+  const size_t size = fs::file_size(p);
+  const int fd = ::open(p.c_str(), O_RDONLY);
+  void* m = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, fd, 0);
+  ::close(fd);
+  const size_t page = static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+  std::vector<unsigned char> v((size + page - 1) / page);
+  if (m == MAP_FAILED || ::mincore(m, size, v.data()) != 0) v.clear();
+  if (m != MAP_FAILED) ::munmap(m, size);
+  for (auto& c : v) c &= 1;
+  return v;
+}
+
+struct RestoreDirectWrite {
+  ~RestoreDirectWrite() { set_direct_write(DirectWrite::Auto); }
+};
+
+TEST(OutFile, LargeFilesGoPastThePageCacheOnlyWhereAllowedWithTheSameBytes) {
+  const Scratch scratch;
+  const RestoreDirectWrite restore;
+  const bool can = takes_direct_writes(scratch.dir);
+  const size_t buf = OutFile::kBufferBytes;
+  for (DirectWrite mode : {DirectWrite::On, DirectWrite::Off})
+    for (size_t size : {buf / 4, buf, buf + 1, 3 * buf - 7}) {
+      set_direct_write(mode);
+      const fs::path p = scratch("big.bin");
+      std::string expected;
+      bool direct = false;
+      {
+        AtomicFile af(p.string());
+        OutFile out(af);
+        // pieces of uneven sizes, some longer than the buffer, none ending on its boundary
+        for (size_t i = 0; expected.size() < size; ++i) {
+          const size_t k = std::min(size - expected.size(), i % 3 == 2 ? buf + 12345 : 70001 + i * 37 % 5000);
+          const std::string piece(k, static_cast<char>('a' + i % 26));
+          out.write(piece);
+          expected += piece;
+        }
+        out.close();
+        direct = out.wrote_direct();
+        af.commit();
+      }
+      const std::string what = std::string(mode == DirectWrite::On ? "on" : "off") + ", " + std::to_string(size) + " bytes";
+      // Direct: every whole buffer (none in a file smaller than one), where the filesystem takes it.
+      const size_t whole = size / buf * buf;
+      EXPECT_EQ(direct, mode == DirectWrite::On && can && whole > 0) << what;
+      const std::vector<unsigned char> cached = cached_pages(p);
+      ASSERT_FALSE(cached.empty()) << what;
+      const size_t page = static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+      size_t cached_in_whole = 0, cached_after = 0;
+      for (size_t i = 0; i < cached.size(); ++i) (i * page < (direct ? whole : 0) ? cached_in_whole : cached_after) += cached[i];
+      EXPECT_EQ(cached_in_whole, 0u) << what;  // written direct: not in the page cache
+      EXPECT_EQ(cached_after, cached.size() - (direct ? whole / page : 0)) << what;  // written through it: all there
+      EXPECT_TRUE(read_all(p) == expected) << what;
+      fs::remove(p);
+    }
+}
+
+TEST(OutFile, AutoWritesDirectOnLocalDiskFilesystemsOnly) {
+  if (!fs::exists("/proc/self/mounts")) GTEST_SKIP() << "no /proc/self/mounts";
+  const RestoreDirectWrite restore;
+  for (const fs::path& dir : {fs::temp_directory_path(), fs::path("/dev/shm")}) {
+    if (!fs::is_directory(dir)) continue;
+    const std::string type = mount_type(dir);
+    const fs::path p = dir / ("texmap_auto_" + std::to_string(::getpid()) + ".bin");
+    for (DirectWrite mode : {DirectWrite::Auto, DirectWrite::On, DirectWrite::Off}) {
+      set_direct_write(mode);
+      AtomicFile af(p.string());
+      const bool local_disk = type == "ext4" || type == "ext3" || type == "ext2" || type == "xfs" || type == "btrfs";
+      EXPECT_EQ(af.direct_ok(), mode == DirectWrite::On || (mode == DirectWrite::Auto && local_disk)) << dir << " is " << type;
+    }
+  }
 }
 
 }  // namespace
