@@ -121,6 +121,12 @@ void AtomicFile::commit() {
 namespace {
 constexpr size_t kDirectAlign = 4096;  // buffer address, offsets and lengths of direct writes: any block device's
                                        // logical block (512 or 4096 bytes) divides it
+// Why at most 128 KB a write through the page cache: in the whole-job bench's conditions (right after Blender freed
+// 2 GB), the 190 MB OBJ's write stage took 0.207 s in glibc stdio's writes (4 KB to 176 KB) and 0.363 s in 1 MB ones
+// (medians of 4; dd: 184 MB in 4 MB writes 0.17-0.31 s, in 1 MB, 256 KB or 128 KB ones 0.03 s). The likely cause:
+// Linux (6.18, ext4) fills a write with page-cache folios as large as the write, and large free blocks are the memory
+// the guest has handed back to its host, cold (tests/bench/bench_first_touch.cpp). 64 KB to 256 KB measured alike.
+constexpr size_t kCachedWrite = size_t(128) << 10;
 [[noreturn]] void write_failed(const std::string& name, int err) {
   throw MeshError(name, std::string("write failed: ") + std::strerror(err));
 }
@@ -148,11 +154,13 @@ OutFile::~OutFile() {
 
 void OutFile::write(const void* data, size_t n) {
   const char* p = static_cast<const char*>(data);
+  // (through the page cache, written every kCachedWrite bytes)
+  const size_t flush_at = may_direct_ ? kBufferBytes : kCachedWrite;
   while (n) {
-    const size_t k = std::min(n, kBufferBytes - used_);
+    const size_t k = std::min(n, flush_at - used_);
     std::memcpy(buf_ + used_, p, k);
     used_ += k, p += k, n -= k;
-    if (used_ == kBufferBytes) flush_buffer();
+    if (used_ == flush_at) flush_buffer();
   }
 }
 
@@ -173,7 +181,8 @@ void OutFile::flush_buffer() {
 #endif
   size_t at = 0;
   while (at < used_) {
-    const ssize_t r = ::write(fd_, buf_ + at, used_ - at);
+    // Through the page cache, at most kCachedWrite bytes a call: see there.
+    const ssize_t r = ::write(fd_, buf_ + at, direct_ ? used_ - at : std::min(used_ - at, kCachedWrite));
     if (r < 0 && errno == EINTR) continue;
 #ifdef __linux__
     if (r < 0 && errno == EINVAL && direct_) {  // the filesystem takes the flag but not the write: page cache

@@ -65,12 +65,12 @@ class OutFile {
   size_t used_ = 0;      // bytes in buf_
   size_t written_ = 0;   // bytes handed to the kernel
   // Direct: from the first full buffer on, a file written through an AtomicFile whose direct_ok() is set is written
-  // with O_DIRECT (Linux; always whole, aligned buffers; the last partial one without). Why: the page cache's pages for a file just written
-  // are fresh memory, and on the project's virtual machines fresh memory that another process has just freed costs
-  // about 1.5 ms a MB to touch first (the guest has handed it back to its host). A 190 MB OBJ written right after
-  // another large job took 0.32 s through the page cache against 0.14 s past it (dd, 4 MB blocks), and the copy into
-  // the page cache is gone too. What it costs: a program that reads the file next reads it from the disk. Where the
-  // filesystem refuses O_DIRECT (EINVAL: tmpfs before 6.6, some FUSE), the file is written through the page cache.
+  // with O_DIRECT (Linux; always whole, aligned buffers; the last partial one without). Why: the copy into the page
+  // cache and the cache's fresh memory are saved. Right after Blender, the 190 MB OBJ's write stage took 0.243 ->
+  // 0.209 s (medians of 5) and the whole job 0.76 -> 0.73 s (medians of 10); in four more runs of 5 to 8 the job was
+  // 10-30 ms faster each time (tests/bench/ab_between_blender.sh); warm, the same. What it costs: a program that reads
+  // the file next reads it from the disk. Where the filesystem refuses O_DIRECT (EINVAL), the file is written through
+  // the page cache.
   bool may_direct_ = false, direct_ = false, wrote_direct_ = false;
   // Write-behind (a file written through the page cache): every kWriteBehind bytes, the kernel is asked to start
   // writing them to disk (sync_file_range, asynchronous; Linux only). Why: ext4 (auto_da_alloc, its default) writes a
