@@ -5,6 +5,7 @@ add_library(texmap_mesh STATIC
   centroid.cpp
   normals.cpp
   bulk_connectivity.cpp
+  bulk_vector.cpp
   block_writer.cpp
   obj_parallel_read.cpp
   diagnostics.cpp

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstring>
 #include <atomic>
 #include <cmath>
 #include <unordered_map>
@@ -160,12 +161,21 @@ template <class S>
 
 constexpr char kUndefinedU = 1, kUndefinedV = 2;  // bits of a corner's `pole` mark
 
-// Where assign writes corner UVs: `uv` in corner order, or (direct) straight into the mesh's halfedge texcoords,
-// corner k at halfedge corner_he[k], leaving `uv` empty (no second corner-sized array when nothing reads it again).
-struct UVSink {
-  Vec2d* he = nullptr;
-  const int* corner_he = nullptr;
+// Direct: when no later step reads the corner UVs again, assign leaves `uv` empty and keeps, per block of faces, only
+// the corners whose UV is not their sample's (u, v) bit for bit: a seam's shifted u, a pole's filled one. Once the
+// soup is released, write_direct walks the mesh's faces and writes every corner's UV into its halfedge texcoords:
+// that exception, else its sample's (u, v), else (a miss) the input's UV or (0, 0). So the corner UVs (96 MB of a
+// 2M-triangle mesh) are made after the soup's corner arrays (32 MB) are gone and never sit beside them, and no
+// corner's halfedge is kept (24 MB): the projection's share of the job's peak.
+struct DirectUVs {
+  static constexpr size_t kFaces = 1024;                     // faces per block
+  std::vector<std::vector<std::pair<uint32_t, Vec2d>>> odd;  // per block: (corner, UV), corners ascending
+  std::vector<uint32_t> first_corner;                        // per block: its first corner
 };
+
+inline bool same_bits(const Vec2d& a, double u, double v) {
+  return std::memcmp(&a[0], &u, sizeof u) == 0 && std::memcmp(&a[1], &v, sizeof v) == 0;
+}
 
 // Maps every corner and fills cx.face_ctx. per_corner: samples per corner (corner normals, face-dependent surfaces).
 // winds (optional): per face, 1 when its corners' angles wind around the axis (the face contains the axis, with no
@@ -174,7 +184,7 @@ struct UVSink {
 // its per-vertex samples kept); true when every corner was written.
 template <class S>
 bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vector<char>& pole, AssignStats& st,
-            std::vector<char>* winds = nullptr, UVSink sink = {}) {
+            std::vector<char>* winds = nullptr, DirectUVs* direct = nullptr) {
   const S& surf = *cx.surface;
   const bool per_corner = S::face_dependent || !g.CN.empty();
   const size_t nf = g.faces();
@@ -254,22 +264,26 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
     });
     if (any) return false;
   }
-  if (sink.he) uv.clear();
+  if (direct) uv.clear();
   else uv.assign(ncorner, Vec2d(0, 0));
-  // The corners' pole marks are read again only by --max-uv-error's measure: when the UVs go straight into the mesh
+  // The corners' pole marks are read again only by --max-uv-error's measure: when the UVs go into the mesh directly
   // (no refinement follows), each face keeps its own on the stack (6 MB a 2M-triangle mesh at its peak otherwise).
-  if (sink.he) pole.clear();
+  if (direct) pole.clear();
   else pole.assign(ncorner, 0);
-  auto put = [&](size_t k, const Vec2d& value) {
-    if (sink.he) sink.he[sink.corner_he[k]] = value;
-    else uv[k] = value;
-  };
+  const size_t blocks = (nf + DirectUVs::kFaces - 1) / DirectUVs::kFaces;
+  if (direct) {
+    direct->odd.assign(blocks, {});
+    direct->first_corner.resize(blocks);
+    for (size_t i = 0; i < blocks; ++i) direct->first_corner[i] = g.offs[i * DirectUVs::kFaces];
+  }
   // A whole revolution has no "outside"; a part of one (a sphere's theta range) and a non-periodic axis have.
   // A mesh target's UVs are wherever its artist put them (UDIM tiles): no "outside" either.
   const bool check[2] = {!S::has_charts && !(period[0] == 1), !S::has_charts && !(period[1] == 1)};
   tbb::combinable<AssignStats> part;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1024), [&](const tbb::blocked_range<size_t>& range) {
+  // (by blocks of DirectUVs::kFaces faces: a block's exceptions are its own, in corner order)
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks, 1), [&](const tbb::blocked_range<size_t>& range) {
     AssignStats& local = part.local();  // this thread's counts, summed into st below
+    std::vector<std::pair<uint32_t, Vec2d>>* odd = nullptr;  // the current block's exceptions (direct)
     // Per-face scratch: on the stack for faces of up to 8 corners (no vector bookkeeping per face of a 2M-triangle
     // mesh), in these vectors for larger ones.
     constexpr uint32_t kSmall = 8;
@@ -362,7 +376,12 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
       local.seam_faces += moved;
       for (uint32_t k = 0; k < n; ++k) {
         written[k] = skip[k] ? (g.old_uv.empty() ? Vec2d(0, 0) : g.old_uv[b + k]) : Vec2d(cu[k].u, cu[k].v);
-        put(b + k, written[k]);
+        if (!odd) {
+          uv[b + k] = written[k];
+        } else if (!skip[k]) {  // (a miss is written as write_direct writes one)
+          const Stored& sk = samples[at(b + k)];
+          if (!same_bits(written[k], sk.u, sk.v)) odd->emplace_back(b + k, written[k]);
+        }
         if (skip[k]) continue;
         local.poles += pm[k] != 0;
         if ((check[0] && (cu[k].u < 0 || cu[k].u > 1)) || (check[1] && (cu[k].v < 0 || cu[k].v > 1))) ++local.outside;
@@ -379,10 +398,13 @@ bool assign(Context<S>& cx, const Polygons& g, std::vector<Vec2d>& uv, std::vect
         local.outside_cell += out;
       }
     };
-    for (size_t f = range.begin(); f < range.end(); ++f) {
-      const uint32_t b = g.offs[f], n = g.offs[f + 1] - b;
-      if (n == 3) face(f, b, std::integral_constant<uint32_t, 3>{});
-      else face(f, b, n);
+    for (size_t blk = range.begin(); blk < range.end(); ++blk) {
+      odd = direct ? &direct->odd[blk] : nullptr;
+      for (size_t f = blk * DirectUVs::kFaces; f < std::min(nf, (blk + 1) * DirectUVs::kFaces); ++f) {
+        const uint32_t b = g.offs[f], n = g.offs[f + 1] - b;
+        if (n == 3) face(f, b, std::integral_constant<uint32_t, 3>{});
+        else face(f, b, n);
+      }
     }
   });
   part.combine_each([&](const AssignStats& p) {
@@ -577,12 +599,11 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 
 // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of more
 // than half a turn. It contains the pole: each such face (winds) is split there, the new vertex a pole like any other.
-// The split is made in the mesh itself and the split faces read into its soup `g` again (with `corner_he` and the UV
-// sink when direct): rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
+// The split is made in the mesh itself and the split faces read into its soup `g` again: rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
 // 2M-triangle sphere 0.11 -> 1.26 s and its peak 351 -> 975 MB. The vertices' sample normals stay those of the faces
 // before the split (a recount would weigh the pieces); a new vertex gets the mean of its face's corners'.
-void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, bool direct,
-                   Polygons& g, BulkVector<int>& corner_he, UVSink& sink, ProjectReport& rep) {
+void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, Polygons& g,
+                   ProjectReport& rep) {
   std::vector<std::pair<uint32_t, Vec3d>> at;
   for (size_t f = 0; f < winds.size(); ++f) {
     if (!winds[f]) continue;
@@ -604,41 +625,70 @@ void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, 
       N.push_back(unit_or_zero(n));
     }
   const bool per_corner_normals = !g.CN.empty();
-  // Texcoords this projection requested hold nothing yet (no corner was written): released over the split and made
-  // again, they are not copied to grow by a few corners (96 MB on 2M triangles).
-  const bool own_uvs = direct && !mesh.attrs.corner_uvs;
-  if (own_uvs) mesh.om.release_halfedge_texcoords2D();
+  // (No texcoords this projection makes exist yet: they are made after the last assign, so the split copies none.)
   const size_t faces_before = mesh.om.n_faces();
   const std::vector<int> made = split_faces_at(mesh, g, at);
-  if (own_uvs) request_corner_uvs(mesh.om);
   // Only the split faces and their pieces read again (a full read was 10 ms of 2M triangles), in the lists' own memory
   // (they were made with room).
   std::vector<uint32_t> changed;
   for (const auto& a : at) changed.push_back(a.first);
-  reread_faces(mesh, g, direct ? &corner_he : nullptr, changed, faces_before);
+  reread_faces(mesh, g, changed, faces_before);
   g.N = std::move(N);
   if (per_corner_normals) prepare_normals(mesh, opt, g, rep.normals_used);
   g.on_axis.assign(g.nv, 0);
   for (int v : made) g.on_axis[static_cast<size_t>(v)] = 1;
-  if (direct) sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
   rep.axis_faces_split = at.size();
 }
 
+// The corner UVs of a direct projection into the mesh's halfedge texcoords (DirectUVs): the soup `g` released first
+// (its arrays are mappings, bulk_vector.h, returned to the kernel), so that the texcoords take the pages just freed.
+// Each face's corners are its halfedge loop from halfedge_handle(f), in the soup's order (polygon_soup.h).
 template <class S>
-void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g,
-                  BulkVector<int> corner_he) {
+void write_direct(Mesh& mesh, Polygons g, Context<S>& cx, const DirectUVs& d) {
+  const bool per_corner = S::face_dependent || !g.CN.empty();
+  const bool had_uvs = mesh.attrs.corner_uvs;  // a miss keeps the input's UV; (0, 0) when it had none
+  g = Polygons();
+  cx.face_ctx = {};
+  PolyMesh& om = mesh.om;
+  request_corner_uvs(om);
+  mesh.attrs.corner_uvs = true;
+  request_attributes(mesh);
+  if (om.n_halfedges() == 0) return;
+  Vec2d* const tex = om.property(om.halfedge_texcoords2D_pph()).data_vector().data();
+  const BulkVector<Stored>& samples = cx.vertex_samples;
+  const size_t nf = om.n_faces();
+  parallel_each(
+      d.odd.size(),
+      [&](size_t blk) {
+        uint32_t k = d.first_corner[blk];
+        auto odd = d.odd[blk].begin();
+        const auto odd_end = d.odd[blk].end();
+        for (size_t f = blk * DirectUVs::kFaces; f < std::min(nf, (blk + 1) * DirectUVs::kFaces); ++f) {
+          const OpenMesh::HalfedgeHandle h0 = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(f)));
+          OpenMesh::HalfedgeHandle h = h0;
+          do {
+            const Stored& sk = samples[per_corner ? k : static_cast<size_t>(om.to_vertex_handle(h).idx())];
+            if (odd != odd_end && odd->first == k) tex[h.idx()] = (odd++)->second;
+            else if (!sk.miss) tex[h.idx()] = Vec2d(sk.u, sk.v);
+            else if (!had_uvs) tex[h.idx()] = Vec2d(0, 0);
+            ++k;
+            h = om.next_halfedge_handle(h);
+          } while (h != h0);
+        }
+      },
+      1);
+  cx.vertex_samples = {};
+}
+
+template <class S>
+void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, ProjectReport& rep, double min_width, Polygons g) {
   Context<S> cx;
   cx.surface = &surface, cx.opt = &opt, cx.centroid_local = surface.frame.local(rep.centroid), cx.min_width = min_width;
-  // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the first assign
-  // writes them straight into the mesh's halfedge texcoords (faces around the axis are split before any is written).
-  const bool direct = !S::has_charts && !(opt.max_uv_error > 0);
-  if (!direct) corner_he = BulkVector<int>();
-  UVSink sink;
-  if (direct) {
-    request_corner_uvs(mesh.om);  // (mesh.attrs says so once the UVs are final)
-    if (mesh.om.n_halfedges())
-      sink = UVSink{mesh.om.property(mesh.om.halfedge_texcoords2D_pph()).data_vector().data(), corner_he.data()};
-  }
+  // Direct: when no later step reads the corner UVs again (no refinement, no target charts), the last assign keeps
+  // only the corners whose UV is not their sample's, and write_direct writes them all into the mesh after the soup
+  // is released (DirectUVs).
+  DirectUVs direct_uvs;
+  DirectUVs* const direct = !S::has_charts && !(opt.max_uv_error > 0) ? &direct_uvs : nullptr;
   prepare_normals(mesh, opt, g, rep.normals_used);
   rep.faces_before = g.faces();
   std::vector<Vec2d> uv;
@@ -647,10 +697,10 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   bool soup_is_mesh = true;  // false once a cut or a refinement made faces the mesh does not have (then rebuilt)
   try {
     std::vector<char> winds;
-    if (!assign(cx, g, uv, pole, st, &winds, sink)) {  // faces around the axis: nothing written yet
-      split_at_axis(surface.frame, winds, mesh, opt, direct, g, corner_he, sink, rep);
+    if (!assign(cx, g, uv, pole, st, &winds, direct)) {  // faces around the axis: nothing written yet
+      split_at_axis(surface.frame, winds, mesh, opt, g, rep);
       st = AssignStats{};
-      assign(cx, g, uv, pole, st, nullptr, sink);
+      assign(cx, g, uv, pole, st, nullptr, direct);
     }
     if constexpr (S::has_charts) {
       // Faces across a seam of the target: cut along it (the seam found on each crossing edge by bisection), so
@@ -712,9 +762,8 @@ void project_with(const S& surface, Mesh& mesh, const ProjectOptions& opt, Proje
   if (!soup_is_mesh) {
     // Crease, corner and hole tags follow the splits (a subdivision cage stays a valid cage).
     mesh = to_mesh(mesh, g, uv, rep.warnings);
-  } else if (sink.he) {
-    mesh.attrs.corner_uvs = true;  // written by the assign above
-    request_attributes(mesh);
+  } else if (direct) {
+    write_direct(mesh, std::move(g), cx, direct_uvs);
   } else {
     // The samples are done with: released before the corner UVs are written (the projection's memory peak).
     cx.vertex_samples = {};
@@ -740,8 +789,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
   ProjectReport rep;
   // The faces as flat corner lists, once, for the centroid and the mapping (with each corner's halfedge: where the
   // UVs go when no later step reads them again; dropped in project_with otherwise).
-  BulkVector<int> corner_he;
-  Polygons g = from_mesh(mesh, &corner_he);
+  Polygons g = from_mesh(mesh);
   const Centroid cen = faces_centroid(g.P, g.nv, g.offs.data(), g.faces(), g.cv.data(), mesh.om.n_halfedges());
   rep.centroid = opt.centroid.value_or(cen.point);
   rep.centroid_is_volume = !opt.centroid && cen.volume;
@@ -753,7 +801,7 @@ ProjectReport project_mesh(Mesh& mesh, const ProjectOptions& opt) {
     const auto [lo, hi] = parallel_bounds(mesh.om.n_vertices(), [&](size_t i) { return mesh.om.point(OpenMesh::VertexHandle(static_cast<int>(i))); });
     min_width = std::min(*resolution, 1e-6 * (hi - lo).norm());
   }
-  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width, std::move(g), std::move(corner_he)); }, rep.surface);
+  std::visit([&](const auto& s) { project_with(s, mesh, opt, rep, min_width, std::move(g)); }, rep.surface);
   return rep;
 }
 

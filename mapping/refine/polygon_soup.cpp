@@ -24,22 +24,21 @@ void keep_only_arrays(Polygons& g, bool vertex_attrs) {
 }
 
 // Corner k of the soup from the mesh's halfedge h (the one pointing to the corner's vertex, holding its attributes).
-inline void read_corner(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, uint32_t k, OpenMesh::HalfedgeHandle h) {
+inline void read_corner(const Mesh& mesh, Polygons& g, uint32_t k, OpenMesh::HalfedgeHandle h) {
   const PolyMesh& om = mesh.om;
   g.cv[k] = om.to_vertex_handle(h).idx();
-  if (corner_he) (*corner_he)[k] = h.idx();
   if (mesh.attrs.corner_normals) g.attr_cn[k] = om.normal(h);
   if (mesh.attrs.corner_uvs) g.old_uv[k] = om.texcoord2D(h);
 }
 }  // namespace
 
-Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he) {
+Polygons from_mesh(const Mesh& mesh) {
   Polygons g;
-  from_mesh(mesh, g, corner_he);
+  from_mesh(mesh, g);
   return g;
 }
 
-void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
+void from_mesh(const Mesh& mesh, Polygons& g) {
   // Face by face in parallel (a 2M-triangle mesh is a hot path of every projection): the offsets from the faces'
   // valences first, then each face's corners written at its own place.
   const PolyMesh& om = mesh.om;
@@ -60,9 +59,8 @@ void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
     make(g.cv);
     if (mesh.attrs.corner_normals) make(g.attr_cn);
     if (mesh.attrs.corner_uvs) make(g.old_uv);
-    if (corner_he) make(*corner_he);
   };
-  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, corner_he, k, h); };
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, k, h); };
   // Triangles first (most large meshes): each face's corners at 3 f, and whether it is one, in one walk of the
   // halfedges (a pass for the valences, then one for the corners, read them twice: 2M triangles 17 -> 9 ms).
   std::atomic<bool> triangles{nf < (size_t(1) << 31) / 3};
@@ -94,7 +92,7 @@ void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he) {
   if (mesh.attrs.vertex_normals && nv) g.attr_vn.assign(om.vertex_normals(), om.vertex_normals() + nv);
 }
 
-void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, const std::vector<uint32_t>& changed,
+void reread_faces(const Mesh& mesh, Polygons& g, const std::vector<uint32_t>& changed,
                   size_t first_new) {
   const PolyMesh& om = mesh.om;
   const size_t nf = om.n_faces(), nv = om.n_vertices(), old_nv = g.nv;
@@ -102,12 +100,12 @@ void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, con
   for (uint32_t f : changed)
     same_sizes = same_sizes && f < first_new && om.valence(OpenMesh::FaceHandle(static_cast<int>(f))) == g.offs[f + 1] - g.offs[f];
   if (!same_sizes) {  // a changed face has another corner count (a quad split into triangles): the whole soup again
-    from_mesh(mesh, g, corner_he);
+    from_mesh(mesh, g);
     return;
   }
   keep_only_arrays(g, true);  // (everything else as from_mesh leaves it)
   g.P = om.points(), g.nv = nv;
-  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, corner_he, k, h); };
+  auto corner = [&](uint32_t k, OpenMesh::HalfedgeHandle h) { read_corner(mesh, g, k, h); };
   for (uint32_t f : changed) {
     uint32_t k = g.offs[f];
     for (auto h : om.fh_range(OpenMesh::FaceHandle(static_cast<int>(f)))) corner(k++, h);
@@ -117,7 +115,6 @@ void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, con
     const auto fh = OpenMesh::FaceHandle(static_cast<int>(f));
     const size_t n = om.valence(fh);
     g.cv.resize(k + n);
-    if (corner_he) corner_he->resize(k + n);
     if (mesh.attrs.corner_normals) g.attr_cn.resize(k + n);
     if (mesh.attrs.corner_uvs) g.old_uv.resize(k + n);
     for (auto h : om.fh_range(fh)) corner(k++, h);

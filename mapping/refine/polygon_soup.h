@@ -35,16 +35,18 @@ struct Polygons {
   uint32_t origin_of(size_t f) const { return origin.empty() ? static_cast<uint32_t>(f) : origin[f]; }
 };
 
-// corner_he (optional): per corner, the halfedge that holds its attributes (the one pointing to its vertex).
-Polygons from_mesh(const Mesh& mesh, BulkVector<int>* corner_he = nullptr);
-// The same into `g`, reusing the memory of its face and corner arrays (and corner_he's): the soup read again after a
-// split of a few faces.
-void from_mesh(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he);
+// The mesh's faces in order; face f's corners are its halfedge loop from halfedge_handle(f), in `next` order (corner
+// k's halfedge points to its vertex and holds its attributes): a walk of that loop meets face f's corners as
+// offs[f], offs[f] + 1, ... (what the projection's direct UV writer relies on instead of keeping each corner's
+// halfedge: 24 MB of a 2M-triangle mesh at the projection's peak).
+Polygons from_mesh(const Mesh& mesh);
+// The same into `g`, reusing the memory of its face and corner arrays: the soup read again after a split of a few
+// faces.
+void from_mesh(const Mesh& mesh, Polygons& g);
 // The same after faces `changed` of the mesh `g` was read from were replaced in place, and faces from `first_new` on
 // and vertices after g.nv appended (split_faces_at): only those are read; the whole soup again when a changed face
-// has another corner count. Leaves `g` (and corner_he) as from_mesh would.
-void reread_faces(const Mesh& mesh, Polygons& g, BulkVector<int>* corner_he, const std::vector<uint32_t>& changed,
-                  size_t first_new);
+// has another corner count. Leaves `g` as from_mesh would.
+void reread_faces(const Mesh& mesh, Polygons& g, const std::vector<uint32_t>& changed, size_t first_new);
 Vec3d poly_normal(const Polygons& g, size_t f);  // Newell-style, about the first corner
 Vec3d poly_center(const Polygons& g, size_t f);
 Vec3d unit_or_zero(const Vec3d& v);

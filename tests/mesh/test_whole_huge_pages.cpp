@@ -1,10 +1,14 @@
 // whole_huge_pages.h: large arrays asked for so that glibc's mapping of them is whole 2 MB pages (then Linux places it
-// on a 2 MB boundary and every page of it can be a transparent huge page), and BulkVector's allocator using it.
+// on a 2 MB boundary and every page of it can be a transparent huge page), as the corner UVs are; and BulkVector's large
+// arrays, mappings of their own on a 2 MB boundary, unmapped when freed.
 #include "mesh/bulk_vector.h"
 #include "mesh/mesh.h"
 #include "mesh/whole_huge_pages.h"
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
 
 #include <sys/mman.h>
 
@@ -51,19 +55,36 @@ bool kernel_aligns_whole_huge_page_mappings() {
   return true;
 }
 
-TEST(WholeHugePages, ABulkVectorsLargeArrayStartsAtItsMappingsFirstHugePage) {
-  if (!kernel_aligns_whole_huge_page_mappings()) GTEST_SKIP() << "this kernel does not align whole-2-MB anonymous mappings";
-  // 40 MB of doubles, an odd number of 4 KB pages: glibc maps it (over its mmap threshold), its 16-byte header first.
+// Whether any mapping of this process covers address a (/proc/self/maps).
+bool mapped(uintptr_t a) {
+  std::ifstream in("/proc/self/maps");
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t dash = line.find('-'), space = line.find(' ');
+    const uintptr_t lo = std::stoull(line.substr(0, dash), nullptr, 16), hi = std::stoull(line.substr(dash + 1, space - dash - 1), nullptr, 16);
+    if (a >= lo && a < hi) return true;
+  }
+  return false;
+}
+
+TEST(WholeHugePages, ABulkVectorsLargeArrayIsAMappingOfItsOwnOnAHugePageBoundaryUnmappedWhenFreed) {
+  // 40 MB of doubles, an odd number of 4 KB pages: a mapping of its own (bulk_vector.h), trimmed to start on a 2 MB
+  // boundary, so that its first 2 MB can be a huge page.
   const size_t n = (40 * kMiB + 3 * 4096) / sizeof(double);
   BulkVector<double> bulk;
   bulk.resize(n);
-  EXPECT_EQ(reinterpret_cast<uintptr_t>(bulk.data()) % (2 * kMiB), 16u) << "not on a 2 MB boundary: its first 2 MB are 4 KB pages";
-  // The same array from std::allocator (the mapping 4 KB pages long): not aligned, which is what the rounding avoids.
-  // (Were it aligned by chance, the check above would not show the allocator's part: then say so.)
+  EXPECT_EQ(reinterpret_cast<uintptr_t>(bulk.data()) % (2 * kMiB), 0u) << "not on a 2 MB boundary: its first 2 MB are 4 KB pages";
+  // The same array from std::allocator (glibc's own mapping, its 16-byte header first): not on a boundary, which is
+  // what the trimming avoids. (Were it on one by chance, the check above would not show the allocator's part.)
   std::vector<double> plain(n);
-  if (reinterpret_cast<uintptr_t>(plain.data()) % (2 * kMiB) == 16u) GTEST_SKIP() << "the plain array was aligned too, by chance";
-  bulk.resize(2 * n);  // grown: the new block too
-  EXPECT_EQ(reinterpret_cast<uintptr_t>(bulk.data()) % (2 * kMiB), 16u);
+  if (reinterpret_cast<uintptr_t>(plain.data()) % (2 * kMiB) == 0u) GTEST_SKIP() << "the plain array was aligned too, by chance";
+  bulk.resize(2 * n);  // grown: the new block too, and the old one unmapped
+  const uintptr_t at = reinterpret_cast<uintptr_t>(bulk.data());
+  EXPECT_EQ(at % (2 * kMiB), 0u);
+  bulk[2 * n - 1] = 1;
+  EXPECT_TRUE(mapped(at) && mapped(at + (2 * n - 1) * sizeof(double)));
+  bulk = BulkVector<double>();  // freed: its pages go back to the kernel at once (glibc's heap would keep them)
+  EXPECT_FALSE(mapped(at) || mapped(at + (2 * n - 1) * sizeof(double)));
 }
 
 TEST(WholeHugePages, CornerUVsOfALargeMeshHaveRoomForSplitsInWholeHugePages) {

@@ -1,4 +1,4 @@
-// from_mesh (polygon_soup.h) against a serial walk of each face's halfedge loop, written here: all triangles (its
+// from_mesh (polygon_soup.h) against a serial walk of each face's halfedge loop (tests/support/soup_compare.h): all triangles (its
 // one-pass path), triangles with one quad (the valence path, after the one-pass walk gave up part way), all quads,
 // open and closed, with corner UVs; and faces_centroid on those corner lists against mesh_centroid on the mesh, bit
 // for bit (mesh_centroid is held to closed forms in tests/mesh/test_centroid.cpp).
@@ -13,29 +13,10 @@ namespace texmap {
 namespace {
 
 void expect_same_corners(const Mesh& m) {
-  BulkVector<int> he;
-  const Polygons g = from_mesh(m, &he);
+  const Polygons g = from_mesh(m);
   const PolyMesh& om = m.om;
-  ASSERT_EQ(g.faces(), om.n_faces());
   ASSERT_EQ(g.P, om.points());
-  uint32_t k = 0;
-  for (size_t f = 0; f < om.n_faces(); ++f) {
-    ASSERT_EQ(g.offs[f], k) << "face " << f;
-    auto h = om.halfedge_handle(OpenMesh::FaceHandle(static_cast<int>(f)));
-    const auto h0 = h;
-    do {
-      ASSERT_LT(k, g.cv.size());
-      EXPECT_EQ(g.cv[k], om.to_vertex_handle(h).idx()) << "face " << f << " corner " << k;
-      EXPECT_EQ(he[k], h.idx()) << "face " << f << " corner " << k;
-      if (m.attrs.corner_uvs) {
-        EXPECT_EQ(g.old_uv[k], om.texcoord2D(h)) << "face " << f << " corner " << k;
-      }
-      ++k;
-      h = om.next_halfedge_handle(h);
-    } while (h != h0);
-  }
-  EXPECT_EQ(g.offs[om.n_faces()], k);
-  EXPECT_EQ(g.cv.size(), k);
+  expect_corners_walk_the_faces(m, g);
   const Centroid a = mesh_centroid(om);
   const Centroid b = faces_centroid(g.P, g.nv, g.offs.data(), g.faces(), g.cv.data(), om.n_halfedges());
   EXPECT_EQ(a.volume, b.volume);
@@ -78,13 +59,12 @@ TEST(PolygonSoup, FromMeshIntoASoupLeavesNothingOfItsOldContents) {
   // Read into a soup that held another mesh (larger, with normals, poles and origins set): the same as a fresh read.
   const Mesh big = with_corner_uvs(shapes::uv_sphere(24, 12, 2.0, Vec3d(100.5, -3, 7), false));
   const Mesh small = with_corner_uvs(shapes::cube(0.75));
-  BulkVector<int> he_big, he_fresh;
-  Polygons g = from_mesh(big, &he_big);
+  Polygons g = from_mesh(big);
   g.N.assign(g.nv, Vec3d(0, 0, 1)), g.CN.assign(g.cv.size(), Vec3d(1, 0, 0)), g.on_axis.assign(g.nv, 1);
   g.origin.assign(g.faces(), 3), g.splits[7] = 9;
-  const Polygons fresh = from_mesh(small, &he_fresh);
-  from_mesh(small, g, &he_big);
-  expect_same_soup(g, he_big, fresh, he_fresh);
+  const Polygons fresh = from_mesh(small);
+  from_mesh(small, g);
+  expect_same_soup(g, fresh);
   expect_same_corners(small);
 }
 

@@ -171,18 +171,17 @@ TEST(SplitFacesAt, RereadingTheSplitFacesGivesTheWholeSoup) {
   // fewer corners than the quad: the whole soup read again); each time against a fresh read of the split mesh.
   for (uint32_t f : {2u, 1u}) {
     Mesh m = strip();
-    BulkVector<int> he;
-    Polygons g = from_mesh(m, &he);
+    Polygons g = from_mesh(m);
     g.N.assign(g.nv, Vec3d(0, 0, 1)), g.on_axis.assign(g.nv, 0);  // (what the projection sets; reset by the read)
     const size_t faces = m.om.n_faces();
     Vec3d c(0, 0, 0);
     for (auto v : m.om.fv_range(OpenMesh::FaceHandle(static_cast<int>(f)))) c += m.om.point(v);
     split_faces_at(m, g, {{f, c / m.om.valence(OpenMesh::FaceHandle(static_cast<int>(f)))}});
-    reread_faces(m, g, &he, {f}, faces);
-    BulkVector<int> he_fresh;
-    const Polygons fresh = from_mesh(m, &he_fresh);
+    reread_faces(m, g, {f}, faces);
+    const Polygons fresh = from_mesh(m);
     ASSERT_GT(fresh.faces(), faces);
-    expect_same_soup(g, he, fresh, he_fresh);
+    expect_same_soup(g, fresh);
+    expect_corners_walk_the_faces(m, g);
   }
 }
 
