@@ -40,9 +40,9 @@ int run_texmap(int argc, const char* const* argv) {
       ->capture_default_str();
   app.add_option("--direct-write", globals().direct_write,
                  "Files over 4 MB written past the page cache (O_DIRECT). auto: on local disks (ext4, XFS, btrfs), where "
-                 "it saves the copy into the cache and the fresh memory the cache would take (a 190 MB OBJ right after "
-                 "another large job: 0.32 -> 0.14 s); but a program reading the file next reads it from the disk. on: on "
-                 "any filesystem that takes it; off: never")
+                 "it saves the copy into the cache and the fresh memory the cache would take (a 190 MB OBJ's write right "
+                 "after another large job: 0.243 -> 0.209 s); but a program reading the file next reads it from the disk. "
+                 "on: on any filesystem that takes it; off: never")
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   // A studio preset: TOML (CLI11's reader), the command's options under [command] (e.g. [project] onto = "sphere");
