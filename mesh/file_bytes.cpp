@@ -33,7 +33,7 @@ constexpr int kEndedEarly = -1;
 // own 0.125 / 0.091 -> 0.099 / 0.090 (single runs); right after Blender 0.194 / 0.243 -> 0.228 / 0.151 (medians of 6).
 // (tests/bench/bench_first_touch.cpp --file measures the first read both ways.)
 void* read_into_huge_pages(int fd, size_t size, size_t& mapped, int& err) {
-  mapped = (size + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  mapped = whole_huge_pages(size);
   void* m = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (m == MAP_FAILED) {
     err = 0;

@@ -23,6 +23,9 @@ constexpr size_t bytes_in_whole_huge_pages(size_t bytes) {
   return (bytes + kMallocHeaderRoom + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes - kMallocHeaderRoom;
 }
 
+// `bytes` rounded up to whole 2 MB pages: the length of a mapping of texmap's own (BulkVector's arrays, FileBytes' read).
+constexpr size_t whole_huge_pages(size_t bytes) { return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes; }
+
 // The number of elements of `size` bytes that fill those pages (at least n).
 constexpr size_t count_in_whole_huge_pages(size_t n, size_t size) { return bytes_in_whole_huge_pages(n * size) / size; }
 
