@@ -27,6 +27,7 @@ struct Globals {
   int threads = 0;     // --threads: worker threads (0: all cores)
   std::string progress = "auto";  // --progress: auto (a bar on a terminal), bar, json, none
   std::string direct_write = "auto";  // --direct-write: auto, on, off (texmap::set_direct_write)
+  std::string free_replaced = "background";  // --free-replaced: background, now (texmap::set_free_replaced)
   // The job's report: its path once the command's paths passed their checks, the warnings said so far, the command.
   std::string report_path, command;
   std::vector<std::string> warnings;

@@ -125,6 +125,7 @@ int run_job(const Job& j, const Globals& base, int threads, bool plan_only, Glob
   g = Globals{};
   g.quiet = base.quiet, g.progress = base.progress, g.threads = threads;
   g.direct_write = base.direct_write;  // (process-wide: the batch's own, whatever a job gives)
+  g.free_replaced = base.free_replaced;
   g.in_batch = true, g.plan_only = plan_only;
   std::vector<std::string> argv{"texmap"};
   argv.insert(argv.end(), j.args.begin(), j.args.end());
@@ -157,7 +158,7 @@ Runner add_batch_command(CLI::App& app) {
       "\"sphere\"]}, the arguments as on the command line. CSV (by the .csv extension): a header naming the columns "
       "command, input, output, options (options: space-separated, \"quoted\" where they hold spaces); without a "
       "command column, --command names it. The global options (--threads, --progress, --quiet) apply to every job "
-      "unless the job gives its own (--direct-write is the batch's for every job). Every job's paths are checked against every other job's before any starts (two "
+      "unless the job gives its own (--direct-write and --free-replaced are the batch's for every job). Every job's paths are checked against every other job's before any starts (two "
       "jobs writing one file, or a job overwriting a file another reads, fail those jobs with exit 2); a failing job "
       "never stops the others. One result line per job (JSON: job, line, command, exit_code, message, report, "
       "seconds, peak_memory_mb: the process's peak so far); exit 1 if any job failed.");

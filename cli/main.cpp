@@ -45,6 +45,13 @@ int run_texmap(int argc, const char* const* argv) {
                  "on: on any filesystem that takes it; off: never")
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
+  app.add_option("--free-replaced", globals().free_replaced,
+                 "An output of 16 MB or more written over an existing file: background: the old file's disk space is "
+                 "freed by `rm` in a process of its own once the new file is in place, and texmap does not wait for it "
+                 "(on a disk mounted with discard, freeing a 190 MB OBJ took 43 ms); now: texmap frees it before it "
+                 "returns. Either way the old file stays whole at its path until the new one replaces it")
+      ->check(CLI::IsMember({"background", "now"}))
+      ->capture_default_str();
   // A studio preset: TOML (CLI11's reader), the command's options under [command] (e.g. [project] onto = "sphere");
   // the command line wins over the file.
   app.set_config("--config", "", "Read options from this TOML file first (the command line wins)")->check(CLI::ExistingFile);
@@ -95,7 +102,8 @@ int run_texmap(int argc, const char* const* argv) {
   }
   if (print_config) {  // the job's own options only: the globals, then the command's section
     std::string text = "quiet=" + std::string(globals().quiet ? "true" : "false") + "\nthreads=" + std::to_string(globals().threads) +
-                       "\nprogress=\"" + globals().progress + "\"\ndirect-write=\"" + globals().direct_write + "\"\n";
+                       "\nprogress=\"" + globals().progress + "\"\ndirect-write=\"" + globals().direct_write +
+                       "\"\nfree-replaced=\"" + globals().free_replaced + "\"\n";
     // Options left unset (no default, e.g. max-uv-error) print as key="", which CLI11 cannot read back into a number
     // or a list: they are left out, so the printed file runs as it is.
     auto set_only = [](const std::string& section) {
@@ -122,6 +130,8 @@ int run_texmap(int argc, const char* const* argv) {
     texmap::set_direct_write(globals().direct_write == "on"    ? texmap::DirectWrite::On
                              : globals().direct_write == "off" ? texmap::DirectWrite::Off
                                                                : texmap::DirectWrite::Auto);
+  if (!globals().in_batch)
+    texmap::set_free_replaced(globals().free_replaced == "now" ? texmap::FreeReplaced::Now : texmap::FreeReplaced::Background);
   std::optional<tbb::task_arena> arena;
   if (globals().threads > 0) arena.emplace(globals().threads);
   auto fail = [](int code, const std::string& message) {

@@ -14,9 +14,15 @@
 #include <random>
 #include <unistd.h>
 #include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <vector>
 #ifdef __linux__
 #include <sys/vfs.h>
 #endif
+
+extern char** environ;
 
 namespace texmap {
 namespace fs = std::filesystem;
@@ -82,6 +88,82 @@ std::atomic<DirectWrite> g_direct_write{DirectWrite::Auto};
 void set_direct_write(DirectWrite mode) { g_direct_write.store(mode); }
 DirectWrite direct_write() { return g_direct_write.load(); }
 
+// ---- A replaced file freed after the job (FreeReplaced::Background) ----
+namespace {
+std::atomic<FreeReplaced> g_free_replaced{FreeReplaced::Now};
+
+// The file at `target`, when it is one whose freeing is worth not waiting for, linked to `hidden`; false when it is
+// not (missing, not a regular file, small, linked elsewhere too: then removing this name frees nothing) or cannot be.
+bool keep_replaced(const std::string& target, const std::string& hidden) {
+  struct stat st {};
+  if (::lstat(target.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 || st.st_size < kFreeLaterBytes) return false;
+  return ::link(target.c_str(), hidden.c_str()) == 0;
+}
+
+// The `rm` processes started and not yet reaped: each commit reaps those that have ended, so a long batch leaves no
+// zombies (whatever is left at exit is the init process's).
+std::mutex g_removers_mutex;
+std::vector<pid_t> g_removers;
+std::string g_remover = "/bin/rm";  // (under g_removers_mutex)
+
+void reap_removers() {
+  std::lock_guard<std::mutex> lock(g_removers_mutex);
+  std::vector<pid_t> left;
+  for (pid_t pid : g_removers)
+    if (::waitpid(pid, nullptr, WNOHANG) == 0) left.push_back(pid);
+  g_removers.swap(left);
+}
+
+// Starts `rm -f -- path` without waiting for it (why not a thread: it would hold the job's exit until it ends; why
+// rm and not a fork of this process: a fork copies the job's page tables and marks its memory copy-on-write, and the
+// job may still be working). False when it could not be started.
+bool remove_in_background(const std::string& path) {
+  reap_removers();
+  posix_spawn_file_actions_t fa;
+  posix_spawnattr_t attr;
+  if (posix_spawn_file_actions_init(&fa) != 0) return false;
+  if (posix_spawnattr_init(&attr) != 0) {
+    posix_spawn_file_actions_destroy(&fa);
+    return false;
+  }
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaddset(&defaults, s);
+  bool ok = posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0) == 0 &&
+            posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0) == 0 &&
+            posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0) == 0 &&
+            posix_spawn_file_actions_addclosefrom_np(&fa, 3) == 0 &&
+            posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF) == 0 &&
+            posix_spawnattr_setsigmask(&attr, &none) == 0 && posix_spawnattr_setsigdefault(&attr, &defaults) == 0;
+  pid_t pid = -1;
+  if (ok) {
+    std::string program;
+    {
+      std::lock_guard<std::mutex> lock(g_removers_mutex);
+      program = g_remover;
+    }
+    std::string a0 = program, a1 = "-f", a2 = "--", a3 = path;
+    char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), nullptr};
+    ok = posix_spawn(&pid, program.c_str(), &fa, &attr, argv, environ) == 0;
+  }
+  posix_spawnattr_destroy(&attr);
+  posix_spawn_file_actions_destroy(&fa);
+  if (ok) {
+    std::lock_guard<std::mutex> lock(g_removers_mutex);
+    g_removers.push_back(pid);
+  }
+  return ok;
+}
+}  // namespace
+
+void set_free_replaced(FreeReplaced mode) { g_free_replaced.store(mode); }
+FreeReplaced free_replaced() { return g_free_replaced.load(); }
+void set_remover(const std::string& program) {
+  std::lock_guard<std::mutex> lock(g_removers_mutex);
+  g_remover = program;
+}
+
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fs::path t(target_);
   fs::path dir = t.parent_path();
@@ -102,6 +184,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   std::random_device rd;
   char tag[32];
   std::snprintf(tag, sizeof tag, "%d-%08x", static_cast<int>(getpid()), rd());
+  tag_ = tag;
   temp_ = (dir / ("." + t.stem().string() + ".tmp-" + tag + t.extension().string())).string();
   register_temp(temp_.c_str());
 }
@@ -112,10 +195,26 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-  if (std::rename(temp_.c_str(), target_.c_str()) != 0)
-    throw MeshError(target_, std::string("cannot move the finished file into place: ") + std::strerror(errno));
+  // (FreeReplaced::Background: the file replaced keeps a hidden name until the rename is done; an interrupt in between
+  // removes that name as it does the temporary file, the target still the old file.)
+  std::string hidden;
+  if (replaces_ && free_replaced() == FreeReplaced::Background) {
+    const fs::path t(target_);
+    hidden = (t.parent_path() / ("." + t.stem().string() + ".old-" + tag_ + t.extension().string())).string();
+    if (keep_replaced(target_, hidden)) register_temp(hidden.c_str());
+    else hidden.clear();
+  }
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
+    const int e = errno;
+    if (!hidden.empty()) ::unlink(hidden.c_str()), unregister_temp(hidden.c_str());
+    throw MeshError(target_, std::string("cannot move the finished file into place: ") + std::strerror(e));
+  }
   committed_ = true;
   unregister_temp(temp_.c_str());
+  if (!hidden.empty()) {
+    unregister_temp(hidden.c_str());
+    if (!remove_in_background(hidden)) ::unlink(hidden.c_str());
+  }
 }
 
 namespace {

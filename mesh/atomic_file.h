@@ -13,6 +13,24 @@ enum class DirectWrite { Auto, On, Off };
 void set_direct_write(DirectWrite mode);
 DirectWrite direct_write();
 
+// What commit() does with a large file it replaces (a regular file of kFreeLaterBytes or more with no other link).
+// Now: rename() frees it, and the job waits for that. Background: it is kept by a hidden second name in its folder
+// (".STEM.old-PID-TAG.EXT") while rename() puts the new file in place, and that name is then removed by `rm` in a
+// process of its own (its own session, stdin/stdout/stderr on /dev/null, no other descriptor), which the job does not
+// wait for. Why: freeing a file's blocks can take long. On the project's machines (ext4 mounted with `discard`) the
+// rename that replaced a 190 MB OBJ took 43 ms, the disk discarding its blocks, at the very end of the job; a new
+// target's rename takes 0.1 ms. What it costs: the old file's space comes back a moment after the job ends, not
+// before. Where `rm` cannot be started, or the hidden name cannot be made (no hard links), commit() frees the file
+// itself. A process-wide setting; the library's default is Now (a program using it gets no child process it did
+// not ask for); the CLI's --free-replaced sets Background by default.
+enum class FreeReplaced { Now, Background };
+constexpr long long kFreeLaterBytes = 16LL << 20;
+void set_free_replaced(FreeReplaced mode);
+FreeReplaced free_replaced();
+// The program Background starts, as PROGRAM -f -- PATH: /bin/rm. (Tests give one that waits for their signal, to see
+// the hidden name before it goes.)
+void set_remover(const std::string& program);
+
 class AtomicFile {
  public:
   explicit AtomicFile(std::string target);  // throws MeshError if the folder is not writable
@@ -32,6 +50,7 @@ class AtomicFile {
 
  private:
   std::string target_, temp_;
+  std::string tag_;  // PID-RANDOM, in the temporary file's name (and the hidden name of a file freed later)
   bool committed_ = false;
   bool replaces_ = false;
   bool flushed_on_commit_ = false;

@@ -1,8 +1,16 @@
 // Farm use: --threads caps every pool, and the outputs do not depend on it (byte for byte, for 1, 2 and 4 threads,
 // on the commands whose work runs in parallel loops).
+#include "mesh/mesh_io.h"
+#include "tests/support/shapes.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -111,6 +119,64 @@ TEST(CliFarm, ConfigPresetsApplyAndTheCommandLineWins) {
   ASSERT_EQ(test::run(TEXMAP_BINARY, "project " + in + " -o " + d.file("f.obj") + " --onto sphere").exit_code, 0);
   EXPECT_TRUE(test::read_text(d.file("e.obj")) == test::read_text(d.file("f.obj")));
   EXPECT_EQ(test::run(TEXMAP_BINARY, "--config " + d.file("missing.toml") + " info " + in).exit_code, 2);
+}
+
+// The names created in a watched folder since the last call (inotify's queue: every event of a process that has
+// ended is in it).
+std::vector<std::string> created_names(int fd) {
+  std::vector<std::string> names;
+  alignas(inotify_event) char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n <= 0) break;
+    for (ssize_t at = 0; at < n;) {
+      const auto* e = reinterpret_cast<const inotify_event*>(buf + at);
+      if ((e->mask & IN_CREATE) && e->len) names.emplace_back(e->name);
+      at += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
+    }
+  }
+  return names;
+}
+
+TEST(CliFarm, ALargeOutputOverAnExistingFileIsWholeAtOnceAndTheOldFileFreedInTheBackground) {
+  test::TempDir d;
+  // About 210,000 triangles: the OBJ written with its UVs is about 20 MB, over atomic_file.h's kFreeLaterBytes.
+  write_mesh(shapes::uv_sphere(460, 231, 1.0, Vec3d(0.5, -2, 3), true), d.file("in.obj"));
+  const std::string job = "project " + d.file("in.obj") + " --onto sphere -o ";
+  ASSERT_EQ(test::run(TEXMAP_BINARY, job + d.file("ref.obj")).exit_code, 0);
+  const std::string ref = test::read_text(d.file("ref.obj"));
+  ASSERT_GT(ref.size(), size_t(16) << 20);
+  const std::string out_dir = d.file("out");
+  std::filesystem::create_directories(out_dir);
+  const std::string out = out_dir + "/o.obj";
+  const int watch = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  ASSERT_GE(watch, 0);
+  ASSERT_GE(::inotify_add_watch(watch, out_dir.c_str(), IN_CREATE), 0);
+  for (const std::string mode : {"background", "now", ""}) {  // "": the default
+    test::write_text(out, std::string((size_t(17) << 20) + 3, 'x'));  // the last run's output, say
+    created_names(watch);
+    const auto r = test::run(TEXMAP_BINARY, (mode.empty() ? "" : "--free-replaced " + mode + " ") + job + out);
+    ASSERT_EQ(r.exit_code, 0) << mode << ": " << r.err;
+    EXPECT_TRUE(test::read_text(out) == ref) << mode;  // whole when texmap returned
+    // Background: the old file was given a hidden name beside the output (removed by rm after the new file was in
+    // place); now: only the temporary file was made.
+    bool hidden = false;
+    for (const std::string& n : created_names(watch)) hidden |= n.rfind(".o.old-", 0) == 0;
+    EXPECT_EQ(hidden, mode != "now") << mode;
+    // Either way nothing but the output is left once rm is done (a few seconds at most).
+    std::vector<std::string> names;
+    for (int i = 0; i < 500; ++i) {
+      names.clear();
+      for (const auto& e : std::filesystem::directory_iterator(out_dir)) names.push_back(e.path().filename().string());
+      if (names.size() == 1) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_EQ(names, std::vector<std::string>{"o.obj"}) << mode;
+  }
+  ::close(watch);
+  const auto r = test::run(TEXMAP_BINARY, "--free-replaced now " + job + out + " --print-config");
+  EXPECT_NE(r.out.find("free-replaced=\"now\""), std::string::npos) << r.out;
+  EXPECT_EQ(test::run(TEXMAP_BINARY, "--free-replaced later " + job + out).exit_code, 2);
 }
 
 TEST(CliFarm, ReportsCarrySchemaExitCodeAndWarningsAlsoOnFailure) {
