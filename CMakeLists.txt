@@ -111,6 +111,7 @@ install(TARGETS texmap_mesh texmap_mapping texmap_patch texmap_hypertexture EXPO
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texmap)
 install(TARGETS texmap_imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texmap)
 install(TARGETS texmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS texmap_core RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/texmap)
 install(DIRECTORY mesh mapping DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texmap FILES_MATCHING PATTERN "*.h")
 install(EXPORT texmapTargets NAMESPACE texmap:: DESTINATION ${TEXMAP_CMAKE_DIR})
 # The config's template, written here (a bracket argument: no substitution but configure_package_config_file's @...@)

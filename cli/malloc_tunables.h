@@ -1,5 +1,5 @@
-// glibc's malloc tuned for one large job, set by restarting the process once with GLIBC_TUNABLES (glibc reads its
-// tunables only at start):
+// glibc's malloc tuned for one large job, set in GLIBC_TUNABLES before the process starts (glibc reads its tunables
+// only at start; where, below):
 // - glibc.malloc.hugetlb=1: arenas backed by transparent huge pages. Large meshes spend much of their time in
 //   first-touch page faults (measured: 30% of a 2M-triangle read, 4x the mapping's own time).
 // - glibc.malloc.mmap_threshold=32 MiB (the most glibc allows) and a trim threshold of 256 MiB: blocks under 32 MiB
@@ -22,6 +22,11 @@
 //   would contend for it: GLIBC_TUNABLES=glibc.malloc.arena_max=N (the user's setting wins) undoes it.
 // Only what the user has not set is added. TEXMAP_NO_MALLOC_TUNABLES=1 (or, as before, TEXMAP_NO_HUGEPAGES=1)
 // turns this off; any failure simply continues without.
+//
+// Where it is set: the installed `texmap` is a small launcher (cli/launcher.cpp, C library only) that sets the value
+// and starts the command line itself (texmap-core) in one exec. The command line restarts itself (below) only when
+// started some other way, e.g. texmap-core run directly. Why the launcher: the restart loaded texmap's 14 shared
+// libraries twice, and `texmap --version` took 17.5 ms against 10.0 ms without the restart (medians of 30).
 #pragma once
 
 #include <cstdlib>
@@ -31,25 +36,53 @@
 
 namespace texmap {
 
-// GLIBC_TUNABLES with texmap's settings added to `have` (the user's value, or empty): those of its names `have` lacks,
-// after it. Empty when there is nothing to add: the restarted process, which sees its own value, does not restart.
-inline std::string malloc_tunables_for(const std::string& have) {
-  std::string add;
-  for (const char* t : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432", "glibc.malloc.trim_threshold=268435456",
-                        "glibc.malloc.arena_max=1"}) {
-    const std::string name(t, std::strchr(t, '=') + 1);  // "glibc.malloc.NAME="
-    const size_t at = have.find(name);
-    if (at == std::string::npos || (at > 0 && have[at - 1] != ':')) add += (have.empty() && add.empty() ? "" : ":") + std::string(t);
+// GLIBC_TUNABLES with texmap's settings added to `have` (the user's value, or ""), into out (cap bytes, with its NUL):
+// those of its names `have` lacks, after it. False when there is nothing to add (the restarted process, which sees
+// its own value, does not restart) or the value does not fit. (C strings only: the launcher links no C++ library.)
+inline bool malloc_tunables_into(const char* have, char* out, size_t cap) {
+  static const char* const kSettings[] = {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_threshold=33554432",
+                                          "glibc.malloc.trim_threshold=268435456", "glibc.malloc.arena_max=1"};
+  const size_t have_len = std::strlen(have);
+  if (have_len + 1 > cap) return false;
+  std::memcpy(out, have, have_len + 1);
+  size_t len = have_len;
+  bool added = false;
+  for (const char* t : kSettings) {
+    const size_t name_len = static_cast<size_t>(std::strchr(t, '=') + 1 - t);  // "glibc.malloc.NAME="
+    bool set = false;
+    for (const char* at = have; (at = std::strstr(at, "glibc.malloc.")) != nullptr; ++at)
+      if ((at == have || at[-1] == ':') && std::strncmp(at, t, name_len) == 0) set = true;
+    if (set) continue;
+    const size_t t_len = std::strlen(t), sep = len > 0 ? 1 : 0;
+    if (len + sep + t_len + 1 > cap) return false;
+    if (sep) out[len++] = ':';
+    std::memcpy(out + len, t, t_len + 1);
+    len += t_len;
+    added = true;
   }
-  return add.empty() ? std::string() : have + add;
+  return added;
+}
+
+// The same as a string; empty when there is nothing to add.
+inline std::string malloc_tunables_for(const std::string& have) {
+  std::string out(have.size() + 256, '\0');
+  if (!malloc_tunables_into(have.c_str(), out.data(), out.size())) return std::string();
+  out.resize(std::strlen(out.c_str()));
+  return out;
+}
+
+// Sets GLIBC_TUNABLES for a process about to start (the launcher) or restarting itself; false when nothing is to be set
+// (turned off, all set already, or no room).
+inline bool set_malloc_tunables() {
+  if (std::getenv("TEXMAP_NO_MALLOC_TUNABLES") || std::getenv("TEXMAP_NO_HUGEPAGES")) return false;
+  const char* cur = std::getenv("GLIBC_TUNABLES");
+  char value[4096];
+  if (!malloc_tunables_into(cur ? cur : "", value, sizeof value)) return false;
+  return setenv("GLIBC_TUNABLES", value, 1) == 0;
 }
 
 inline void reexec_with_malloc_tunables(char** argv) {
-  if (std::getenv("TEXMAP_NO_MALLOC_TUNABLES") || std::getenv("TEXMAP_NO_HUGEPAGES")) return;
-  const char* cur = std::getenv("GLIBC_TUNABLES");
-  const std::string value = malloc_tunables_for(cur ? cur : "");
-  if (value.empty()) return;  // all set (by this restart, or by the user)
-  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  if (!set_malloc_tunables()) return;  // all set (by the launcher, this restart, or the user)
   execv("/proc/self/exe", argv);
   // exec failed: carry on in this process.
 }
