@@ -32,7 +32,7 @@ struct AnyPolygons {
 
 // The connectivity itself (`build`'s, once OpenMesh's arrays are under way in `arrays`): false when not a manifold.
 template <class Layout>
-bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+bool connect(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::vector<uint32_t>& offs,
              BulkVector<int>& corner_he, const Layout& layout, tbb::task_group& arrays, size_t ne_made) {
   using OpenMesh::FaceHandle;
   using OpenMesh::HalfedgeHandle;
@@ -51,7 +51,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
   // measurable, and on a many-core machine with a large mesh it would hold gigabytes.)
   std::vector<uint32_t> start(nv + 1, 0);
   BulkVector<uint32_t> by_vertex(nc);  // (BulkVector: arrays written whole before they are read, not zeroed first)
-  for (int64_t v : cv) ++start[static_cast<size_t>(v) + 1];
+  for (int32_t v : cv) ++start[static_cast<size_t>(v) + 1];
   for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   {
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
@@ -63,7 +63,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
     const uint32_t b = start[v], e = start[v + 1];
     if (e - b > 1)
       std::sort(by_vertex.begin() + b, by_vertex.begin() + e,
-                [&](uint32_t x, uint32_t y) { const int64_t tx = to(x), ty = to(y); return tx != ty ? tx < ty : x < y; });
+                [&](uint32_t x, uint32_t y) { const int32_t tx = to(x), ty = to(y); return tx != ty ? tx < ty : x < y; });
     for (uint32_t i = b; i < e; ++i) {
       key[i] = static_cast<int32_t>(to(by_vertex[i]));
       if (i > b && key[i] == key[i - 1]) manifold = false;  // an edge used twice in one direction
@@ -170,7 +170,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::
 }
 
 template <class Layout>
-bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+bool build(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::vector<uint32_t>& offs,
            BulkVector<int>& corner_he, const Layout& layout, std::vector<Vec3d>* points) {
   const size_t nc = cv.size();
   const size_t nf = offs.size() - 1;
@@ -220,7 +220,7 @@ bool build(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::ve
 
 }  // namespace
 
-bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& cv, const std::vector<uint32_t>& offs,
+bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::vector<uint32_t>& offs,
                         BulkVector<int>& corner_he, std::vector<Vec3d>* points) {
   const size_t nc = cv.size();
   if (offs.empty() || om.n_vertices() != 0 || om.n_faces() != 0) return false;

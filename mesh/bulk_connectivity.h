@@ -26,7 +26,7 @@ namespace texmap {
 // its face (where OpenMesh keeps per-corner attributes).
 // points (optional; nv of them): they become om's points, moved in (no copy) before its arrays are reserved, so the
 // reserve finds its room in them (make them with room: kRoomVertices); on false they are given back.
-bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int64_t>& corner_vertex,
+bool build_connectivity(PolyMesh& om, size_t nv, const BulkVector<int32_t>& corner_vertex,
                         const std::vector<uint32_t>& offsets, BulkVector<int>& corner_halfedge,
                         std::vector<Vec3d>* points = nullptr);
 

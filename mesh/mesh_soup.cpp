@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <limits>
 #include <cstdint>
 #include <unordered_set>
 #include <cmath>
@@ -249,6 +250,14 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
                              " corner(s) have no normal while others do; they were given (0, 0, 0)");
 
   // ---- Build the OpenMesh mesh ----
+  // The corners' vertices narrowed to 32 bits (OpenMesh's handles are ints; every index was checked against nv above),
+  // and the soup's 64-bit array released: the build, the read's peak, holds 24 MB less on 2M triangles (48 MB, a
+  // mapping of its own, returned to the kernel at once; bulk_vector.h).
+  if (nv > static_cast<size_t>(std::numeric_limits<int32_t>::max()))
+    throw MeshError(s.file, std::to_string(nv) + " vertices: more than a mesh can hold (2^31 - 1; OpenMesh's handles are 32-bit)");
+  BulkVector<int32_t> corners(cv.size());
+  parallel_each(cv.size(), [&](size_t k) { corners[k] = static_cast<int32_t>(cv[k]); });
+  s.corner_vertex = BulkVector<int64_t>();
   PolyMesh& om = mesh.om;
   request_attributes(mesh);
   std::vector<int64_t> source_vertex;  // for duplicated vertices: the soup vertex they copy
@@ -270,7 +279,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
       if (has_corner_uv) {
         if (cuv[k] >= 0) uv = s.uv_pool[cuv[k]];
       } else {
-        uv = s.vertex_uvs[cv[k]];
+        uv = s.vertex_uvs[corners[k]];
       }
       om.set_texcoord2D(h, uv);
     }
@@ -288,8 +297,8 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
       FanNormal fan;
       double scale = 0;
       for (uint32_t k = b; k < e; ++k) {
-        fan.add(P[cv[k]]);
-        scale = std::max(scale, (P[cv[k]] - P[cv[k + 1 < e ? k + 1 : b]]).sqrnorm());
+        fan.add(P[corners[k]]);
+        scale = std::max(scale, (P[corners[k]] - P[corners[k + 1 < e ? k + 1 : b]]).sqrnorm());
       }
       const double len = fan.normal().norm();
       if (len > 1e-300 && !(len <= 1e-15 * scale)) return;
@@ -314,7 +323,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     // asks for (the readers make them so), else after it (its reserve then makes room of its own, never touched);
     // given back if the faces need the one-by-one path.
     moved_in = s.positions.capacity() >= nv + kRoomVertices;
-    if (repeating.empty()) bulk = build_connectivity(om, nv, cv, offsets, corner_he, moved_in ? &s.positions : nullptr);
+    if (repeating.empty()) bulk = build_connectivity(om, nv, corners, offsets, corner_he, moved_in ? &s.positions : nullptr);
     other.wait();
   }
   if (bulk) {
@@ -324,9 +333,9 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     if (a.vertex_colors || a.vertex_normals)
       parallel_each(nv, [&](size_t i) { vertex_attributes(OpenMesh::VertexHandle(static_cast<int>(i)), static_cast<int64_t>(i)); });
     if (a.corner_uvs || a.corner_normals)
-      parallel_each(cv.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
+      parallel_each(corners.size(), [&](size_t k) { corner_attributes(static_cast<uint32_t>(k), OpenMesh::HalfedgeHandle(corner_he[k])); });
   } else {
-    om.reserve(nv, cv.size(), offsets.size() - 1);
+    om.reserve(nv, corners.size(), offsets.size() - 1);
     source_vertex.reserve(nv);
     for (size_t i = 0; i < nv; ++i) add_vertex(static_cast<int64_t>(i));
     std::vector<OpenMesh::VertexHandle> vh;
@@ -334,7 +343,7 @@ Mesh build_mesh(MeshSoup&& s, Warnings& warnings, const BuildOptions& options) {
     for (size_t f = 0; f + 1 < offsets.size(); ++f) {
       const uint32_t b = offsets[f], e = offsets[f + 1];
       vh.clear();
-      for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(cv[k]));
+      for (uint32_t k = b; k < e; ++k) vh.emplace_back(static_cast<int>(corners[k]));
       if (next_repeating < repeating.size() && repeating[next_repeating] == f) {  // the later corners get copies
         ++next_repeating;
         std::unordered_set<int> seen;

@@ -16,7 +16,7 @@ namespace {
 
 struct Faces {
   size_t nv = 0;
-  BulkVector<int64_t> cv;
+  BulkVector<int32_t> cv;
   std::vector<uint32_t> offs{0};
   void add(std::initializer_list<int64_t> f) {
     cv.insert(cv.end(), f.begin(), f.end());
