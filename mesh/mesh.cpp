@@ -4,6 +4,21 @@
 
 namespace texmap {
 
+PolyMesh lean_polymesh() {
+  PolyMesh om;
+  // (found by their type and OpenMesh's default names; remove_property leaves an empty slot, which every copy, resize
+  // and garbage collection skips)
+  OpenMesh::VPropHandleT<PolyMesh::VertexData> v;
+  OpenMesh::HPropHandleT<PolyMesh::HalfedgeData> h;
+  OpenMesh::EPropHandleT<PolyMesh::EdgeData> e;
+  OpenMesh::FPropHandleT<PolyMesh::FaceData> f;
+  if (om.get_property_handle(v, "<vprop>")) om.remove_property(v);
+  if (om.get_property_handle(h, "<hprop>")) om.remove_property(h);
+  if (om.get_property_handle(e, "<eprop>")) om.remove_property(e);
+  if (om.get_property_handle(f, "<fprop>")) om.remove_property(f);
+  return om;
+}
+
 void request_corner_uvs(PolyMesh& om) {
   if (om.has_halfedge_texcoords2D()) return;
   om.request_halfedge_texcoords2D();

@@ -79,8 +79,15 @@ struct FaceGroups {
   static FaceGroups carried(const FaceGroups& from, const std::vector<uint32_t>& origin);
 };
 
+// An empty OpenMesh mesh without the per-element properties OpenMesh adds for its traits' item data (AttribKernelT's
+// data_vpph_ and the halfedge, edge and face ones; its own comment: "FIXME: data properties might actually cost
+// storage even if there are no data traits??"). They do: a byte per vertex, halfedge, edge and face, zero-filled
+// wherever the mesh grows (12 MB touched and 20 MB reserved on 2M triangles), and MeshTraits has no item data; only
+// OpenMesh's adaptive Composite subdivider reads them (mesh.data(), with traits of its own), which texmap does not use.
+PolyMesh lean_polymesh();
+
 struct Mesh {
-  PolyMesh om;           // the geometry and attributes (properties requested as `attrs` says)
+  PolyMesh om = lean_polymesh();  // the geometry and attributes (properties requested as `attrs` says)
   AttributeSet attrs;    // what is present
   std::string source;    // file it was read from, for messages ("" if built in memory)
   // Per halfedge (corner), when attrs.corner_derivatives: the derivatives Du, Dv of the patch the corner lies on,
