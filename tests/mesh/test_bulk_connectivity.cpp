@@ -3,7 +3,9 @@
 // faces are not an oriented 2-manifold.
 #include "mesh/bulk_connectivity.h"
 
+#include "mesh/mesh_io.h"
 #include "tests/support/shapes.h"
+#include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -223,6 +225,48 @@ TEST(BulkConnectivity, MovesThePointsInOrGivesThemBack) {
     ASSERT_EQ(p.size(), faces == &F ? F.nv - 1 : F.nv);
     for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p[i], before[i]);
   }
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// lean_polymesh (mesh.h): no Mesh carries OpenMesh's item-data properties, found the way OpenMesh names them, nor does
+// a copy of one or a mesh read from a file; its points still work, and a mesh grown after the removal keeps every
+// other property the size of its elements (OpenMesh's resize skips the emptied slots).
+template <class M>
+int item_data_properties(const M& om) {
+  OpenMesh::VPropHandleT<PolyMesh::VertexData> v;
+  OpenMesh::HPropHandleT<PolyMesh::HalfedgeData> h;
+  OpenMesh::EPropHandleT<PolyMesh::EdgeData> e;
+  OpenMesh::FPropHandleT<PolyMesh::FaceData> f;
+  return om.get_property_handle(v, "<vprop>") + om.get_property_handle(h, "<hprop>") + om.get_property_handle(e, "<eprop>") +
+         om.get_property_handle(f, "<fprop>");
+}
+
+TEST(LeanPolyMesh, NoItemDataInAMeshItsCopiesOrAReadMeshGrowing) {
+  EXPECT_EQ(item_data_properties(PolyMesh()), 4);  // (what OpenMesh adds: the oracle finds them)
+  Mesh m;
+  EXPECT_EQ(item_data_properties(m.om), 0);
+  Mesh sphere = shapes::uv_sphere(24, 12, 1.0, Vec3d(1, 2, 3), true);
+  EXPECT_EQ(item_data_properties(sphere.om), 0);
+  test::TempDir d;
+  write_mesh(sphere, d.file("s.obj"));
+  Warnings w;
+  const Mesh read = read_mesh(d.file("s.obj"), w);
+  EXPECT_EQ(item_data_properties(read.om), 0);
+  EXPECT_EQ(read.om.n_faces(), sphere.om.n_faces());
+  Mesh copy = sphere;
+  EXPECT_EQ(item_data_properties(copy.om), 0);
+  copy.om.request_halfedge_texcoords2D();
+  const auto v = copy.om.add_vertex(Vec3d(5, 5, 5));
+  const auto a = copy.om.add_vertex(Vec3d(6, 5, 5)), b = copy.om.add_vertex(Vec3d(5, 6, 5));
+  ASSERT_TRUE(copy.om.add_face(v, a, b).is_valid());
+  EXPECT_EQ(copy.om.property(copy.om.halfedge_texcoords2D_pph()).n_elements(), copy.om.n_halfedges());
+  EXPECT_EQ(copy.om.point(b), Vec3d(5, 6, 5));
+  EXPECT_EQ(copy.om.n_faces(), sphere.om.n_faces() + 1);
 }
 
 }  // namespace
