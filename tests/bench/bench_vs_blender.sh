@@ -23,6 +23,10 @@ turned=()
 [ "${TURNED:-0}" != 1 ] || turned=(--turned)
 "$build/tests/texmap_make_samples" --sphere "$tri" "$work/in.obj" "${turned[@]}"
 echo "input: $(du -m "$work/in.obj" | cut -f1) MB, $tri triangles (target)${turned:+, turned off the axis}"
+# The sample is written past the page cache (--direct-write's default on local disks): read once here, so that
+# texmap's first run finds it in the cache as every later run of either program does (the one before read it), and not
+# on the disk (row 1 was 0.1-0.2 s slower than the rows after it in 4 of 5 runs of this script).
+cat "$work/in.obj" >/dev/null
 measure() {  # prints "seconds peak_mb"
   /usr/bin/time -f "%e %M" -o "$work/t" "$@" >"$work/log" 2>&1 || { cat "$work/log" >&2; exit 1; }
   awk '{printf "%s %.0f\n", $1, $2 / 1024}' "$work/t"
