@@ -57,7 +57,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t k = 0; k < nc; ++k) by_vertex[fill[static_cast<size_t>(cv[k])]++] = k;
   }
-  BulkVector<int32_t> key(nc);  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside; nv < 2^31)
+  BulkVector<int32_t> key(nc);  // the pointed-to vertex of each corner, in by_vertex order (sorted alongside)
   std::atomic<bool> manifold{true};
   parallel_each(nv, [&](size_t v) {
     const uint32_t b = start[v], e = start[v + 1];
@@ -65,7 +65,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::
       std::sort(by_vertex.begin() + b, by_vertex.begin() + e,
                 [&](uint32_t x, uint32_t y) { const int32_t tx = to(x), ty = to(y); return tx != ty ? tx < ty : x < y; });
     for (uint32_t i = b; i < e; ++i) {
-      key[i] = static_cast<int32_t>(to(by_vertex[i]));
+      key[i] = to(by_vertex[i]);
       if (i > b && key[i] == key[i - 1]) manifold = false;  // an edge used twice in one direction
     }
   });
@@ -75,7 +75,7 @@ bool connect(PolyMesh& om, size_t nv, const BulkVector<int32_t>& cv, const std::
   parallel_each(nc, [&](size_t k) {
     const size_t b = static_cast<size_t>(to(static_cast<uint32_t>(k)));
     const auto lo = key.begin() + start[b], hi = key.begin() + start[b + 1];
-    const auto it = std::lower_bound(lo, hi, static_cast<int32_t>(cv[k]));
+    const auto it = std::lower_bound(lo, hi, cv[k]);
     twin[k] = it != hi && *it == cv[k] ? static_cast<int>(by_vertex[static_cast<size_t>(it - key.begin())]) : -1;
   });
   key.clear();

@@ -599,8 +599,9 @@ std::unordered_map<uint64_t, std::pair<double, int>> seam_cuts(const Context<S>&
 
 // A face around the axis with no corner on it (a triangle around the pole of a closed scan) would get a u span of more
 // than half a turn. It contains the pole: each such face (winds) is split there, the new vertex a pole like any other.
-// The split is made in the mesh itself and the split faces read into its soup `g` again: rebuilding the whole mesh from a copied soup for two triangles made the projection of a turned
-// 2M-triangle sphere 0.11 -> 1.26 s and its peak 351 -> 975 MB. The vertices' sample normals stay those of the faces
+// The split is made in the mesh itself and the split faces read into its soup `g` again: rebuilding the whole mesh
+// from a copied soup for two triangles made the projection of a turned 2M-triangle sphere 0.11 -> 1.26 s and its
+// peak 351 -> 975 MB. The vertices' sample normals stay those of the faces
 // before the split (a recount would weigh the pieces); a new vertex gets the mean of its face's corners'.
 void split_at_axis(const Frame& fr, const std::vector<char>& winds, Mesh& mesh, const ProjectOptions& opt, Polygons& g,
                    ProjectReport& rep) {

@@ -1,9 +1,7 @@
 // The `texmap` launcher (cli/launcher.cpp), copied into a folder of its own beside a stand-in texmap-core (a script
 // that prints what it was given): it starts the texmap-core next to it with the arguments as given and GLIBC_TUNABLES
-// as malloc_tunables_for makes it from the caller's (tested on its own in test_malloc_tunables.cpp), or the caller's
-// untouched with TEXMAP_NO_MALLOC_TUNABLES=1; with no texmap-core to start, a message naming where it looked and
-// exit 1.
-#include "cli/malloc_tunables.h"
+// the caller's with texmap's settings after it (the value written out here), or the caller's untouched with
+// TEXMAP_NO_MALLOC_TUNABLES=1; with no texmap-core to start, a message naming where it looked and exit 1.
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
@@ -26,8 +24,9 @@ TEST(Launcher, StartsTheCoreBesideItWithTheArgumentsAndTheTunables) {
   const std::string user = "glibc.malloc.arena_max=4";
   auto r = test::run("/usr/bin/env", "GLIBC_TUNABLES=" + user + " '" + launcher + "' project 'a b.obj' -o out.obj");
   EXPECT_EQ(r.exit_code, 3) << r.err;  // the core's own exit status
-  EXPECT_EQ(r.out, "tunables=" + malloc_tunables_for(user) + "\n[project]\n[a b.obj]\n[-o]\n[out.obj]\n");
-  EXPECT_NE(malloc_tunables_for(user), user);  // (something was added)
+  const std::string expected = user + ":glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=268435456";
+  EXPECT_EQ(r.out, "tunables=" + expected + "\n[project]\n[a b.obj]\n[-o]\n[out.obj]\n");
+  EXPECT_NE(expected, user);  // (something was added)
   r = test::run("/usr/bin/env", "TEXMAP_NO_MALLOC_TUNABLES=1 GLIBC_TUNABLES=" + user + " '" + launcher + "' info");
   EXPECT_EQ(r.out, "tunables=" + user + "\n[info]\n");
 
